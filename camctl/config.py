@@ -1,0 +1,292 @@
+"""Compose ``conf/`` with Hydra's compose API into typed, frozen, validated dataclasses.
+
+The schema lives here; the values live in ``conf/``. Every error a user can make on the command
+line (an unknown key, an unknown group option, a wrong type, a value out of range) becomes one
+``ConfigError`` naming the key and what is allowed.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import re
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from hydra import compose, initialize_config_dir
+from hydra.core.config_store import ConfigStore
+from hydra.core.global_hydra import GlobalHydra
+from hydra.errors import ConfigCompositionException, MissingConfigException, OverrideParseException
+from omegaconf import DictConfig, OmegaConf
+from omegaconf.errors import OmegaConfBaseException
+
+from camctl.errors import ConfigError
+from camctl.robot.model import ACTUATOR_SETS
+
+CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
+"""The ``conf/`` folder of the project."""
+GROUPS = ("robot", "sim", "push", "controller", "gains")
+"""Config groups: each is a folder of ``conf/`` whose files are the group's options."""
+
+
+@dataclass(frozen=True, slots=True)
+class RobotConfig:
+    """Which robot model and how it is modified at load time."""
+
+    model: str = "tocabi"
+    foot_scale: float = 1.0
+    actuators: str = "paper_era"
+    keyframe: str = "front"
+
+
+@dataclass(frozen=True, slots=True)
+class FallConfig:
+    """Fall-detection thresholds; a fall ends the trial."""
+
+    min_pelvis_height_m: float = 0.55
+    max_trunk_tilt_deg: float = 45.0
+    non_sole_contact: bool = True
+
+
+@dataclass(frozen=True, slots=True)
+class SimConfig:
+    """Simulation rate, length and logging."""
+
+    dt_s: float = 0.0005
+    duration_s: float = 12.0
+    log_every: int = 10
+    fall: FallConfig = field(default_factory=FallConfig)
+
+
+@dataclass(frozen=True, slots=True)
+class PushConfig:
+    """A constant push at a body's CoM: ``force_n * direction``, direction normalised."""
+
+    force_n: float = 350.0
+    direction: list[float] = field(default_factory=lambda: [-1.0, 0.0, 0.0])
+    start_s: float = 7.5
+    duration_s: float = 0.1
+    body: str = "base_link"
+
+
+@dataclass(frozen=True, slots=True)
+class ControllerConfig:
+    """The controller under study."""
+
+    name: str = "stand"
+
+
+@dataclass(frozen=True, slots=True)
+class GainsConfig:
+    """Joint PD gains: joint name -> [kp N m/rad, kd N m s/rad]."""
+
+    joints: dict[str, list[float]] = field(default_factory=dict)
+
+
+@dataclass(frozen=True, slots=True)
+class CamctlConfig:
+    """The whole configuration of one trial."""
+
+    robot: RobotConfig = field(default_factory=RobotConfig)
+    sim: SimConfig = field(default_factory=SimConfig)
+    push: PushConfig = field(default_factory=PushConfig)
+    controller: ControllerConfig = field(default_factory=ControllerConfig)
+    gains: GainsConfig = field(default_factory=GainsConfig)
+
+
+CONTROLLERS = ("stand",)
+"""Controller names ``controller.name`` accepts."""
+
+
+def _writable_schema() -> DictConfig:
+    """The schema as an OmegaConf node that Hydra can merge into.
+
+    OmegaConf marks every node of a frozen dataclass read-only; Hydra must merge the YAML files
+    and overrides into it first, so the flags are cleared here. ``OmegaConf.to_object`` still
+    builds the frozen dataclasses at the end.
+    """
+    node = OmegaConf.structured(CamctlConfig)
+
+    def clear(n: Any) -> None:
+        n._set_flag("readonly", None)
+        if OmegaConf.is_dict(n):
+            for key in n.keys():
+                clear(n._get_node(key))
+        elif OmegaConf.is_list(n):
+            for i in range(len(n)):
+                clear(n._get_node(i))
+
+    clear(node)
+    return node
+
+
+ConfigStore.instance().store(name="camctl_schema", node=_writable_schema())
+
+
+def group_options(group: str) -> list[str]:
+    """The option names of a config group (its YAML files without the suffix)."""
+    return sorted(p.stem for p in (CONF_DIR / group).glob("*.yaml"))
+
+
+def _schema_keys(path: str) -> list[str] | None:
+    """Field names of the schema node at a dotted path, or None if it is not a dataclass."""
+    cls: Any = CamctlConfig
+    for part in [p for p in path.split(".") if p]:
+        hints = typing.get_type_hints(cls)
+        if part not in hints or not dataclasses.is_dataclass(hints[part]):
+            return None
+        cls = hints[part]
+    return [f.name for f in dataclasses.fields(cls)]
+
+
+def _translate(exc: Exception) -> ConfigError:
+    """One clear ``ConfigError`` for a Hydra / OmegaConf composition error."""
+    if isinstance(exc, MissingConfigException):
+        match = re.search(r"Could not find '([^/']+)/([^']+)'", str(exc))
+        if match:
+            group, option = match.groups()
+            return ConfigError(
+                group,
+                f"unknown option '{option}'; choose one of: {', '.join(group_options(group))}",
+            )
+        return ConfigError("config", str(exc).splitlines()[0])
+    if isinstance(exc, OverrideParseException):
+        return ConfigError("overrides", str(exc).splitlines()[0])
+    cause = exc.__cause__ if exc.__cause__ is not None else exc
+    if isinstance(cause, OmegaConfBaseException):
+        key = getattr(cause, "full_key", None) or "config"
+        first = str(cause).splitlines()[0]
+        if re.match(r"Key '[^']+' (is )?not in", first):
+            parent = key.rpartition(".")[0]
+            allowed = _schema_keys(parent)
+            listing = (
+                f"; allowed keys{' in ' + parent if parent else ''}: {', '.join(allowed)}"
+                if allowed
+                else ""
+            )
+            return ConfigError(key, f"unknown key{listing}")
+        return ConfigError(key, first)
+    return ConfigError("config", str(exc).splitlines()[0])
+
+
+def compose_config(overrides: list[str] | tuple[str, ...] = ()) -> DictConfig:
+    """Compose ``conf/config.yaml`` with Hydra overrides, without validating ranges.
+
+    Raises:
+        ConfigError: An unknown key or group option, a wrong type or a malformed override.
+    """
+    for override in overrides:
+        key = override.split("=", 1)[0].lstrip("+~")
+        if "=" not in override:
+            raise ConfigError(override, "an override is key=value, e.g. push.force_n=350")
+        if key.startswith("+") or override.startswith(("+", "~")):
+            raise ConfigError(key, "adding or deleting keys is not allowed; set an existing key")
+        top = key.split(".")[0]
+        if top not in {f.name for f in dataclasses.fields(CamctlConfig)}:
+            allowed = ", ".join(f.name for f in dataclasses.fields(CamctlConfig))
+            raise ConfigError(key, f"unknown key; top-level keys: {allowed}")
+    GlobalHydra.instance().clear()
+    try:
+        with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+            return compose(config_name="config", overrides=list(overrides))
+    except (ConfigCompositionException, MissingConfigException, OverrideParseException) as exc:
+        raise _translate(exc) from exc
+    except OmegaConfBaseException as exc:
+        raise _translate(exc) from exc
+    finally:
+        GlobalHydra.instance().clear()
+
+
+def _require(ok: bool, key: str, message: str) -> None:
+    if not ok:
+        raise ConfigError(key, message)
+
+
+def validate(cfg: CamctlConfig) -> CamctlConfig:
+    """Check every value's range and the relations between values.
+
+    Returns:
+        The same configuration.
+
+    Raises:
+        ConfigError: The first value that is out of range, naming the key and what is allowed.
+    """
+    r, s, p = cfg.robot, cfg.sim, cfg.push
+    _require(
+        r.foot_scale > 0.0 and math.isfinite(r.foot_scale),
+        "robot.foot_scale",
+        f"must be > 0 (the paper's study: 1.0, 0.85, 0.7), got {r.foot_scale}",
+    )
+    _require(
+        r.actuators in ACTUATOR_SETS,
+        "robot.actuators",
+        f"unknown actuator set '{r.actuators}'; choose one of: {', '.join(ACTUATOR_SETS)}",
+    )
+    _require(s.dt_s > 0.0, "sim.dt_s", f"must be > 0, got {s.dt_s}")
+    _require(s.duration_s > 0.0, "sim.duration_s", f"must be > 0, got {s.duration_s}")
+    _require(s.log_every >= 1, "sim.log_every", f"must be an integer >= 1, got {s.log_every}")
+    _require(
+        s.fall.min_pelvis_height_m >= 0.0,
+        "sim.fall.min_pelvis_height_m",
+        f"must be >= 0, got {s.fall.min_pelvis_height_m}",
+    )
+    _require(
+        0.0 < s.fall.max_trunk_tilt_deg <= 180.0,
+        "sim.fall.max_trunk_tilt_deg",
+        f"must be in (0, 180], got {s.fall.max_trunk_tilt_deg}",
+    )
+    _require(
+        p.force_n >= 0.0 and math.isfinite(p.force_n),
+        "push.force_n",
+        f"must be >= 0 (set the sign with push.direction), got {p.force_n}",
+    )
+    _require(p.duration_s >= 0.0, "push.duration_s", f"must be >= 0, got {p.duration_s}")
+    _require(p.start_s >= 0.0, "push.start_s", f"must be >= 0, got {p.start_s}")
+    _require(
+        len(p.direction) == 3,
+        "push.direction",
+        f"must have 3 components [x, y, z], got {list(p.direction)}",
+    )
+    _require(math.hypot(*p.direction) > 0.0, "push.direction", "must not be the zero vector")
+    if p.force_n > 0.0 and p.duration_s > 0.0:
+        _require(
+            p.start_s < s.duration_s,
+            "push.start_s",
+            f"the push starts at {p.start_s} s, after the trial ends "
+            f"(sim.duration_s={s.duration_s})",
+        )
+    _require(
+        cfg.controller.name in CONTROLLERS,
+        "controller.name",
+        f"unknown controller '{cfg.controller.name}'; choose one of: {', '.join(CONTROLLERS)}",
+    )
+    for joint, gains in cfg.gains.joints.items():
+        _require(
+            len(gains) == 2 and min(gains) >= 0.0,
+            f"gains.joints.{joint}",
+            f"must be [kp, kd] with both >= 0, got {list(gains)}",
+        )
+    return cfg
+
+
+def load_config(overrides: list[str] | tuple[str, ...] = ()) -> CamctlConfig:
+    """Compose, convert to dataclasses and validate.
+
+    Raises:
+        ConfigError: Anything wrong in the configuration.
+    """
+    composed = compose_config(overrides)
+    try:
+        cfg = OmegaConf.to_object(composed)
+    except OmegaConfBaseException as exc:
+        raise _translate(exc) from exc
+    if not isinstance(cfg, CamctlConfig):
+        raise ConfigError("config", "conf/config.yaml does not compose into the camctl schema")
+    return validate(cfg)
+
+
+def to_yaml(cfg: CamctlConfig) -> str:
+    """The resolved configuration as YAML."""
+    return OmegaConf.to_yaml(OmegaConf.structured(cfg))

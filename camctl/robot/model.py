@@ -1,0 +1,195 @@
+"""Load the TOCABI model into MuJoCo and Pinocchio from one MJCF file.
+
+Load-time edits (foot scale, actuator set) go through ``mujoco.MjSpec``, so the file on disk is
+never rewritten. They change collision geometry and actuation only, never the rigid bodies, so the
+Pinocchio model is always the file as written.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pinocchio as pin
+import yaml
+
+from camctl.errors import ConfigError, ModelError
+from camctl.robot.joints import JointMap, build_joint_map
+
+MODELS_DIR = Path(__file__).resolve().parents[2] / "models"
+"""Folder holding one subfolder per robot model (``models/tocabi/tocabi.xml``)."""
+
+SIDES = ("L", "R")
+ACTUATOR_SETS = ("paper_era", "catalog")
+"""``paper_era``: every motor at +-300 N m, damping and friction loss as the paper's model.
+``catalog``: per-joint torque limits and friction classes of the newest public model."""
+
+
+@dataclass(frozen=True, slots=True)
+class Robot:
+    """A loaded robot: the MuJoCo model, the Pinocchio model and every index looked up once.
+
+    Attributes:
+        mj_model: Compiled MuJoCo model (foot scale and actuator set applied).
+        pin_model: Pinocchio model of the same rigid bodies.
+        joints: Name-based joint index maps.
+        foot_scale: Scale applied to both sole boxes (length, width, forward offset).
+        mass_kg: Total mass.
+        q_keyframe: MuJoCo ``qpos`` of the initial keyframe.
+        pelvis_body: MuJoCo body id of the pelvis (``base_link``).
+        floor_geom: MuJoCo geom id of the floor.
+        sole_geoms: MuJoCo geom ids of the left and right sole boxes.
+        sole_frames: Pinocchio frame ids of the left and right sole frames (below each ankle).
+        sole_sites: MuJoCo site ids of the same sole frames.
+        ft_sites: MuJoCo site ids of the left and right force/torque sensors.
+        ft_force_adr: ``sensordata`` address of the left and right force sensors.
+        ft_torque_adr: ``sensordata`` address of the left and right torque sensors.
+        imu_site: MuJoCo site id of the pelvis IMU.
+        torque_limit_nm: Actuator torque limit per actuated joint (actuator order).
+        ankle_height_m: Height of the ankle joints above the sole plane.
+    """
+
+    mj_model: mujoco.MjModel
+    pin_model: pin.Model
+    joints: JointMap
+    foot_scale: float
+    mass_kg: float
+    q_keyframe: np.ndarray
+    pelvis_body: int
+    floor_geom: int
+    sole_geoms: tuple[int, int]
+    sole_frames: tuple[int, int]
+    sole_sites: tuple[int, int]
+    ft_sites: tuple[int, int]
+    ft_force_adr: tuple[int, int]
+    ft_torque_adr: tuple[int, int]
+    imu_site: int
+    torque_limit_nm: np.ndarray
+    ankle_height_m: float
+
+
+def model_path(name: str) -> Path:
+    """Path of the MJCF file of a model under ``models/``.
+
+    Raises:
+        ConfigError: No such model.
+    """
+    path = MODELS_DIR / name / f"{name}.xml"
+    if not path.is_file():
+        available = sorted(p.name for p in MODELS_DIR.iterdir() if (p / f"{p.name}.xml").is_file())
+        raise ConfigError(
+            "robot.model", f"unknown model '{name}'; choose one of: {', '.join(available)}"
+        )
+    return path
+
+
+def _scale_soles(spec: mujoco.MjSpec, foot_scale: float) -> None:
+    """Scale each sole box's length, width and forward offset; keep its thickness and height."""
+    for side in SIDES:
+        geom = spec.geom(f"{side}_Sole_Box")
+        if geom is None:
+            raise ModelError(f"the model has no geom '{side}_Sole_Box'")
+        geom.size[0] *= foot_scale
+        geom.size[1] *= foot_scale
+        geom.pos[0] *= foot_scale
+
+
+def _apply_actuator_set(spec: mujoco.MjSpec, path: Path, actuator_set: str) -> None:
+    """Replace torque limits, damping and friction loss by a named actuator set."""
+    if actuator_set == "paper_era":
+        return
+    table_path = path.parent / f"actuators_{actuator_set}.yaml"
+    if actuator_set not in ACTUATOR_SETS or not table_path.is_file():
+        raise ConfigError(
+            "robot.actuators",
+            f"unknown actuator set '{actuator_set}'; choose one of: {', '.join(ACTUATOR_SETS)}",
+        )
+    table = yaml.safe_load(table_path.read_text())
+    classes = table["classes"]
+    for joint_name, entry in table["joints"].items():
+        joint = spec.joint(joint_name)
+        actuator = spec.actuator(joint_name.replace("_Joint", "_Motor"))
+        if joint is None or actuator is None:
+            raise ModelError(f"{table_path.name}: no joint or motor for '{joint_name}'")
+        limit = float(entry["torque_limit_nm"])
+        actuator.ctrlrange = np.array([-limit, limit])
+        joint.damping = np.full_like(
+            np.atleast_1d(joint.damping), classes[entry["class"]]["damping"]
+        )
+        joint.frictionloss = float(classes[entry["class"]]["frictionloss"])
+
+
+def load_robot(
+    name: str = "tocabi",
+    foot_scale: float = 1.0,
+    actuators: str = "paper_era",
+    keyframe: str = "front",
+) -> Robot:
+    """Load a robot model into MuJoCo and Pinocchio.
+
+    Args:
+        name: Model folder under ``models/``.
+        foot_scale: Scale of the sole boxes (length, width and forward offset), > 0.
+        actuators: Actuator set, one of ``ACTUATOR_SETS``.
+        keyframe: Name of the MuJoCo keyframe that gives the initial state.
+
+    Returns:
+        The loaded robot.
+
+    Raises:
+        ConfigError: Unknown model, actuator set or keyframe, or a non-positive foot scale.
+        ModelError: The model lacks a required element.
+    """
+    if not foot_scale > 0.0:
+        raise ConfigError("robot.foot_scale", f"must be > 0, got {foot_scale}")
+    path = model_path(name)
+    spec = mujoco.MjSpec.from_file(str(path))
+    _scale_soles(spec, foot_scale)
+    _apply_actuator_set(spec, path, actuators)
+    mj_model = spec.compile()
+    pin_model = pin.buildModelFromMJCF(str(path))
+    joints = build_joint_map(mj_model, pin_model)
+
+    key_id = mujoco.mj_name2id(mj_model, mujoco.mjtObj.mjOBJ_KEY, keyframe)
+    if key_id < 0:
+        keys = [mj_model.key(k).name for k in range(mj_model.nkey)]
+        raise ConfigError(
+            "robot.keyframe", f"unknown keyframe '{keyframe}'; choose one of: {', '.join(keys)}"
+        )
+
+    def obj_id(kind: mujoco.mjtObj, obj_name: str) -> int:
+        oid = mujoco.mj_name2id(mj_model, kind, obj_name)
+        if oid < 0:
+            raise ModelError(f"the model has no {kind.name[6:].lower()} '{obj_name}'")
+        return int(oid)
+
+    def sensor_adr(sensor_name: str) -> int:
+        return int(mj_model.sensor_adr[obj_id(mujoco.mjtObj.mjOBJ_SENSOR, sensor_name)])
+
+    def pin_frame(frame_name: str) -> int:
+        if not pin_model.existFrame(frame_name):
+            raise ModelError(f"the Pinocchio model has no frame '{frame_name}'")
+        return int(pin_model.getFrameId(frame_name))
+
+    sole_sites = tuple(obj_id(mujoco.mjtObj.mjOBJ_SITE, f"{s}_Sole") for s in SIDES)
+    return Robot(
+        mj_model=mj_model,
+        pin_model=pin_model,
+        joints=joints,
+        foot_scale=float(foot_scale),
+        mass_kg=float(pin.computeTotalMass(pin_model)),
+        q_keyframe=mj_model.key_qpos[key_id].copy(),
+        pelvis_body=obj_id(mujoco.mjtObj.mjOBJ_BODY, "base_link"),
+        floor_geom=obj_id(mujoco.mjtObj.mjOBJ_GEOM, "floor"),
+        sole_geoms=tuple(obj_id(mujoco.mjtObj.mjOBJ_GEOM, f"{s}_Sole_Box") for s in SIDES),  # type: ignore[arg-type]
+        sole_frames=tuple(pin_frame(f"{s}_Sole") for s in SIDES),  # type: ignore[arg-type]
+        sole_sites=sole_sites,  # type: ignore[arg-type]
+        ft_sites=tuple(obj_id(mujoco.mjtObj.mjOBJ_SITE, f"{s}F_FT") for s in SIDES),  # type: ignore[arg-type]
+        ft_force_adr=tuple(sensor_adr(f"{s}F_Force") for s in SIDES),  # type: ignore[arg-type]
+        ft_torque_adr=tuple(sensor_adr(f"{s}F_Torque") for s in SIDES),  # type: ignore[arg-type]
+        imu_site=obj_id(mujoco.mjtObj.mjOBJ_SITE, "Pelvis_IMU"),
+        torque_limit_nm=mj_model.actuator_ctrlrange[:, 1].copy(),
+        ankle_height_m=float(-mj_model.site_pos[sole_sites[0]][2]),
+    )

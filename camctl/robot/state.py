@@ -1,0 +1,71 @@
+"""State conversion between MuJoCo and Pinocchio conventions.
+
+MuJoCo ``qpos`` = [base position in world (3), base quaternion w x y z (4), joints]; ``qvel`` =
+[base linear velocity in world (3), base angular velocity in base frame (3), joint velocities].
+Pinocchio ``q`` = [base position in world (3), quaternion x y z w (4), joints]; ``v`` = [base
+linear velocity in base frame (3), base angular velocity in base frame (3), joint velocities].
+Joints are mapped by name (``JointMap``), never by position.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from camctl.robot.joints import JointMap
+
+
+def quat_wxyz_to_matrix(quat_wxyz: np.ndarray) -> np.ndarray:
+    """Rotation matrix of a unit quaternion given as w, x, y, z."""
+    w, x, y, z = quat_wxyz
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
+
+
+class StateConverter:
+    """Convert full states between MuJoCo and Pinocchio, writing into preallocated arrays.
+
+    Args:
+        joints: Joint index maps of the robot.
+        nq_mj: Size of MuJoCo ``qpos``.
+        nv_mj: Size of MuJoCo ``qvel``.
+    """
+
+    def __init__(self, joints: JointMap, nq_mj: int, nv_mj: int) -> None:
+        self._joints = joints
+        self._nq_mj = nq_mj
+        self._nv_mj = nv_mj
+        self.q_pin = np.zeros(nq_mj)
+        self.v_pin = np.zeros(nv_mj)
+
+    def to_pinocchio(self, qpos: np.ndarray, qvel: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Pinocchio (q, v) of a MuJoCo (qpos, qvel); the returned arrays are reused per call."""
+        q, v, jm = self.q_pin, self.v_pin, self._joints
+        q[0:3] = qpos[0:3]
+        q[3:6] = qpos[4:7]
+        q[6] = qpos[3]
+        q[jm.pin_q] = qpos[jm.mj_qpos]
+        rotation_base_in_world = quat_wxyz_to_matrix(qpos[3:7])
+        v[0:3] = rotation_base_in_world.T @ qvel[0:3]
+        v[3:6] = qvel[3:6]
+        v[jm.pin_v] = qvel[jm.mj_dof]
+        return q, v
+
+    def to_mujoco(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """MuJoCo (qpos, qvel) of a Pinocchio (q, v), as new arrays."""
+        jm = self._joints
+        qpos = np.zeros(self._nq_mj)
+        qvel = np.zeros(self._nv_mj)
+        qpos[0:3] = q[0:3]
+        qpos[3] = q[6]
+        qpos[4:7] = q[3:6]
+        qpos[jm.mj_qpos] = q[jm.pin_q]
+        rotation_base_in_world = quat_wxyz_to_matrix(qpos[3:7])
+        qvel[0:3] = rotation_base_in_world @ v[0:3]
+        qvel[3:6] = v[3:6]
+        qvel[jm.mj_dof] = v[jm.pin_v]
+        return qpos, qvel

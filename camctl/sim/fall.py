@@ -1,0 +1,59 @@
+"""Fall detection: pelvis too low, a non-sole geom on the floor, or the trunk tilted too far."""
+
+from __future__ import annotations
+
+import math
+
+import mujoco
+import numpy as np
+
+
+class FallDetector:
+    """Decide, every tick, whether the robot has fallen.
+
+    Args:
+        model: The MuJoCo model.
+        floor_geom: Geom id of the floor.
+        sole_geoms: Geom ids allowed to touch the floor.
+        pelvis_body: Body id of the pelvis.
+        min_pelvis_height_m: A pelvis origin lower than this (world z) is a fall.
+        max_trunk_tilt_deg: A pelvis z axis tilted more than this from vertical is a fall.
+        non_sole_contact: Whether any non-sole geom touching the floor is a fall.
+    """
+
+    def __init__(
+        self,
+        model: mujoco.MjModel,
+        floor_geom: int,
+        sole_geoms: tuple[int, ...],
+        pelvis_body: int,
+        min_pelvis_height_m: float,
+        max_trunk_tilt_deg: float,
+        non_sole_contact: bool,
+    ) -> None:
+        self._floor = floor_geom
+        allowed = np.zeros(model.ngeom, dtype=bool)
+        allowed[list(sole_geoms)] = True
+        allowed[floor_geom] = True
+        self._allowed = allowed
+        self._pelvis = pelvis_body
+        self._min_height = min_pelvis_height_m
+        self._min_cos_tilt = math.cos(math.radians(max_trunk_tilt_deg))
+        self._check_contacts = non_sole_contact
+        self.reason = ""
+
+    def fallen(self, data: mujoco.MjData) -> bool:
+        """Whether the current state is a fall; sets ``reason`` when it is."""
+        if data.xpos[self._pelvis, 2] < self._min_height:
+            self.reason = "pelvis_low"
+            return True
+        if data.xmat[self._pelvis, 8] < self._min_cos_tilt:
+            self.reason = "trunk_tilt"
+            return True
+        if self._check_contacts and data.ncon:
+            geoms = data.contact.geom
+            on_floor = (geoms[:, 0] == self._floor) | (geoms[:, 1] == self._floor)
+            if np.any(on_floor & ~(self._allowed[geoms[:, 0]] & self._allowed[geoms[:, 1]])):
+                self.reason = "non_sole_contact"
+                return True
+        return False

@@ -1,0 +1,42 @@
+"""Joint-space PD with per-joint gains, torques clipped to the actuator range."""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+class JointPD:
+    """tau = kp (q_des - q) + kd (qd_des - qd) + tau_ff, clipped to +-torque_limit.
+
+    All vectors are in actuator order.
+
+    Args:
+        kp_nm_per_rad: Proportional gain per joint.
+        kd_nms_per_rad: Derivative gain per joint.
+        torque_limit_nm: Symmetric torque limit per joint.
+    """
+
+    def __init__(
+        self, kp_nm_per_rad: np.ndarray, kd_nms_per_rad: np.ndarray, torque_limit_nm: np.ndarray
+    ) -> None:
+        self.kp = np.asarray(kp_nm_per_rad, dtype=float).copy()
+        self.kd = np.asarray(kd_nms_per_rad, dtype=float).copy()
+        self.limit = np.asarray(torque_limit_nm, dtype=float).copy()
+        self.tau_nm = np.zeros_like(self.kp)
+
+    def compute(
+        self,
+        q_des: np.ndarray,
+        qd_des: np.ndarray,
+        q: np.ndarray,
+        qd: np.ndarray,
+        tau_ff_nm: np.ndarray,
+    ) -> np.ndarray:
+        """Clipped joint torques (N m); the returned array is reused per call."""
+        tau = self.tau_nm
+        np.subtract(q_des, q, out=tau)
+        tau *= self.kp
+        tau += self.kd * (qd_des - qd)
+        tau += tau_ff_nm
+        np.clip(tau, -self.limit, self.limit, out=tau)
+        return tau

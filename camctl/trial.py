@@ -1,0 +1,185 @@
+"""One trial: build robot, simulation and controller from a config, run, return the results."""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+import pandas as pd
+
+from camctl.config import CamctlConfig
+from camctl.controllers import make_controller
+from camctl.errors import ConfigError
+from camctl.metrics import trial_metrics
+from camctl.robot.model import Robot, load_robot
+from camctl.sim.fall import FallDetector
+from camctl.sim.pd import JointPD
+from camctl.sim.push import Push
+from camctl.sim.sensors import GRAVITY_MPS2, Sensors
+
+BASE_COLUMNS = (
+    "t_s",
+    "pelvis_z_m",
+    "com_x_m",
+    "com_y_m",
+    "com_z_m",
+    "com_vel_x_m_s",
+    "com_vel_y_m_s",
+    "cp_x_m",
+    "cp_y_m",
+    "cp_ref_x_m",
+    "cp_ref_y_m",
+    "zmp_x_m",
+    "zmp_y_m",
+    "cam_x_nms",
+    "cam_y_nms",
+    "cam_z_nms",
+    "fz_left_n",
+    "fz_right_n",
+    "push_fx_n",
+)
+"""Time-series columns every trial logs; positions and momenta in the world frame."""
+
+
+@dataclass(frozen=True, slots=True)
+class TrialResult:
+    """What a trial produced.
+
+    Attributes:
+        timeseries: One row every ``sim.log_every`` ticks; columns ``BASE_COLUMNS`` then the
+            controller's own.
+        metrics: One row of scalar outcomes (see ``camctl.metrics``).
+        fall_reason: Why the trial ended early, or "" if it did not.
+    """
+
+    timeseries: pd.DataFrame
+    metrics: dict[str, float | bool | str]
+    fall_reason: str
+
+
+def _gains(cfg: CamctlConfig, robot: Robot) -> tuple[np.ndarray, np.ndarray]:
+    """Kp and kd per actuated joint from ``gains.joints``."""
+    given = cfg.gains.joints
+    unknown = sorted(set(given) - set(robot.joints.names))
+    if unknown:
+        raise ConfigError(
+            f"gains.joints.{unknown[0]}",
+            f"not a joint of the model; joints: {', '.join(robot.joints.names)}",
+        )
+    missing = [n for n in robot.joints.names if n not in given]
+    if missing:
+        raise ConfigError("gains.joints", f"no gains for {', '.join(missing)}")
+    kp = np.array([given[n][0] for n in robot.joints.names])
+    kd = np.array([given[n][1] for n in robot.joints.names])
+    return kp, kd
+
+
+def _push(cfg: CamctlConfig, robot: Robot) -> Push:
+    """The configured push, resolved against the model."""
+    p = cfg.push
+    body = mujoco.mj_name2id(robot.mj_model, mujoco.mjtObj.mjOBJ_BODY, p.body)
+    if body < 0:
+        raise ConfigError("push.body", f"the model has no body '{p.body}'")
+    direction = np.asarray(p.direction, dtype=float)
+    force = p.force_n * direction / np.linalg.norm(direction)
+    return Push.from_seconds(force, p.start_s, p.duration_s, cfg.sim.dt_s, body)
+
+
+def run_trial(cfg: CamctlConfig, progress: Callable[[float], None] | None = None) -> TrialResult:
+    """Simulate one trial.
+
+    Args:
+        cfg: A validated configuration.
+        progress: Called now and then with the fraction of simulated time done.
+
+    Raises:
+        ConfigError: A value that only the loaded model can reject (unknown joint or body).
+    """
+    robot = load_robot(
+        cfg.robot.model, cfg.robot.foot_scale, cfg.robot.actuators, cfg.robot.keyframe
+    )
+    model = robot.mj_model
+    model.opt.timestep = cfg.sim.dt_s
+    data = mujoco.MjData(model)
+    data.qpos[:] = robot.q_keyframe
+    mujoco.mj_forward(model, data)
+
+    kp, kd = _gains(cfg, robot)
+    pd_ctrl = JointPD(kp, kd, robot.torque_limit_nm)
+    push = _push(cfg, robot)
+    fall = FallDetector(
+        model,
+        robot.floor_geom,
+        robot.sole_geoms,
+        robot.pelvis_body,
+        cfg.sim.fall.min_pelvis_height_m,
+        cfg.sim.fall.max_trunk_tilt_deg,
+        cfg.sim.fall.non_sole_contact,
+    )
+    sensors = Sensors(robot, omega_rad_s=1.0)
+    state = sensors.read(data)
+    ankle_z_m = float(np.mean(state.sole_pos_in_world_m[:, 2])) + robot.ankle_height_m
+    sensors.omega_rad_s = math.sqrt(GRAVITY_MPS2 / (state.com_in_world_m[2] - ankle_z_m))
+    state = sensors.read(data)
+    controller = make_controller(cfg, robot)
+    controller.reset(state)
+
+    n_ticks = round(cfg.sim.duration_s / cfg.sim.dt_s)
+    log_every = cfg.sim.log_every
+    columns = BASE_COLUMNS + controller.log_columns
+    log = np.full((n_ticks // log_every + 1, len(columns)), np.nan)
+    n_base = len(BASE_COLUMNS)
+    n_rows = 0
+    fall_time_s = math.nan
+    progress_every = max(1, n_ticks // 100)
+
+    wall_start = time.perf_counter()
+    for tick in range(n_ticks + 1):
+        state = sensors.read(data)
+        if fall.fallen(data):
+            fall_time_s = state.t_s
+            break
+        if tick == n_ticks:
+            break
+        command = controller.update(state)
+        data.ctrl[:] = pd_ctrl.compute(
+            command.q_des_rad, command.qd_des_rad_s, state.q_rad, state.qd_rad_s, command.tau_ff_nm
+        )
+        push_fx_n = push.apply(data.xfrc_applied, tick)
+        if tick % log_every == 0:
+            row = log[n_rows]
+            row[0] = tick * cfg.sim.dt_s
+            row[1] = state.base_pos_in_world_m[2]
+            row[2:5] = state.com_in_world_m
+            row[5:7] = state.com_vel_in_world_m_s[:2]
+            row[7:9] = state.cp_in_world_m
+            row[9:11] = command.cp_ref_in_world_m
+            row[11:13] = state.zmp_in_world_m[:2]
+            row[13:16] = state.cam_in_world_nms
+            row[16:18] = state.fz_n
+            row[18] = push_fx_n
+            controller.log_values(row[n_base:])
+            n_rows += 1
+        mujoco.mj_step(model, data)
+        if progress is not None and tick % progress_every == 0:
+            progress(tick / n_ticks)
+    wall_time_s = time.perf_counter() - wall_start
+    if progress is not None:
+        progress(1.0)
+
+    timeseries = pd.DataFrame(log[:n_rows], columns=list(columns))
+    metrics = trial_metrics(
+        timeseries,
+        fall_time_s=fall_time_s,
+        push_start_s=cfg.push.start_s,
+        simulated_s=float(data.time),
+        wall_time_s=wall_time_s,
+    )
+    metrics["fall_reason"] = fall.reason if math.isfinite(fall_time_s) else ""
+    return TrialResult(
+        timeseries=timeseries, metrics=metrics, fall_reason=str(metrics["fall_reason"])
+    )

@@ -1,0 +1,10 @@
+# camctl's top-level configuration. Every group below is a folder beside this file; pick an
+# option with `group=option`, set a value with `group.key=value`.
+defaults:
+  - camctl_schema
+  - robot: tocabi
+  - sim: default
+  - push: paper_350n
+  - controller: stand
+  - gains: authors_sim
+  - _self_

@@ -1,0 +1,28 @@
+import numpy as np
+import pytest
+
+from camctl.robot import Robot, load_robot
+
+
+@pytest.fixture(scope="session")
+def robot() -> Robot:
+    return load_robot()
+
+
+@pytest.fixture()
+def rng() -> np.random.Generator:
+    return np.random.default_rng(20221023)
+
+
+def random_qpos(robot: Robot, rng: np.random.Generator) -> np.ndarray:
+    """A random MuJoCo qpos: random base pose, joints uniform in +-1 rad within their range."""
+    m = robot.mj_model
+    qpos = robot.q_keyframe.copy()
+    qpos[0:3] = rng.uniform(-1.0, 1.0, 3)
+    quat = rng.normal(size=4)
+    qpos[3:7] = quat / np.linalg.norm(quat)
+    jm = robot.joints
+    for i, adr in enumerate(jm.mj_qpos):
+        lo, hi = m.jnt_range[m.actuator_trnid[i, 0]]
+        qpos[adr] = rng.uniform(max(lo, -1.0), min(hi, 1.0))
+    return qpos

@@ -1,0 +1,94 @@
+"""Bad input gives one clear line naming the key, exit code 2, and no run folder."""
+
+import pytest
+from typer.testing import CliRunner
+
+from camctl.cli import app
+
+runner = CliRunner()
+
+BAD_INPUTS = [
+    (["foo.bar=1"], "foo.bar: unknown key; top-level keys: robot, sim, push, controller, gains"),
+    (["push.foo=1"], "push.foo: unknown key; allowed keys in push: force_n, direction"),
+    (["push=huge"], "push: unknown option 'huge'; choose one of: none, paper_317n, paper_350n"),
+    (["controller=hqp"], "controller: unknown option 'hqp'; choose one of:"),
+    (
+        ["push.force_n=abc"],
+        "push.force_n: Value 'abc' of type 'str' could not be converted to Float",
+    ),
+    (
+        ["sim.log_every=0.5"],
+        "sim.log_every: Value '0.5' of type 'float' could not be converted to Integer",
+    ),
+    (["robot.foot_scale=0"], "robot.foot_scale: must be > 0"),
+    (["robot.foot_scale=-0.5"], "robot.foot_scale: must be > 0"),
+    (["sim.duration_s=-1"], "sim.duration_s: must be > 0"),
+    (["push.duration_s=-0.1"], "push.duration_s: must be >= 0"),
+    (["push.force_n=-350"], "push.force_n: must be >= 0"),
+    (["sim.duration_s=5"], "push.start_s: the push starts at 7.5 s, after the trial ends"),
+    (["push.direction=[0,0,0]"], "push.direction: must not be the zero vector"),
+    (
+        ["robot.actuators=fast"],
+        "robot.actuators: unknown actuator set 'fast'; choose one of: paper_era, catalog",
+    ),
+    (["gains.joints.Tail_Joint=[1,1]"], "gains.joints.Tail_Joint: unknown key"),
+    (["push.force_n"], "push.force_n: an override is key=value"),
+]
+
+
+@pytest.mark.parametrize(("overrides", "message"), BAD_INPUTS)
+def test_bad_input_is_one_line_exit_2_and_no_folder(tmp_path, overrides, message):
+    out = tmp_path / "run"
+    result = runner.invoke(app, ["run", *overrides, "--out", str(out), "--quiet"])
+    assert result.exit_code == 2, result.output
+    lines = [line for line in result.stderr.splitlines() if line.strip()]
+    assert len(lines) == 1, result.stderr
+    assert lines[0].startswith("camctl: error: ")
+    assert message in lines[0]
+    assert "Traceback" not in result.output
+    assert not out.exists()
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_existing_output_folder_is_refused(tmp_path):
+    out = tmp_path / "run"
+    out.mkdir()
+    (out / "keep.txt").write_text("x")
+    result = runner.invoke(
+        app, ["run", "sim.duration_s=0.01", "push=none", "--out", str(out), "-q"]
+    )
+    assert result.exit_code == 2
+    assert "exists and is not empty" in result.stderr
+    assert sorted(p.name for p in out.iterdir()) == ["keep.txt"]
+
+
+def test_a_short_run_writes_the_run_folder(tmp_path):
+    import json
+
+    import pandas as pd
+
+    out = tmp_path / "run"
+    result = runner.invoke(app, ["run", "push=none", "sim.duration_s=0.2", "--out", str(out), "-q"])
+    assert result.exit_code == 0, result.output
+    assert sorted(p.name for p in out.iterdir()) == [
+        "config.yaml",
+        "meta.json",
+        "metrics.csv",
+        "timeseries.csv",
+    ]
+    metrics = pd.read_csv(out / "metrics.csv")
+    assert len(metrics) == 1
+    for column in ("survived", "fall_time_s", "peak_cp_error_m", "wall_time_s", "real_time_factor"):
+        assert column in metrics.columns
+    ts = pd.read_csv(out / "timeseries.csv")
+    assert len(ts) == 40  # 0.2 s at 2 kHz, one row every 10 ticks
+    meta = json.loads((out / "meta.json").read_text())
+    assert {"git_sha", "versions", "host", "timings_s"} <= set(meta)
+    assert "duration_s: 0.2" in (out / "config.yaml").read_text()
+
+
+def test_every_command_has_help():
+    for args in (["--help"], ["run", "--help"]):
+        result = runner.invoke(app, args)
+        assert result.exit_code == 0
+        assert "Usage" in result.output

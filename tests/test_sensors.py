@@ -1,0 +1,59 @@
+"""The measured ZMP from the foot force/torque sensors matches the CoP of MuJoCo's contacts."""
+
+import mujoco
+import numpy as np
+import pytest
+
+from camctl.sim.pd import JointPD
+from camctl.sim.sensors import GRAVITY_MPS2, Sensors
+
+
+def contact_cop(model, data, floor):
+    """CoP on the floor from MuJoCo's contact forces, world frame (x, y), and total normal force."""
+    total, moment = 0.0, np.zeros(2)
+    f6 = np.zeros(6)
+    for i in range(data.ncon):
+        c = data.contact[i]
+        if floor not in (c.geom1, c.geom2):
+            continue
+        mujoco.mj_contactForce(model, data, i, f6)
+        force_world = c.frame.reshape(3, 3).T @ f6[:3]
+        fz = abs(force_world[2])
+        total += fz
+        moment += fz * c.pos[:2]
+    return moment / total, total
+
+
+def stand(robot, push_x_n, ticks=2000):
+    """Stand under a stiff joint PD with a constant horizontal push; return sensors and data."""
+    m = robot.mj_model
+    d = mujoco.MjData(m)
+    d.qpos[:] = robot.q_keyframe
+    mujoco.mj_forward(m, d)
+    n = robot.joints.n
+    pd = JointPD(np.full(n, 2000.0), np.full(n, 50.0), robot.torque_limit_nm)
+    q_des = robot.q_keyframe[robot.joints.mj_qpos]
+    sensors = Sensors(robot, omega_rad_s=3.69)
+    d.xfrc_applied[robot.pelvis_body, 0] = push_x_n
+    for _ in range(ticks):
+        s = sensors.read(d)
+        d.ctrl[:] = pd.compute(q_des, np.zeros(n), s.q_rad, s.qd_rad_s, np.zeros(n))
+        mujoco.mj_step(m, d)
+    return sensors.read(d), d
+
+
+def test_sensor_zmp_matches_contact_cop_while_standing(robot):
+    m = robot.mj_model
+    zmp_x = []
+    for push_x_n in (-30.0, 0.0, 30.0):
+        s, d = stand(robot, push_x_n)
+        cop, _ = contact_cop(m, d, robot.floor_geom)
+        # The sensors sit above the 2.3 kg foot plates, whose weight they see as ground reaction.
+        foot_plates_kg = 2 * m.body("L_Foot_Link").mass[0]
+        expected_fz = (robot.mass_kg - foot_plates_kg) * GRAVITY_MPS2
+        assert s.fz_n.sum() == pytest.approx(expected_fz, rel=0.01)
+        np.testing.assert_allclose(s.zmp_in_world_m[:2], cop, atol=3e-3)
+        zmp_x.append(s.zmp_in_world_m[0])
+    # A forward push moves the ZMP forward, a backward one backward: the sign convention holds.
+    assert zmp_x[0] < zmp_x[1] - 0.02
+    assert zmp_x[2] > zmp_x[1] + 0.02
