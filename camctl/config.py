@@ -27,7 +27,7 @@ from camctl.robot.model import ACTUATOR_SETS
 
 CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
 """The ``conf/`` folder of the project."""
-GROUPS = ("robot", "sim", "push", "controller", "gains")
+GROUPS = ("robot", "sim", "push", "controller", "gains", "walking", "balance")
 """Config groups: each is a folder of ``conf/`` whose files are the group's options."""
 
 
@@ -73,9 +73,79 @@ class PushConfig:
 
 @dataclass(frozen=True, slots=True)
 class ControllerConfig:
-    """The controller under study."""
+    """The controller under study.
+
+    Attributes:
+        name: One of ``CONTROLLERS``.
+        gravity_compensation: Add contact-consistent gravity torques to the joint PD.
+        upper_body_init_deg: Initial upper-body pose (deg) by joint name; other joints keep
+            the keyframe. The authors' CAM initial pose.
+    """
 
     name: str = "stand"
+    gravity_compensation: bool = True
+    upper_body_init_deg: dict[str, float] = field(default_factory=dict)
+
+
+@dataclass(frozen=True, slots=True)
+class WalkingConfig:
+    """In-place walking pattern (fact sheet section 2)."""
+
+    stand_s: float = 4.0
+    step_s: float = 1.1
+    dsp_start_s: float = 0.23
+    dsp_end_s: float = 0.23
+    n_steps: int = 16
+    swing_height_m: float = 0.055
+    zmp_inward_offset_m: float = 0.01
+    preview_com_height_m: float = 0.71
+    preview_horizon_s: float = 1.6
+    preview_gravity_mps2: float = 9.81
+    preview_q_e: float = 1.0
+    preview_r: float = 1e-6
+
+
+@dataclass(frozen=True, slots=True)
+class ZmpConfig:
+    """ZMP controller gains (fact sheet section 5)."""
+
+    force_gain_m_per_ns: float = 0.0005
+    force_leak_per_s: float = 3.0
+    force_limit_m: float = 0.02
+    admittance_gain: float = 0.2
+    admittance_leak_per_s: float = 10.0
+    admittance_leak_swing_per_s: float = 50.0
+    admittance_limit_rad: float = 0.15
+    moment_limit_nm: float = 100.0
+    moment_cutoff_hz: float = 6.0
+    ankle_feedforward: bool = False
+    com_shift: bool = True
+
+
+@dataclass(frozen=True, slots=True)
+class BalanceConfig:
+    """CP feedback, Algorithm 1, ZMP control and the pelvis target (fact sheet 3-6)."""
+
+    cp_gain_x: float = 1.4
+    cp_gain_y: float = 1.3
+    cp_velocity_cutoff_hz: float = 6.0
+    foot_toe_m: float = 0.18
+    foot_heel_m: float = 0.12
+    foot_half_width_m: float = 0.065
+    margin_ratio: float = 0.8
+    margin_scales_with_foot: bool = True
+    torque_cap_nm: float = 20.0
+    cam_cap_nms: float = 15.0
+    damping_gain_per_s: float = 7.0
+    limit_damping_x: bool = True
+    limit_damping_y: bool = False
+    com_feedback_gain: float = 0.7
+    pelvis_height_m: float = 0.77172
+    pelvis_pitch_gain_per_s: float = 1.5
+    leg_blend_s: float = 1.0
+    thigh_m: float = 0.35
+    shank_m: float = 0.35
+    zmp: ZmpConfig = field(default_factory=ZmpConfig)
 
 
 @dataclass(frozen=True, slots=True)
@@ -94,9 +164,11 @@ class CamctlConfig:
     push: PushConfig = field(default_factory=PushConfig)
     controller: ControllerConfig = field(default_factory=ControllerConfig)
     gains: GainsConfig = field(default_factory=GainsConfig)
+    walking: WalkingConfig = field(default_factory=WalkingConfig)
+    balance: BalanceConfig = field(default_factory=BalanceConfig)
 
 
-CONTROLLERS = ("stand",)
+CONTROLLERS = ("stand", "zmp_only")
 """Controller names ``controller.name`` accepts."""
 
 
@@ -262,6 +334,29 @@ def validate(cfg: CamctlConfig) -> CamctlConfig:
         "controller.name",
         f"unknown controller '{cfg.controller.name}'; choose one of: {', '.join(CONTROLLERS)}",
     )
+    w = cfg.walking
+    _require(w.n_steps >= 0, "walking.n_steps", f"must be >= 0, got {w.n_steps}")
+    _require(
+        w.step_s > w.dsp_start_s + w.dsp_end_s and min(w.dsp_start_s, w.dsp_end_s) >= 0,
+        "walking.step_s",
+        "must exceed dsp_start_s + dsp_end_s (both >= 0)",
+    )
+    for name in ("stand_s", "swing_height_m", "preview_com_height_m", "preview_horizon_s"):
+        _require(
+            getattr(w, name) > 0.0 or (name == "swing_height_m" and getattr(w, name) >= 0.0),
+            f"walking.{name}",
+            f"must be > 0, got {getattr(w, name)}",
+        )
+    b = cfg.balance
+    _require(
+        0.0 < b.margin_ratio <= 1.0,
+        "balance.margin_ratio",
+        f"must be in (0, 1], got {b.margin_ratio}",
+    )
+    for name in ("torque_cap_nm", "cam_cap_nms", "damping_gain_per_s", "cp_velocity_cutoff_hz"):
+        _require(
+            getattr(b, name) >= 0.0, f"balance.{name}", f"must be >= 0, got {getattr(b, name)}"
+        )
     for joint, gains in cfg.gains.joints.items():
         _require(
             len(gains) == 2 and min(gains) >= 0.0,

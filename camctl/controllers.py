@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
@@ -11,29 +10,8 @@ import numpy as np
 from camctl.config import CamctlConfig
 from camctl.errors import ConfigError
 from camctl.robot.model import Robot
-from camctl.sim.sensors import RobotState
-
-
-@dataclass(slots=True)
-class JointCommand:
-    """Joint-level targets for the PD, in actuator order, overwritten in place every tick.
-
-    Attributes:
-        q_des_rad: Desired joint positions.
-        qd_des_rad_s: Desired joint velocities.
-        tau_ff_nm: Feed-forward torques added to the PD output.
-        cp_ref_in_world_m: The controller's capture-point reference (x, y), for logging and metrics.
-    """
-
-    q_des_rad: np.ndarray
-    qd_des_rad_s: np.ndarray
-    tau_ff_nm: np.ndarray
-    cp_ref_in_world_m: np.ndarray
-
-    @classmethod
-    def zeros(cls, n: int) -> JointCommand:
-        """A command for n joints, all zero."""
-        return cls(np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(2))
+from camctl.sim.pd import JointCommand
+from camctl.sim.sensors import RobotState, Sensors
 
 
 class Controller(Protocol):
@@ -64,9 +42,9 @@ class StandController:
 
     log_columns: tuple[str, ...] = ()
 
-    def __init__(self, robot: Robot) -> None:
+    def __init__(self, robot: Robot, q_init_rad: np.ndarray) -> None:
         self._command = JointCommand.zeros(robot.joints.n)
-        self._command.q_des_rad[:] = robot.q_keyframe[robot.joints.mj_qpos]
+        self._command.q_des_rad[:] = q_init_rad
 
     def reset(self, state: RobotState) -> None:
         """Take the initial CoM position as the capture-point reference."""
@@ -80,14 +58,33 @@ class StandController:
         """No controller columns."""
 
 
-ControllerFactory = Callable[[CamctlConfig, Robot], Controller]
+def _walking(
+    cfg: CamctlConfig, robot: Robot, sensors: Sensors, q_init: np.ndarray, n_ticks: int
+) -> Controller:
+    from camctl.walker import HoldPose, make_walking_controller
+
+    return make_walking_controller(cfg, robot, sensors, q_init, n_ticks, HoldPose())
+
+
+ControllerFactory = Callable[[CamctlConfig, Robot, Sensors, np.ndarray, int], Controller]
 REGISTRY: dict[str, ControllerFactory] = {
-    "stand": lambda cfg, robot: StandController(robot),
+    "stand": lambda cfg, robot, sensors, q_init, n_ticks: StandController(robot, q_init),
+    "zmp_only": _walking,
 }
 
 
-def make_controller(cfg: CamctlConfig, robot: Robot) -> Controller:
+def make_controller(
+    cfg: CamctlConfig, robot: Robot, sensors: Sensors, q_init_rad: np.ndarray, n_ticks: int
+) -> Controller:
     """Build the controller named by ``controller.name``.
+
+    Args:
+        cfg: The configuration.
+        robot: The loaded robot.
+        sensors: The trial's sensors.
+        q_init_rad: Initial joint positions and targets (actuator order).
+        n_ticks: Ticks of the trial.
+
 
     Raises:
         ConfigError: No controller of that name.
@@ -98,4 +95,4 @@ def make_controller(cfg: CamctlConfig, robot: Robot) -> Controller:
             "controller.name",
             f"unknown controller '{cfg.controller.name}'; choose one of: {', '.join(REGISTRY)}",
         )
-    return factory(cfg, robot)
+    return factory(cfg, robot, sensors, q_init_rad, n_ticks)

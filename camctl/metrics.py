@@ -7,6 +7,43 @@ import math
 import numpy as np
 import pandas as pd
 
+CP_RECOVERED_M = 0.01
+"""|xi - xi_ref| below this counts as recovered."""
+
+
+def walking_metrics(
+    ts: pd.DataFrame, walk_start_s: float, walk_end_s: float, push_start_s: float, dt_log_s: float
+) -> dict[str, float]:
+    """Metrics of a walking trial (needs the walking controller's columns).
+
+    Returns:
+        rms_cp_tracking_m and rms_zmp_tracking_m over the walk; min_cp_x_m and
+        cp_recovery_time_s (from the push start until |xi - xi_ref| stays under 1 cm; NaN if
+        never) after the push; zmp_saturated_time_s (time any axis of Algorithm 1 saturated).
+    """
+    walk = ts[(ts["t_s"] >= walk_start_s) & (ts["t_s"] < walk_end_s)]
+    cp_err = np.hypot(walk["cp_x_m"] - walk["cp_ref_x_m"], walk["cp_y_m"] - walk["cp_ref_y_m"])
+    zmp_err = np.hypot(walk["zmp_x_m"] - walk["zmp_des_x_m"], walk["zmp_y_m"] - walk["zmp_des_y_m"])
+    after = ts[ts["t_s"] >= push_start_s]
+    err_after = np.hypot(
+        after["cp_x_m"] - after["cp_ref_x_m"], after["cp_y_m"] - after["cp_ref_y_m"]
+    )
+    above = np.nonzero(err_after.to_numpy() >= CP_RECOVERED_M)[0]
+    if len(after) == 0 or (len(above) and above[-1] == len(after) - 1):
+        recovery = math.nan
+    elif len(above) == 0:
+        recovery = 0.0
+    else:
+        recovery = float(after["t_s"].iloc[above[-1] + 1] - push_start_s)
+    saturated = (ts["zmp_saturated_x"] > 0) | (ts["zmp_saturated_y"] > 0)
+    return {
+        "rms_cp_tracking_m": float(np.sqrt(np.nanmean(cp_err**2))) if len(walk) else math.nan,
+        "rms_zmp_tracking_m": float(np.sqrt(np.nanmean(zmp_err**2))) if len(walk) else math.nan,
+        "min_cp_x_m": float(after["cp_x_m"].min()) if len(after) else math.nan,
+        "cp_recovery_time_s": recovery,
+        "zmp_saturated_time_s": float(saturated.sum() * dt_log_s),
+    }
+
 
 def trial_metrics(
     ts: pd.DataFrame,

@@ -14,7 +14,7 @@ import pandas as pd
 from camctl.config import CamctlConfig
 from camctl.controllers import make_controller
 from camctl.errors import ConfigError
-from camctl.metrics import trial_metrics
+from camctl.metrics import trial_metrics, walking_metrics
 from camctl.robot.model import Robot, load_robot
 from camctl.sim.fall import FallDetector
 from camctl.sim.pd import JointPD
@@ -106,7 +106,16 @@ def run_trial(cfg: CamctlConfig, progress: Callable[[float], None] | None = None
     model.opt.timestep = cfg.sim.dt_s
     data = mujoco.MjData(model)
     data.qpos[:] = robot.q_keyframe
+    init = cfg.controller.upper_body_init_deg
+    unknown = sorted(set(init) - set(robot.joints.names))
+    if unknown:
+        raise ConfigError(
+            f"controller.upper_body_init_deg.{unknown[0]}", "not a joint of the model"
+        )
+    for name, deg in init.items():
+        data.qpos[robot.joints.mj_qpos[robot.joints.index([name])[0]]] = math.radians(deg)
     mujoco.mj_forward(model, data)
+    q_init = data.qpos[robot.joints.mj_qpos].copy()
 
     kp, kd = _gains(cfg, robot)
     pd_ctrl = JointPD(kp, kd, robot.torque_limit_nm)
@@ -125,10 +134,10 @@ def run_trial(cfg: CamctlConfig, progress: Callable[[float], None] | None = None
     ankle_z_m = float(np.mean(state.sole_pos_in_world_m[:, 2])) + robot.ankle_height_m
     sensors.omega_rad_s = math.sqrt(GRAVITY_MPS2 / (state.com_in_world_m[2] - ankle_z_m))
     state = sensors.read(data)
-    controller = make_controller(cfg, robot)
+    n_ticks = round(cfg.sim.duration_s / cfg.sim.dt_s)
+    controller = make_controller(cfg, robot, sensors, q_init, n_ticks)
     controller.reset(state)
 
-    n_ticks = round(cfg.sim.duration_s / cfg.sim.dt_s)
     log_every = cfg.sim.log_every
     columns = BASE_COLUMNS + controller.log_columns
     log = np.full((n_ticks // log_every + 1, len(columns)), np.nan)
@@ -179,6 +188,17 @@ def run_trial(cfg: CamctlConfig, progress: Callable[[float], None] | None = None
         simulated_s=float(data.time),
         wall_time_s=wall_time_s,
     )
+    if "zmp_des_x_m" in timeseries:
+        w = cfg.walking
+        metrics.update(
+            walking_metrics(
+                timeseries,
+                w.stand_s,
+                w.stand_s + w.n_steps * w.step_s,
+                cfg.push.start_s,
+                cfg.sim.dt_s * cfg.sim.log_every,
+            )
+        )
     metrics["fall_reason"] = fall.reason if math.isfinite(fall_time_s) else ""
     return TrialResult(
         timeseries=timeseries, metrics=metrics, fall_reason=str(metrics["fall_reason"])

@@ -5,6 +5,8 @@ defaults:
   - robot: tocabi
   - sim: default
   - push: paper_350n
-  - controller: stand
+  - controller: zmp_only
   - gains: authors_sim
+  - walking: authors
+  - balance: authors
   - _self_

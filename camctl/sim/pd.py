@@ -2,7 +2,31 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
+
+
+@dataclass(slots=True)
+class JointCommand:
+    """Joint-level targets for the PD, in actuator order, overwritten in place every tick.
+
+    Attributes:
+        q_des_rad: Desired joint positions.
+        qd_des_rad_s: Desired joint velocities.
+        tau_ff_nm: Feed-forward torques added to the PD output.
+        cp_ref_in_world_m: The controller's capture-point reference (x, y), for logging and metrics.
+    """
+
+    q_des_rad: np.ndarray
+    qd_des_rad_s: np.ndarray
+    tau_ff_nm: np.ndarray
+    cp_ref_in_world_m: np.ndarray
+
+    @classmethod
+    def zeros(cls, n: int) -> JointCommand:
+        """A command for n joints, all zero."""
+        return cls(np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(2))
 
 
 class JointPD:

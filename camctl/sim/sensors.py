@@ -88,7 +88,7 @@ class Sensors:
         self.state = RobotState(q_rad=np.zeros(n), qd_rad_s=np.zeros(n))
         m = robot.mj_model
         # Height of each F/T site above its sole plane, in the foot frame (m).
-        self._ft_height_m = np.array(
+        self.ft_height_m = np.array(
             [
                 m.site_pos[ft][2] - m.site_pos[sole][2]
                 for ft, sole in zip(robot.ft_sites, robot.sole_sites, strict=True)
@@ -133,7 +133,7 @@ class Sensors:
             site = robot.ft_sites[foot]
             rot = data.site_xmat[site].reshape(3, 3)
             s.fz_n[foot] = rot[2] @ f
-            d = self._ft_height_m[foot]
+            d = self.ft_height_m[foot]
             if f[2] > CONTACT_FORCE_MIN_N:
                 cop_in_site = np.array([-(mo[1] + d * f[0]) / f[2], (mo[0] - d * f[1]) / f[2], -d])
             else:

@@ -1,0 +1,1 @@
+"""Balance: CP feedback, CMP decomposition (Algorithm 1), ZMP control, leg IK, gravity."""

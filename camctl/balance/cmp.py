@@ -1,0 +1,122 @@
+"""CMP decomposition, the paper's Algorithm 1, as the authors implemented it.
+
+The support margin is a box around the reference ZMP (x forward ``margin_front_m``, backward
+``margin_back_m``, lateral ``+-margin_side_m``), tested per axis on dp_c itself. Inside, the ZMP
+takes the whole correction and a damping torque -k_d h_des brings the CAM back to zero (in x
+limited so that it cannot push the measured ZMP out of the margin). Outside, the ZMP saturates at
+the margin and the rest becomes a centroidal moment dtau = m g (dp_c - dp_z). Sign: the paper's
+p_c = p_z + tau_y / (m g), so tau_y goes with x and tau_x with -y.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True, slots=True)
+class CmpParams:
+    """Parameters of Algorithm 1.
+
+    Attributes:
+        margin_front_m: Margin ahead of the reference ZMP (0.8 x 0.18 m).
+        margin_back_m: Margin behind it (0.8 x 0.12 m).
+        margin_side_m: Lateral margin (0.8 x 0.065 m).
+        torque_cap_nm: Cap on |dtau| (through a pre-clip of dp_c; 20 N m).
+        cam_cap_nms: Cap on each component of h_des (15 N m s).
+        damping_gain_per_s: k_d of the CAM damping inside the margin (7 s^-1).
+        limit_damping_x: Limit the x damping torque by the measured ZMP's distance to the margin.
+        limit_damping_y: The same in y (the authors' code has it commented out).
+    """
+
+    margin_front_m: float = 0.144
+    margin_back_m: float = 0.096
+    margin_side_m: float = 0.052
+    torque_cap_nm: float = 20.0
+    cam_cap_nms: float = 15.0
+    damping_gain_per_s: float = 7.0
+    limit_damping_x: bool = True
+    limit_damping_y: bool = False
+
+
+@dataclass(slots=True)
+class CmpOutput:
+    """What Algorithm 1 returns for one tick.
+
+    Attributes:
+        dp_z_m: ZMP correction (x, y).
+        dtau_nm: Centroidal moment (tau_x, tau_y).
+        h_des_nms: Desired CAM after integration (h_x, h_y).
+        saturated: Whether each axis (x, y) left the margin.
+    """
+
+    dp_z_m: np.ndarray
+    dtau_nm: np.ndarray
+    h_des_nms: np.ndarray
+    saturated: np.ndarray
+
+
+class CmpDecomposer:
+    """Algorithm 1 with its integrated state h_des.
+
+    Args:
+        params: Margins, caps and damping.
+        mass_kg: Total mass.
+        gravity_mps2: Gravity.
+        dt_s: Tick.
+    """
+
+    def __init__(self, params: CmpParams, mass_kg: float, gravity_mps2: float, dt_s: float) -> None:
+        self.params = params
+        self.mg = mass_kg * gravity_mps2
+        self.dt_s = dt_s
+        cap = params.torque_cap_nm / self.mg
+        self._lo = np.array([-params.margin_back_m, -params.margin_side_m])
+        self._hi = np.array([params.margin_front_m, params.margin_side_m])
+        self._pre_lo = self._lo - cap
+        self._pre_hi = self._hi + cap
+        self.out = CmpOutput(np.zeros(2), np.zeros(2), np.zeros(2), np.zeros(2, dtype=bool))
+
+    def reset(self) -> None:
+        """h_des = 0, as at the start of the walk."""
+        self.out.h_des_nms[:] = 0.0
+
+    def update(self, dp_c_m: np.ndarray, zmp_meas_rel_m: np.ndarray) -> CmpOutput:
+        """One tick of Algorithm 1.
+
+        Args:
+            dp_c_m: CMP correction from the CP feedback (x, y).
+            zmp_meas_rel_m: Measured ZMP relative to the support foot's ankle (x, y), for the
+                damping limit; NaN disables the limit this tick.
+        """
+        p, out, mg = self.params, self.out, self.mg
+        dp_c = np.clip(dp_c_m, self._pre_lo, self._pre_hi)
+        np.clip(dp_c, self._lo, self._hi, out=out.dp_z_m)
+        excess = dp_c - out.dp_z_m
+        out.saturated[:] = excess != 0.0
+        h = out.h_des_nms
+        # x axis sets tau_y (index 1); y axis sets tau_x (index 0) with the sign flipped.
+        if out.saturated[0]:
+            out.dtau_nm[1] = excess[0] * mg
+        else:
+            tau = -p.damping_gain_per_s * h[1]
+            if p.limit_damping_x and np.isfinite(zmp_meas_rel_m[0]):
+                tau = min(
+                    max(tau, (self._lo[0] - zmp_meas_rel_m[0]) * mg),
+                    (self._hi[0] - zmp_meas_rel_m[0]) * mg,
+                )
+            out.dtau_nm[1] = tau
+        if out.saturated[1]:
+            out.dtau_nm[0] = -excess[1] * mg
+        else:
+            tau = -p.damping_gain_per_s * h[0]
+            if p.limit_damping_y and np.isfinite(zmp_meas_rel_m[1]):
+                tau = min(
+                    max(tau, -(self._hi[1] - zmp_meas_rel_m[1]) * mg),
+                    -(self._lo[1] - zmp_meas_rel_m[1]) * mg,
+                )
+            out.dtau_nm[0] = tau
+        h += out.dtau_nm * self.dt_s
+        np.clip(h, -p.cam_cap_nms, p.cam_cap_nms, out=h)
+        return out

@@ -1,0 +1,174 @@
+"""ZMP controller: realise p_z_des with the feet (fact sheet section 5).
+
+Four mechanisms, all from the foot force/torque sensors (ground reaction, positive up):
+(a) a small CoM-reference shift, (b) foot force-difference control of the feet heights,
+(c) ankle-torque admittance of the feet orientations (Kajita et al. 2010), and (d) the
+authors' direct ankle feed-forward torque F * dp_z.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from camctl.balance.filters import LowPass
+
+
+@dataclass(frozen=True, slots=True)
+class ZmpParams:
+    """Gains and limits of the ZMP controller (authors' simulation values).
+
+    Attributes:
+        force_gain_m_per_ns: Force-difference gain (m / (N s)).
+        force_leak_per_s: Leak of the force-difference height offset.
+        force_limit_m: Clip of the height offset.
+        admittance_gain: Ankle-moment admittance gain (rad / (N m s)).
+        admittance_leak_per_s: Leak of the foot angles for support feet.
+        admittance_leak_swing_per_s: Leak for the swing foot in single support.
+        admittance_limit_rad: Clip of each foot angle.
+        moment_limit_nm: Clip of the desired total ankle moments.
+        moment_cutoff_hz: Low-pass of the measured ankle moments.
+        ankle_feedforward: Add the direct ankle torque F * dp_z.
+        com_shift: Apply the small CoM-reference shift.
+        com_shift_gain_x: State gain [position, velocity] of the x CoM servo.
+        com_shift_gain_y: The same in y.
+        com_shift_ff: DC feed-forward of dp_z (x, y).
+        com_shift_cutoff_hz: Low-pass of the shift command (x, y).
+        com_shift_limit_m: Clip of the shift command (x, y).
+        com_shift_scale: Fraction of the shift applied to the pelvis target (x, y).
+    """
+
+    force_gain_m_per_ns: float = 0.0005
+    force_leak_per_s: float = 3.0
+    force_limit_m: float = 0.02
+    admittance_gain: float = 0.2
+    admittance_leak_per_s: float = 10.0
+    admittance_leak_swing_per_s: float = 50.0
+    admittance_limit_rad: float = 0.15
+    moment_limit_nm: float = 100.0
+    moment_cutoff_hz: float = 6.0
+    ankle_feedforward: bool = True
+    com_shift: bool = True
+    com_shift_gain_x: tuple[float, float] = (0.0083, 0.19)
+    com_shift_gain_y: tuple[float, float] = (-0.375, 0.125)
+    com_shift_ff: tuple[float, float] = (1.008, 0.625)
+    com_shift_cutoff_hz: tuple[float, float] = (3.0, 6.0)
+    com_shift_limit_m: tuple[float, float] = (0.02, 0.03)
+    com_shift_scale: tuple[float, float] = (0.15, 0.6)
+
+
+class ZmpController:
+    """State and per-tick update of the four ZMP mechanisms.
+
+    Args:
+        params: Gains and limits.
+        mass_kg: Total mass.
+        gravity_mps2: Gravity.
+        dt_s: Tick.
+    """
+
+    def __init__(self, params: ZmpParams, mass_kg: float, gravity_mps2: float, dt_s: float) -> None:
+        self.p = params
+        self.mg = mass_kg * gravity_mps2
+        self.dt = dt_s
+        self._moment = LowPass(params.moment_cutoff_hz, dt_s, 4)
+        self._shift_x = LowPass(params.com_shift_cutoff_hz[0], dt_s, 1)
+        self._shift_y = LowPass(params.com_shift_cutoff_hz[1], dt_s, 1)
+        self.height_offset_m = 0.0
+        self.foot_roll_rad = np.zeros(2)
+        self.foot_pitch_rad = np.zeros(2)
+        self.com_shift_m = np.zeros(2)
+        self.ankle_torque_nm = np.zeros((2, 2))  # per foot: [pitch, roll]
+
+    def reset(self) -> None:
+        """Zero every state."""
+        self._moment.reset(np.zeros(4))
+        self._shift_x.reset(np.zeros(1))
+        self._shift_y.reset(np.zeros(1))
+        self.height_offset_m = 0.0
+        self.foot_roll_rad[:] = 0.0
+        self.foot_pitch_rad[:] = 0.0
+        self.com_shift_m[:] = 0.0
+
+    def update(
+        self,
+        p_des_m: np.ndarray,
+        dp_z_m: np.ndarray,
+        alpha: float,
+        support: int,
+        feet_xy_m: np.ndarray,
+        fz_n: np.ndarray,
+        moment_at_ankle_nm: np.ndarray,
+        com_rel_m: np.ndarray,
+        com_vel_ref_m_s: np.ndarray,
+        com_y_m: float,
+    ) -> None:
+        """One tick of all four mechanisms; results in the attributes.
+
+        Args:
+            p_des_m: Desired ZMP (x, y), world.
+            dp_z_m: ZMP correction from Algorithm 1 (x, y).
+            alpha: Share of the weight on the left foot, in [0, 1].
+            support: 0 or 1 in single support, -1 in double support.
+            feet_xy_m: Ankle positions (2 feet, x y), world.
+            fz_n: Measured vertical ground reaction per foot.
+            moment_at_ankle_nm: Measured ground-reaction moment about each ankle's sole point,
+                (2 feet, [m_x, m_y]).
+            com_rel_m: CoM x relative to the support ankle, CoM y relative to the feet midpoint.
+            com_vel_ref_m_s: Preview CoM velocity (x, y).
+            com_y_m: Measured CoM y, world (for the feed-forward split).
+        """
+        p, dt, mg = self.p, self.dt, self.mg
+        share = np.array([alpha, 1.0 - alpha])
+        f_des = share * mg
+
+        # (b) Foot force-difference control: lower the leg that carries too little.
+        err = (fz_n[0] - fz_n[1]) - (f_des[0] - f_des[1])
+        z = self.height_offset_m
+        z += dt * (-p.force_gain_m_per_ns * err - p.force_leak_per_s * z)
+        self.height_offset_m = min(max(z, -p.force_limit_m), p.force_limit_m)
+
+        # (c) Ankle-torque admittance around the desired ZMP.
+        m_x_all = -float(np.dot(feet_xy_m[:, 1] - p_des_m[1], f_des))
+        m_y_all = float(np.dot(feet_xy_m[:, 0] - p_des_m[0], f_des))
+        m_x_all = min(max(m_x_all, -p.moment_limit_nm), p.moment_limit_nm)
+        m_y_all = min(max(m_y_all, -p.moment_limit_nm), p.moment_limit_nm)
+        measured = self._moment.update(moment_at_ankle_nm.ravel()).reshape(2, 2)
+        for foot in range(2):
+            leak = p.admittance_leak_swing_per_s if support == 1 - foot else p.admittance_leak_per_s
+            roll, pitch = self.foot_roll_rad[foot], self.foot_pitch_rad[foot]
+            roll += dt * (
+                -p.admittance_gain * (share[foot] * m_x_all - measured[foot, 0]) - leak * roll
+            )
+            pitch += dt * (
+                -p.admittance_gain * (share[foot] * m_y_all - measured[foot, 1]) - leak * pitch
+            )
+            lim = p.admittance_limit_rad
+            self.foot_roll_rad[foot] = min(max(roll, -lim), lim)
+            self.foot_pitch_rad[foot] = min(max(pitch, -lim), lim)
+
+        # (d) Direct ankle feed-forward torque, split by the CoM's lateral position.
+        if p.ankle_feedforward:
+            y_l, y_r = feet_xy_m[0, 1], feet_xy_m[1, 1]
+            alpha_c = min(max((com_y_m - y_r) / (y_l - y_r), 0.0), 1.0)
+            force = np.array([alpha_c, 1.0 - alpha_c]) * mg
+            self.ankle_torque_nm[:, 0] = force * dp_z_m[0]
+            self.ankle_torque_nm[:, 1] = -force * dp_z_m[1]
+        else:
+            self.ankle_torque_nm[:] = 0.0
+
+        # (a) Small CoM-reference shift from a CoM-servo model.
+        if p.com_shift:
+            gx, gy = p.com_shift_gain_x, p.com_shift_gain_y
+            u_x = (
+                -(gx[0] * com_rel_m[0] + gx[1] * com_vel_ref_m_s[0]) + p.com_shift_ff[0] * dp_z_m[0]
+            )
+            u_y = (
+                -(gy[0] * com_rel_m[1] + gy[1] * com_vel_ref_m_s[1]) + p.com_shift_ff[1] * dp_z_m[1]
+            )
+            sx = float(self._shift_x.update(np.array([u_x]))[0])
+            sy = float(self._shift_y.update(np.array([u_y]))[0])
+            lx, ly = p.com_shift_limit_m
+            self.com_shift_m[0] = p.com_shift_scale[0] * min(max(sx, -lx), lx)
+            self.com_shift_m[1] = p.com_shift_scale[1] * min(max(sy, -ly), ly)

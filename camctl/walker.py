@@ -1,0 +1,323 @@
+"""The CP-feedback walking controller of the paper's Fig. 2, with a pluggable upper body.
+
+One tick: CP feedback -> Algorithm 1 -> ZMP controller -> pelvis target -> leg IK, plus
+contact-consistent gravity compensation. The upper body (the CAM variant) is given by an
+``UpperBody``; ``zmp_only`` holds the initial pose.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Protocol
+
+import numpy as np
+
+from camctl.balance.cmp import CmpDecomposer, CmpOutput, CmpParams
+from camctl.balance.cp_feedback import CpFeedback
+from camctl.balance.gravity import GravityCompensation
+from camctl.balance.leg_ik import leg_ik, rot_x, rot_y
+from camctl.balance.zmp_control import ZmpController, ZmpParams
+from camctl.config import CamctlConfig
+from camctl.robot.model import Robot
+from camctl.sim.pd import JointCommand
+from camctl.sim.sensors import GRAVITY_MPS2, RobotState, Sensors
+from camctl.walking.pattern import DOUBLE_SUPPORT, WalkingParams, WalkingPattern, build_pattern
+from camctl.walking.plan import GaitTiming
+
+LEG_NAMES = ("HipYaw", "HipRoll", "HipPitch", "Knee", "AnklePitch", "AnkleRoll")
+
+
+class UpperBody(Protocol):
+    """The upper-body policy: joint targets of the CAM joints from the desired CAM."""
+
+    def update(self, state: RobotState, h_des_nms: np.ndarray, command: JointCommand) -> None:
+        """Write upper-body targets into the command."""
+
+
+class HoldPose:
+    """zmp_only: the upper body holds its initial pose; h_des is computed and logged only."""
+
+    def update(self, state: RobotState, h_des_nms: np.ndarray, command: JointCommand) -> None:
+        """Nothing to do: the initial targets stay."""
+
+
+class WalkingController:
+    """In-place walking with CP feedback, CMP decomposition and ZMP control.
+
+    Args:
+        robot: The loaded robot.
+        sensors: The trial's sensors (their Pinocchio state is reused for gravity compensation).
+        walking: Walking-pattern parameters.
+        cmp: Algorithm 1 parameters (margins already scaled with the foot).
+        zmp: ZMP-controller parameters.
+        cp_gain: CP feedback gain (1 - k_p / omega) for x and y.
+        cp_velocity_cutoff_hz: CoM-velocity low-pass for the measured CP.
+        com_feedback_gain: Pelvis target = measured pelvis + gain (c_ref - shift - c).
+        pelvis_height_m: Pelvis height above the support ankle.
+        pelvis_pitch_gain: IMU pitch feedback of the pelvis target (1/s).
+        q_init_rad: Initial joint targets (actuator order).
+        n_ticks: Ticks of the trial.
+        dt_s: Tick.
+        thigh_m: Hip-to-knee length.
+        shank_m: Knee-to-ankle length.
+        gravity_compensation: Add contact-consistent gravity torques.
+        leg_blend_s: Time over which the leg targets blend from the initial joints to the IK.
+        upper_body: The upper-body policy.
+    """
+
+    log_columns: tuple[str, ...] = (
+        "support",
+        "step",
+        "zmp_ref_x_m",
+        "zmp_ref_y_m",
+        "zmp_des_x_m",
+        "zmp_des_y_m",
+        "com_ref_x_m",
+        "com_ref_y_m",
+        "cp_fb_x_m",
+        "cp_fb_y_m",
+        "dp_c_x_m",
+        "dp_c_y_m",
+        "h_des_x_nms",
+        "h_des_y_nms",
+        "zmp_saturated_x",
+        "zmp_saturated_y",
+        "left_foot_x_m",
+        "left_foot_y_m",
+        "right_foot_x_m",
+        "right_foot_y_m",
+    )
+
+    def __init__(
+        self,
+        robot: Robot,
+        sensors: Sensors,
+        walking: WalkingParams,
+        cmp: CmpParams,
+        zmp: ZmpParams,
+        cp_gain: tuple[float, float],
+        cp_velocity_cutoff_hz: float,
+        com_feedback_gain: float,
+        pelvis_height_m: float,
+        pelvis_pitch_gain: float,
+        q_init_rad: np.ndarray,
+        n_ticks: int,
+        dt_s: float,
+        thigh_m: float,
+        shank_m: float,
+        gravity_compensation: bool,
+        leg_blend_s: float,
+        upper_body: UpperBody,
+    ) -> None:
+        self.robot = robot
+        self.sensors = sensors
+        self.walking = walking
+        self.dt = dt_s
+        self.n_ticks = n_ticks
+        jm = robot.joints
+        self.legs = [jm.index([f"{s}_{n}_Joint" for n in LEG_NAMES]) for s in ("L", "R")]
+        m = robot.mj_model
+        self.hip_offset = np.array([m.body(f"{s}_HipRoll_Link").pos for s in ("L", "R")])
+        self.thigh_m, self.shank_m = thigh_m, shank_m
+        self.cp = CpFeedback(np.array(cp_gain), 1.0, cp_velocity_cutoff_hz, dt_s)
+        self.cmp = CmpDecomposer(cmp, robot.mass_kg, GRAVITY_MPS2, dt_s)
+        self.zmp = ZmpController(zmp, robot.mass_kg, GRAVITY_MPS2, dt_s)
+        self.gravity = (
+            GravityCompensation(robot.pin_model, robot.sole_frames, jm.pin_v)
+            if gravity_compensation
+            else None
+        )
+        self.com_feedback_gain = com_feedback_gain
+        self.pelvis_height_m = pelvis_height_m
+        self.pelvis_pitch_gain = pelvis_pitch_gain
+        self.leg_blend_ticks = max(1, round(leg_blend_s / dt_s))
+        self.upper_body = upper_body
+        self.command = JointCommand.zeros(jm.n)
+        self.command.q_des_rad[:] = q_init_rad
+        self.q_start = q_init_rad.copy()
+        self.pattern: WalkingPattern | None = None
+        self.tick = 0
+        self.pelvis_pitch_rad = 0.0
+        self.cmp_out: CmpOutput = self.cmp.out
+        self.zmp_des_m = np.zeros(2)
+        self._moment = np.zeros((2, 2))
+
+    def reset(self, state: RobotState) -> None:
+        """Build the walking pattern from the first measured state."""
+        ankles = state.sole_pos_in_world_m.copy()
+        ankles[:, 2] += self.robot.ankle_height_m
+        com = state.com_in_world_m
+        omega = math.sqrt(GRAVITY_MPS2 / (com[2] - ankles[:, 2].mean()))
+        self.pattern = build_pattern(self.walking, self.n_ticks + 1, self.dt, ankles, com, omega)
+        self.cp.omega_rad_s = omega
+        self.cp.reset(state.com_vel_in_world_m_s[:2])
+        self.cmp.reset()
+        self.zmp.reset()
+        self.q_start = state.q_rad.copy()
+        self.ground_ankle_z_m = float(ankles[:, 2].mean())
+        self.tick = 0
+        self.pelvis_pitch_rad = 0.0
+
+    def update(self, state: RobotState) -> JointCommand:
+        """One control tick."""
+        pat = self.pattern
+        assert pat is not None, "reset() builds the pattern before the first update"
+        k = min(self.tick, len(pat.support) - 1)
+        cmd = self.command
+        support = int(pat.support[k])
+        stance = int(pat.step_support[k])
+        feet = pat.feet_m[k]
+        cmd.cp_ref_in_world_m[:] = pat.cp_ref_m[k]
+
+        # CP feedback and Algorithm 1 (relative to the stance ankle for the damping limit).
+        dp_c = self.cp.update(
+            state.com_in_world_m[:2], state.com_vel_in_world_m_s[:2], pat.cp_ref_m[k]
+        )
+        zmp_rel = state.zmp_in_world_m[:2] - feet[stance, :2]
+        out = self.cmp.update(dp_c, zmp_rel)
+        self.zmp_des_m[:] = pat.zmp_ref_plain_m[k] + out.dp_z_m
+
+        # ZMP controller from the measured ground-reaction moments about each ankle's sole point.
+        grf, grm = state.grf_at_ft_n, state.grm_at_ft_nm
+        d = self.sensors.ft_height_m
+        self._moment[:, 0] = grm[:, 0] - d * grf[:, 1]
+        self._moment[:, 1] = grm[:, 1] + d * grf[:, 0]
+        com_rel = np.array(
+            [
+                state.com_in_world_m[0] - feet[stance, 0],
+                state.com_in_world_m[1] - 0.5 * (feet[0, 1] + feet[1, 1]),
+            ]
+        )
+        self.zmp.update(
+            self.zmp_des_m,
+            out.dp_z_m,
+            float(pat.alpha[k]),
+            support,
+            feet[:, :2],
+            state.fz_n,
+            self._moment,
+            com_rel,
+            pat.com_vel_ref_m_s[k],
+            float(state.com_in_world_m[1]),
+        )
+
+        # Pelvis target: per-tick kinematic CoM feedback, constant height, IMU pitch feedback.
+        rot_base = state.base_rot_in_world
+        pitch_meas = math.atan2(-rot_base[2, 0], rot_base[2, 2])
+        self.pelvis_pitch_rad += self.dt * self.pelvis_pitch_gain * (-pitch_meas)
+        self.pelvis_pitch_rad = min(max(self.pelvis_pitch_rad, -math.radians(5)), math.radians(5))
+        pelvis = np.empty(3)
+        pelvis[:2] = state.base_pos_in_world_m[:2] + self.com_feedback_gain * (
+            pat.com_ref_m[k] - self.zmp.com_shift_m - state.com_in_world_m[:2]
+        )
+        pelvis[2] = self.ground_ankle_z_m + self.pelvis_height_m
+        rot_pelvis = rot_y(self.pelvis_pitch_rad)
+
+        cmd.tau_ff_nm[:] = 0.0
+        blend = min(1.0, self.tick / self.leg_blend_ticks)
+        blend = blend * blend * (3.0 - 2.0 * blend)
+        for foot, (idx, sign) in enumerate(zip(self.legs, (-1.0, 1.0), strict=True)):
+            ankle = feet[foot].copy()
+            ankle[2] += 0.5 * sign * self.zmp.height_offset_m
+            rot_foot = rot_y(self.zmp.foot_pitch_rad[foot]) @ rot_x(self.zmp.foot_roll_rad[foot])
+            hip = pelvis + rot_pelvis @ self.hip_offset[foot]
+            q_leg = leg_ik(hip, rot_pelvis, ankle, rot_foot, self.thigh_m, self.shank_m)
+            cmd.q_des_rad[idx] = self.q_start[idx] + blend * (q_leg - self.q_start[idx])
+            cmd.tau_ff_nm[idx[4]] = self.zmp.ankle_torque_nm[foot, 0]
+            cmd.tau_ff_nm[idx[5]] = self.zmp.ankle_torque_nm[foot, 1]
+
+        self.upper_body.update(state, out.h_des_nms, cmd)
+        if self.gravity is not None:
+            share = np.array([pat.alpha[k], 1.0 - pat.alpha[k]])
+            if support != DOUBLE_SUPPORT:
+                share[:] = 0.0
+                share[support] = 1.0
+            cmd.tau_ff_nm += self.gravity.compute(self.sensors.converter.q_pin, share)
+        self.tick += 1
+        return cmd
+
+    def log_values(self, out: np.ndarray) -> None:
+        """The controller's time-series columns."""
+        pat = self.pattern
+        assert pat is not None
+        k = min(max(self.tick - 1, 0), len(pat.support) - 1)
+        cmp = self.cmp_out
+        out[0] = pat.support[k]
+        out[1] = pat.step_index[k]
+        out[2:4] = pat.zmp_ref_m[k]
+        out[4:6] = self.zmp_des_m
+        out[6:8] = pat.com_ref_m[k]
+        out[8:10] = self.cp.cp_m
+        out[10:12] = self.cp.dp_c_m
+        out[12:14] = cmp.h_des_nms
+        out[14:16] = cmp.saturated
+        out[16:18] = pat.feet_m[k, 0, :2]
+        out[18:20] = pat.feet_m[k, 1, :2]
+
+
+def make_walking_controller(
+    cfg: CamctlConfig,
+    robot: Robot,
+    sensors: Sensors,
+    q_init_rad: np.ndarray,
+    n_ticks: int,
+    upper_body: UpperBody,
+) -> WalkingController:
+    """The walking controller of a configuration, its support margin scaled with the foot."""
+    w, b = cfg.walking, cfg.balance
+    timing = GaitTiming(w.stand_s, w.step_s, w.dsp_start_s, w.dsp_end_s, w.n_steps)
+    walking = WalkingParams(
+        timing,
+        w.swing_height_m,
+        w.zmp_inward_offset_m,
+        w.preview_com_height_m,
+        w.preview_horizon_s,
+        w.preview_gravity_mps2,
+        w.preview_q_e,
+        w.preview_r,
+    )
+    scale = b.margin_ratio * (cfg.robot.foot_scale if b.margin_scales_with_foot else 1.0)
+    cmp = CmpParams(
+        margin_front_m=scale * b.foot_toe_m,
+        margin_back_m=scale * b.foot_heel_m,
+        margin_side_m=scale * b.foot_half_width_m,
+        torque_cap_nm=b.torque_cap_nm,
+        cam_cap_nms=b.cam_cap_nms,
+        damping_gain_per_s=b.damping_gain_per_s,
+        limit_damping_x=b.limit_damping_x,
+        limit_damping_y=b.limit_damping_y,
+    )
+    z = b.zmp
+    zmp = ZmpParams(
+        force_gain_m_per_ns=z.force_gain_m_per_ns,
+        force_leak_per_s=z.force_leak_per_s,
+        force_limit_m=z.force_limit_m,
+        admittance_gain=z.admittance_gain,
+        admittance_leak_per_s=z.admittance_leak_per_s,
+        admittance_leak_swing_per_s=z.admittance_leak_swing_per_s,
+        admittance_limit_rad=z.admittance_limit_rad,
+        moment_limit_nm=z.moment_limit_nm,
+        moment_cutoff_hz=z.moment_cutoff_hz,
+        ankle_feedforward=z.ankle_feedforward,
+        com_shift=z.com_shift,
+    )
+    return WalkingController(
+        robot,
+        sensors,
+        walking,
+        cmp,
+        zmp,
+        (b.cp_gain_x, b.cp_gain_y),
+        b.cp_velocity_cutoff_hz,
+        b.com_feedback_gain,
+        b.pelvis_height_m,
+        b.pelvis_pitch_gain_per_s,
+        q_init_rad,
+        n_ticks,
+        cfg.sim.dt_s,
+        b.thigh_m,
+        b.shank_m,
+        cfg.controller.gravity_compensation,
+        b.leg_blend_s,
+        upper_body,
+    )

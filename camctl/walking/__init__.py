@@ -1,0 +1,1 @@
+"""Walking pattern: footstep plan, ZMP reference, preview-control CoM reference, swing feet."""

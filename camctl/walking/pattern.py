@@ -1,0 +1,175 @@
+"""The whole walking pattern of a trial, computed once before the first tick.
+
+The authors' pattern is open loop (the preview state is its own previous output), so every
+reference is a function of time only: it is computed for all ticks at the start, and the 2 kHz
+loop only indexes arrays.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from camctl.walking.plan import GaitTiming, in_place_plan, zmp_reference
+from camctl.walking.preview import preview_gains, preview_trajectory
+from camctl.walking.swing import smoothstep, swing_height
+
+DOUBLE_SUPPORT = -1
+
+
+@dataclass(frozen=True, slots=True)
+class WalkingParams:
+    """Parameters of the walking pattern.
+
+    Attributes:
+        timing: Gait timing.
+        swing_height_m: Swing-foot lift.
+        zmp_inward_offset_m: Lateral offset of the support ZMP towards the other foot.
+        preview_com_height_m: Cart-table height of the preview controller.
+        preview_horizon_s: Preview horizon.
+        preview_gravity_mps2: Gravity in the preview model.
+        preview_q_e: ZMP-error weight.
+        preview_r: Jerk-increment weight.
+    """
+
+    timing: GaitTiming
+    swing_height_m: float = 0.055
+    zmp_inward_offset_m: float = 0.01
+    preview_com_height_m: float = 0.71
+    preview_horizon_s: float = 1.6
+    preview_gravity_mps2: float = 9.81
+    preview_q_e: float = 1.0
+    preview_r: float = 1e-6
+
+
+@dataclass(frozen=True, slots=True)
+class WalkingPattern:
+    """Per-tick references of the whole trial (world frame).
+
+    Attributes:
+        dt_s: Tick.
+        omega_rad_s: LIPM natural frequency used for the CP reference.
+        zmp_ref_m: Reference ZMP with the inward offset, (N, 2).
+        zmp_ref_plain_m: Reference ZMP without the offset, (N, 2).
+        com_ref_m: Preview CoM reference, (N, 2).
+        com_vel_ref_m_s: Preview CoM velocity, (N, 2).
+        cp_ref_m: CP reference xi = c + c_dot / omega, (N, 2).
+        support: Support foot per tick (0 left, 1 right) or DOUBLE_SUPPORT.
+        step_support: Support foot of the current step (left while standing).
+        alpha: Share of the weight on the left foot from the plain reference ZMP, in [0, 1].
+        feet_m: Ankle targets per tick, (N, 2 feet, 3).
+        step_index: Step per tick (-1 standing, n_steps after the walk).
+        feet_xy_plan: Footstep plan positions, (n_steps + 1, 2, 2).
+    """
+
+    dt_s: float
+    omega_rad_s: float
+    zmp_ref_m: np.ndarray
+    zmp_ref_plain_m: np.ndarray
+    com_ref_m: np.ndarray
+    com_vel_ref_m_s: np.ndarray
+    cp_ref_m: np.ndarray
+    support: np.ndarray
+    step_support: np.ndarray
+    alpha: np.ndarray
+    feet_m: np.ndarray
+    step_index: np.ndarray
+    feet_xy_plan: np.ndarray
+
+
+def build_pattern(
+    params: WalkingParams,
+    n_ticks: int,
+    dt_s: float,
+    initial_feet_m: np.ndarray,
+    initial_com_m: np.ndarray,
+    omega_rad_s: float,
+) -> WalkingPattern:
+    """Compute every reference of the walk for ticks 0..n_ticks-1.
+
+    Args:
+        params: Walking parameters.
+        n_ticks: Number of ticks of the trial.
+        dt_s: Tick.
+        initial_feet_m: Measured initial ankle positions, (2, 3), left then right.
+        initial_com_m: Measured initial CoM.
+        omega_rad_s: LIPM natural frequency for the CP reference.
+    """
+    timing = params.timing
+    plan = in_place_plan(initial_feet_m[:, :2], timing.n_steps)
+    horizon = round(params.preview_horizon_s / dt_s)
+    t_all = np.arange(n_ticks + horizon) * dt_s
+    com_xy = initial_com_m[:2]
+    p_ref = zmp_reference(t_all, timing, plan, com_xy, params.zmp_inward_offset_m)
+    p_plain = zmp_reference(t_all[:n_ticks], timing, plan, com_xy, 0.0)
+    gains = preview_gains(
+        dt_s,
+        params.preview_com_height_m,
+        horizon,
+        params.preview_gravity_mps2,
+        q_e=params.preview_q_e,
+        r=params.preview_r,
+    )
+    com = np.zeros((n_ticks, 2))
+    com_vel = np.zeros((n_ticks, 2))
+    for axis in range(2):
+        xs = preview_trajectory(gains, p_ref[:, axis], np.array([com_xy[axis], 0.0, 0.0]))
+        com[:, axis] = xs[:, 0]
+        com_vel[:, axis] = xs[:, 1]
+
+    t = t_all[:n_ticks]
+    step = np.floor((t - timing.stand_s) / timing.step_s).astype(np.intp)
+    step[t < timing.stand_s] = -1
+    step = np.minimum(step, timing.n_steps)
+    walking = (step >= 0) & (step < timing.n_steps)
+    t_in_step = t - timing.stand_s - step * timing.step_s
+    tau = (t_in_step - timing.dsp_start_s) / timing.ssp_s
+    in_ssp = walking & (tau >= 0.0) & (tau < 1.0)
+    step_support = np.zeros(n_ticks, dtype=np.intp)
+    step_support[walking] = plan.support[step[walking]]
+    support = np.full(n_ticks, DOUBLE_SUPPORT, dtype=np.intp)
+    support[in_ssp] = step_support[in_ssp]
+
+    feet = np.zeros((n_ticks, 2, 3))
+    feet[:, :, 2] = initial_feet_m[:, 2]
+    before = np.clip(step, 0, timing.n_steps)  # feet positions before the current step
+    feet[:, :, :2] = plan.feet_xy[before]
+    after_walk = step >= timing.n_steps
+    feet[after_walk, :, :2] = plan.feet_xy[-1]
+    idx = np.nonzero(walking)[0]
+    swing = 1 - step_support[idx]
+    blend = smoothstep(tau[idx])
+    start_xy = plan.feet_xy[step[idx], swing]
+    end_xy = plan.feet_xy[step[idx] + 1, swing]
+    feet[idx, swing, :2] = start_xy + blend[:, None] * (end_xy - start_xy)
+    lift = np.where(
+        in_ssp[idx], swing_height(np.clip(tau[idx], 0.0, 1.0), params.swing_height_m), 0.0
+    )
+    feet[idx, swing, 2] += lift
+
+    y_l, y_r = feet[:, 0, 1], feet[:, 1, 1]
+    alpha = np.clip((p_plain[:, 1] - y_r) / (y_l - y_r), 0.0, 1.0)
+    alpha[support == 0] = 1.0
+    alpha[support == 1] = 0.0
+    return WalkingPattern(
+        dt_s=dt_s,
+        omega_rad_s=omega_rad_s,
+        zmp_ref_m=p_ref[:n_ticks],
+        zmp_ref_plain_m=p_plain,
+        com_ref_m=com,
+        com_vel_ref_m_s=com_vel,
+        cp_ref_m=com + com_vel / omega_rad_s,
+        support=support,
+        step_support=step_support,
+        alpha=alpha,
+        feet_m=feet,
+        step_index=step,
+        feet_xy_plan=plan.feet_xy,
+    )
+
+
+def lipm_omega(com_height_m: float, gravity_mps2: float) -> float:
+    """Natural frequency sqrt(g / z_c) of the linear inverted pendulum (rad/s)."""
+    return math.sqrt(gravity_mps2 / com_height_m)

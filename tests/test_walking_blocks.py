@@ -1,0 +1,103 @@
+"""Unit tests of the walking and balance blocks, each on its own."""
+
+import numpy as np
+import pytest
+
+from camctl.balance.cmp import CmpDecomposer, CmpParams
+from camctl.balance.cp_feedback import CpFeedback
+from camctl.walking.preview import preview_gains, preview_trajectory
+
+DT = 0.0005
+MASS, G = 94.2, 9.80665
+
+
+def test_preview_gains_match_the_authors_for_their_parameters():
+    gains = preview_gains(DT, 0.71, 3200, gravity_mps2=9.81, q_e=1.0, q_x=0.0, r=1e-6)
+    assert gains.Gi == pytest.approx(872.3477, rel=1e-6)
+    np.testing.assert_allclose(gains.Gx, [945252.18, 256298.69, 542.054], rtol=1e-6)
+
+
+def test_preview_controller_tracks_a_step_zmp_reference_on_the_cart_table():
+    gains = preview_gains(DT, 0.71, 3200)
+    t = np.arange(0.0, 6.0, DT)
+    p_ref = np.where(t >= 2.0, 0.1, 0.0)
+    xs = preview_trajectory(gains, p_ref, np.zeros(3))
+    zmp = xs @ gains.C
+    n = len(xs)
+    away_from_step = np.abs(t[:n] - 2.0) > 0.05
+    assert np.max(np.abs(zmp - p_ref[:n])[away_from_step]) < 1e-3
+    # The CoM starts moving before the step (preview) and is half-way when the ZMP steps.
+    assert xs[int(1.5 / DT), 0] > 0.005
+    assert xs[int(2.0 / DT), 0] == pytest.approx(0.05, abs=2e-3)
+    assert xs[-1, 0] == pytest.approx(0.1, abs=1e-3)
+
+
+def test_cp_feedback_makes_the_cp_error_decay_at_rate_kp_on_a_lip():
+    omega = 3.69
+    gain = 1.4  # = 1 - k_p / omega, so k_p = -0.4 omega
+    fb = CpFeedback(np.array([gain, gain]), omega, velocity_cutoff_hz=1e6, dt_s=DT)
+    c, cd = np.array([0.02, -0.01]), np.zeros(2)
+    fb.reset(cd)
+    xi0 = c + cd / omega
+    for _ in range(2000):  # 1 s of LIP dynamics driven by the commanded ZMP (reference at 0)
+        dp = fb.update(c, cd, np.zeros(2))
+        cdd = omega**2 * (c - dp)
+        cd = cd + cdd * DT
+        c = c + cd * DT
+    xi = c + cd / omega
+    k_p = (1.0 - gain) * omega
+    np.testing.assert_allclose(xi, xi0 * np.exp(k_p * 1.0), rtol=0.02)
+
+
+def make_cmp(**kw):
+    return CmpDecomposer(CmpParams(**kw), MASS, G, DT)
+
+
+def test_algorithm_1_inside_the_margin_gives_everything_to_the_zmp():
+    cmp = make_cmp()
+    out = cmp.update(np.array([0.05, -0.02]), np.array([0.0, 0.0]))
+    np.testing.assert_allclose(out.dp_z_m, [0.05, -0.02])
+    np.testing.assert_array_equal(out.saturated, [False, False])
+    np.testing.assert_allclose(out.dtau_nm, 0.0)  # h_des = 0, so no damping torque
+
+
+def test_algorithm_1_saturated_in_x_makes_a_torque_about_y():
+    cmp = make_cmp(torque_cap_nm=1e9)
+    out = cmp.update(np.array([-0.15, 0.0]), np.zeros(2))
+    assert out.dp_z_m[0] == pytest.approx(-0.096)
+    assert out.dtau_nm[1] == pytest.approx((-0.15 + 0.096) * MASS * G)
+    assert out.dtau_nm[0] == 0.0
+    assert out.h_des_nms[1] == pytest.approx(out.dtau_nm[1] * DT)
+
+
+def test_algorithm_1_saturated_in_y_makes_a_torque_about_x_with_the_sign_flipped():
+    cmp = make_cmp(torque_cap_nm=1e9)
+    out = cmp.update(np.array([0.0, 0.07]), np.zeros(2))
+    assert out.dp_z_m[1] == pytest.approx(0.052)
+    assert out.dtau_nm[0] == pytest.approx(-(0.07 - 0.052) * MASS * G)
+
+
+def test_algorithm_1_saturated_in_both_and_capped_at_20_nm():
+    cmp = make_cmp()
+    out = cmp.update(np.array([0.5, -0.5]), np.zeros(2))
+    np.testing.assert_allclose(out.dp_z_m, [0.144, -0.052])
+    np.testing.assert_allclose(np.abs(out.dtau_nm), [20.0, 20.0], rtol=1e-12)
+    assert out.dtau_nm[1] > 0 and out.dtau_nm[0] > 0
+
+
+def test_algorithm_1_damping_inside_the_margin_and_its_limit():
+    cmp = make_cmp()
+    cmp.out.h_des_nms[:] = [1.0, -2.0]
+    out = cmp.update(np.zeros(2), np.array([0.0, 0.0]))
+    np.testing.assert_allclose(out.dtau_nm, [-7.0 * 1.0, 7.0 * 2.0])
+    # With the measured ZMP 1 mm inside the front edge, +x damping is limited to 1 mm of m g.
+    cmp.out.h_des_nms[:] = [0.0, -2.0]
+    out = cmp.update(np.zeros(2), np.array([0.143, 0.0]))
+    assert out.dtau_nm[1] == pytest.approx(0.001 * MASS * G)
+
+
+def test_h_des_is_capped():
+    cmp = make_cmp(torque_cap_nm=1e9)
+    for _ in range(100000):
+        out = cmp.update(np.array([-1.0, 0.0]), np.zeros(2))
+    assert out.h_des_nms[1] == pytest.approx(-15.0)
