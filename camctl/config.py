@@ -27,7 +27,7 @@ from camctl.robot.model import ACTUATOR_SETS
 
 CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
 """The ``conf/`` folder of the project."""
-GROUPS = ("robot", "sim", "push", "controller", "gains", "walking", "balance")
+GROUPS = ("robot", "sim", "push", "controller", "gains", "walking", "balance", "solver")
 """Config groups: each is a folder of ``conf/`` whose files are the group's options."""
 
 
@@ -85,6 +85,13 @@ class ControllerConfig:
     name: str = "stand"
     gravity_compensation: bool = True
     upper_body_init_deg: dict[str, float] = field(default_factory=dict)
+
+
+@dataclass(frozen=True, slots=True)
+class SolverConfig:
+    """QP backend of the CAM controllers, by its qpsolvers name."""
+
+    name: str = "daqp"
 
 
 @dataclass(frozen=True, slots=True)
@@ -166,6 +173,7 @@ class CamctlConfig:
     gains: GainsConfig = field(default_factory=GainsConfig)
     walking: WalkingConfig = field(default_factory=WalkingConfig)
     balance: BalanceConfig = field(default_factory=BalanceConfig)
+    solver: SolverConfig = field(default_factory=SolverConfig)
 
 
 CONTROLLERS = ("stand", "zmp_only")
@@ -333,6 +341,14 @@ def validate(cfg: CamctlConfig) -> CamctlConfig:
         cfg.controller.name in CONTROLLERS,
         "controller.name",
         f"unknown controller '{cfg.controller.name}'; choose one of: {', '.join(CONTROLLERS)}",
+    )
+    import qpsolvers
+
+    installed = sorted(qpsolvers.available_solvers)
+    _require(
+        cfg.solver.name in installed,
+        "solver.name",
+        f"QP solver '{cfg.solver.name}' is not installed; available: {', '.join(installed)}",
     )
     w = cfg.walking
     _require(w.n_steps >= 0, "walking.n_steps", f"must be >= 0, got {w.n_steps}")

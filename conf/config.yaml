@@ -9,4 +9,5 @@ defaults:
   - gains: authors_sim
   - walking: authors
   - balance: authors
+  - solver: daqp
   - _self_

@@ -8,7 +8,10 @@ from camctl.cli import app
 runner = CliRunner()
 
 BAD_INPUTS = [
-    (["foo.bar=1"], "foo.bar: unknown key; top-level keys: robot, sim, push, controller, gains"),
+    (
+        ["foo.bar=1"],
+        "foo.bar: unknown key; top-level keys: robot, sim, push, controller, gains, walking",
+    ),
     (["push.foo=1"], "push.foo: unknown key; allowed keys in push: force_n, direction"),
     (["push=huge"], "push: unknown option 'huge'; choose one of: none, paper_317n, paper_350n"),
     (["controller=hqp"], "controller: unknown option 'hqp'; choose one of:"),
@@ -33,6 +36,11 @@ BAD_INPUTS = [
     ),
     (["gains.joints.Tail_Joint=[1,1]"], "gains.joints.Tail_Joint: unknown key"),
     (["push.force_n"], "push.force_n: an override is key=value"),
+    (
+        ["solver=gurobi"],
+        "solver: unknown option 'gurobi'; choose one of: daqp, osqp, piqp, proxqp, quadprog",
+    ),
+    (["solver.name=gurobi"], "solver.name: QP solver 'gurobi' is not installed; available: "),
 ]
 
 

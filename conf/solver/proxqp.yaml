@@ -1,0 +1,2 @@
+# QP backend of the CAM controllers, through qpsolvers.
+name: proxqp
