@@ -22,8 +22,11 @@ from hydra.errors import ConfigCompositionException, MissingConfigException, Ove
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
+from camctl.balance.cmp import CmpParams
+from camctl.balance.zmp_control import ZmpParams
 from camctl.errors import ConfigError
 from camctl.robot.model import ACTUATOR_SETS
+from camctl.walking.pattern import WalkingParams
 
 CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
 """The ``conf/`` folder of the project."""
@@ -95,64 +98,34 @@ class SolverConfig:
 
 
 @dataclass(frozen=True, slots=True)
-class WalkingConfig:
-    """In-place walking pattern (fact sheet section 2)."""
-
-    stand_s: float = 4.0
-    step_s: float = 1.1
-    dsp_start_s: float = 0.23
-    dsp_end_s: float = 0.23
-    n_steps: int = 16
-    swing_height_m: float = 0.055
-    zmp_inward_offset_m: float = 0.01
-    preview_com_height_m: float = 0.71
-    preview_horizon_s: float = 1.6
-    preview_gravity_mps2: float = 9.81
-    preview_q_e: float = 1.0
-    preview_r: float = 1e-6
-
-
-@dataclass(frozen=True, slots=True)
-class ZmpConfig:
-    """ZMP controller gains (fact sheet section 5)."""
-
-    force_gain_m_per_ns: float = 0.0005
-    force_leak_per_s: float = 3.0
-    force_limit_m: float = 0.02
-    admittance_gain: float = 0.2
-    admittance_leak_per_s: float = 10.0
-    admittance_leak_swing_per_s: float = 50.0
-    admittance_limit_rad: float = 0.15
-    moment_limit_nm: float = 100.0
-    moment_cutoff_hz: float = 6.0
-    ankle_feedforward: bool = False
-    com_shift: bool = True
-
-
-@dataclass(frozen=True, slots=True)
 class BalanceConfig:
-    """CP feedback, Algorithm 1, ZMP control and the pelvis target (fact sheet 3-6)."""
+    """CP feedback, Algorithm 1 (``cmp``), ZMP control (``zmp``) and the pelvis target.
+
+    Attributes:
+        cp_gain_x: CP feedback gain (1 - k_p / omega) in x.
+        cp_gain_y: The same in y.
+        cp_velocity_cutoff_hz: Low-pass of the CoM velocity in the measured CP.
+        com_feedback_gain: Pelvis target = measured pelvis + gain (c_ref - shift - c).
+        pelvis_height_m: Pelvis height above the support ankle.
+        pelvis_pitch_gain_per_s: IMU pitch feedback of the pelvis target.
+        leg_blend_s: Blend of the leg targets from the initial joints to the IK.
+        thigh_m: Hip-to-knee length of the leg IK.
+        shank_m: Knee-to-ankle length of the leg IK.
+        cmp: Algorithm 1 parameters.
+        zmp: ZMP-controller parameters.
+    """
 
     cp_gain_x: float = 1.4
     cp_gain_y: float = 1.3
     cp_velocity_cutoff_hz: float = 6.0
-    foot_toe_m: float = 0.18
-    foot_heel_m: float = 0.12
-    foot_half_width_m: float = 0.065
-    margin_ratio: float = 0.8
-    margin_scales_with_foot: bool = True
-    torque_cap_nm: float = 20.0
-    cam_cap_nms: float = 15.0
-    damping_gain_per_s: float = 7.0
-    limit_damping_x: bool = True
-    limit_damping_y: bool = False
     com_feedback_gain: float = 0.7
     pelvis_height_m: float = 0.77172
     pelvis_pitch_gain_per_s: float = 1.5
     leg_blend_s: float = 1.0
     thigh_m: float = 0.35
     shank_m: float = 0.35
-    zmp: ZmpConfig = field(default_factory=ZmpConfig)
+    cmp: CmpParams = field(default_factory=CmpParams)
+    zmp: ZmpParams = field(default_factory=ZmpParams)
 
 
 @dataclass(frozen=True, slots=True)
@@ -171,7 +144,7 @@ class CamctlConfig:
     push: PushConfig = field(default_factory=PushConfig)
     controller: ControllerConfig = field(default_factory=ControllerConfig)
     gains: GainsConfig = field(default_factory=GainsConfig)
-    walking: WalkingConfig = field(default_factory=WalkingConfig)
+    walking: WalkingParams = field(default_factory=WalkingParams)
     balance: BalanceConfig = field(default_factory=BalanceConfig)
     solver: SolverConfig = field(default_factory=SolverConfig)
 
@@ -363,16 +336,21 @@ def validate(cfg: CamctlConfig) -> CamctlConfig:
             f"walking.{name}",
             f"must be > 0, got {getattr(w, name)}",
         )
-    b = cfg.balance
+    c = cfg.balance.cmp
     _require(
-        0.0 < b.margin_ratio <= 1.0,
-        "balance.margin_ratio",
-        f"must be in (0, 1], got {b.margin_ratio}",
+        0.0 < c.margin_ratio <= 1.0,
+        "balance.cmp.margin_ratio",
+        f"must be in (0, 1], got {c.margin_ratio}",
     )
-    for name in ("torque_cap_nm", "cam_cap_nms", "damping_gain_per_s", "cp_velocity_cutoff_hz"):
+    for name in ("torque_cap_nm", "cam_cap_nms", "damping_gain_per_s"):
         _require(
-            getattr(b, name) >= 0.0, f"balance.{name}", f"must be >= 0, got {getattr(b, name)}"
+            getattr(c, name) >= 0.0, f"balance.cmp.{name}", f"must be >= 0, got {getattr(c, name)}"
         )
+    _require(
+        cfg.balance.cp_velocity_cutoff_hz > 0.0,
+        "balance.cp_velocity_cutoff_hz",
+        f"must be > 0, got {cfg.balance.cp_velocity_cutoff_hz}",
+    )
     for joint, gains in cfg.gains.joints.items():
         _require(
             len(gains) == 2 and min(gains) >= 0.0,

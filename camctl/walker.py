@@ -22,7 +22,6 @@ from camctl.robot.model import Robot
 from camctl.sim.pd import JointCommand
 from camctl.sim.sensors import GRAVITY_MPS2, RobotState, Sensors
 from camctl.walking.pattern import DOUBLE_SUPPORT, WalkingParams, WalkingPattern, build_pattern
-from camctl.walking.plan import GaitTiming
 
 LEG_NAMES = ("HipYaw", "HipRoll", "HipPitch", "Knee", "AnklePitch", "AnkleRoll")
 
@@ -48,8 +47,9 @@ class WalkingController:
         robot: The loaded robot.
         sensors: The trial's sensors (their Pinocchio state is reused for gravity compensation).
         walking: Walking-pattern parameters.
-        cmp: Algorithm 1 parameters (margins already scaled with the foot).
+        cmp: Algorithm 1 parameters.
         zmp: ZMP-controller parameters.
+        foot_scale: Scale of the soles, for the support margin.
         cp_gain: CP feedback gain (1 - k_p / omega) for x and y.
         cp_velocity_cutoff_hz: CoM-velocity low-pass for the measured CP.
         com_feedback_gain: Pelvis target = measured pelvis + gain (c_ref - shift - c).
@@ -95,6 +95,7 @@ class WalkingController:
         walking: WalkingParams,
         cmp: CmpParams,
         zmp: ZmpParams,
+        foot_scale: float,
         cp_gain: tuple[float, float],
         cp_velocity_cutoff_hz: float,
         com_feedback_gain: float,
@@ -120,7 +121,7 @@ class WalkingController:
         self.hip_offset = np.array([m.body(f"{s}_HipRoll_Link").pos for s in ("L", "R")])
         self.thigh_m, self.shank_m = thigh_m, shank_m
         self.cp = CpFeedback(np.array(cp_gain), 1.0, cp_velocity_cutoff_hz, dt_s)
-        self.cmp = CmpDecomposer(cmp, robot.mass_kg, GRAVITY_MPS2, dt_s)
+        self.cmp = CmpDecomposer(cmp, foot_scale, robot.mass_kg, GRAVITY_MPS2, dt_s)
         self.zmp = ZmpController(zmp, robot.mass_kg, GRAVITY_MPS2, dt_s)
         self.gravity = (
             GravityCompensation(robot.pin_model, robot.sole_frames, jm.pin_v)
@@ -141,6 +142,9 @@ class WalkingController:
         self.cmp_out: CmpOutput = self.cmp.out
         self.zmp_des_m = np.zeros(2)
         self._moment = np.zeros((2, 2))
+        self._com_rel = np.zeros(2)
+        self._pelvis = np.zeros(3)
+        self._share = np.zeros(2)
 
     def reset(self, state: RobotState) -> None:
         """Build the walking pattern from the first measured state."""
@@ -182,12 +186,9 @@ class WalkingController:
         d = self.sensors.ft_height_m
         self._moment[:, 0] = grm[:, 0] - d * grf[:, 1]
         self._moment[:, 1] = grm[:, 1] + d * grf[:, 0]
-        com_rel = np.array(
-            [
-                state.com_in_world_m[0] - feet[stance, 0],
-                state.com_in_world_m[1] - 0.5 * (feet[0, 1] + feet[1, 1]),
-            ]
-        )
+        com_rel = self._com_rel
+        com_rel[0] = state.com_in_world_m[0] - feet[stance, 0]
+        com_rel[1] = state.com_in_world_m[1] - 0.5 * (feet[0, 1] + feet[1, 1])
         self.zmp.update(
             self.zmp_des_m,
             out.dp_z_m,
@@ -206,7 +207,7 @@ class WalkingController:
         pitch_meas = math.atan2(-rot_base[2, 0], rot_base[2, 2])
         self.pelvis_pitch_rad += self.dt * self.pelvis_pitch_gain * (-pitch_meas)
         self.pelvis_pitch_rad = min(max(self.pelvis_pitch_rad, -math.radians(5)), math.radians(5))
-        pelvis = np.empty(3)
+        pelvis = self._pelvis
         pelvis[:2] = state.base_pos_in_world_m[:2] + self.com_feedback_gain * (
             pat.com_ref_m[k] - self.zmp.com_shift_m - state.com_in_world_m[:2]
         )
@@ -228,7 +229,8 @@ class WalkingController:
 
         self.upper_body.update(state, out.h_des_nms, cmd)
         if self.gravity is not None:
-            share = np.array([pat.alpha[k], 1.0 - pat.alpha[k]])
+            share = self._share
+            share[0], share[1] = pat.alpha[k], 1.0 - pat.alpha[k]
             if support != DOUBLE_SUPPORT:
                 share[:] = 0.0
                 share[support] = 1.0
@@ -263,50 +265,15 @@ def make_walking_controller(
     n_ticks: int,
     upper_body: UpperBody,
 ) -> WalkingController:
-    """The walking controller of a configuration, its support margin scaled with the foot."""
-    w, b = cfg.walking, cfg.balance
-    timing = GaitTiming(w.stand_s, w.step_s, w.dsp_start_s, w.dsp_end_s, w.n_steps)
-    walking = WalkingParams(
-        timing,
-        w.swing_height_m,
-        w.zmp_inward_offset_m,
-        w.preview_com_height_m,
-        w.preview_horizon_s,
-        w.preview_gravity_mps2,
-        w.preview_q_e,
-        w.preview_r,
-    )
-    scale = b.margin_ratio * (cfg.robot.foot_scale if b.margin_scales_with_foot else 1.0)
-    cmp = CmpParams(
-        margin_front_m=scale * b.foot_toe_m,
-        margin_back_m=scale * b.foot_heel_m,
-        margin_side_m=scale * b.foot_half_width_m,
-        torque_cap_nm=b.torque_cap_nm,
-        cam_cap_nms=b.cam_cap_nms,
-        damping_gain_per_s=b.damping_gain_per_s,
-        limit_damping_x=b.limit_damping_x,
-        limit_damping_y=b.limit_damping_y,
-    )
-    z = b.zmp
-    zmp = ZmpParams(
-        force_gain_m_per_ns=z.force_gain_m_per_ns,
-        force_leak_per_s=z.force_leak_per_s,
-        force_limit_m=z.force_limit_m,
-        admittance_gain=z.admittance_gain,
-        admittance_leak_per_s=z.admittance_leak_per_s,
-        admittance_leak_swing_per_s=z.admittance_leak_swing_per_s,
-        admittance_limit_rad=z.admittance_limit_rad,
-        moment_limit_nm=z.moment_limit_nm,
-        moment_cutoff_hz=z.moment_cutoff_hz,
-        ankle_feedforward=z.ankle_feedforward,
-        com_shift=z.com_shift,
-    )
+    """The walking controller of a configuration."""
+    b = cfg.balance
     return WalkingController(
         robot,
         sensors,
-        walking,
-        cmp,
-        zmp,
+        cfg.walking,
+        b.cmp,
+        b.zmp,
+        cfg.robot.foot_scale,
         (b.cp_gain_x, b.cp_gain_y),
         b.cp_velocity_cutoff_hz,
         b.com_feedback_gain,

@@ -50,7 +50,7 @@ def test_cp_feedback_makes_the_cp_error_decay_at_rate_kp_on_a_lip():
 
 
 def make_cmp(**kw):
-    return CmpDecomposer(CmpParams(**kw), MASS, G, DT)
+    return CmpDecomposer(CmpParams(**kw), 1.0, MASS, G, DT)
 
 
 def test_algorithm_1_inside_the_margin_gives_everything_to_the_zmp():

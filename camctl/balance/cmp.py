@@ -20,9 +20,12 @@ class CmpParams:
     """Parameters of Algorithm 1.
 
     Attributes:
-        margin_front_m: Margin ahead of the reference ZMP (0.8 x 0.18 m).
-        margin_back_m: Margin behind it (0.8 x 0.12 m).
-        margin_side_m: Lateral margin (0.8 x 0.065 m).
+        foot_toe_m: Sole extent ahead of the ankle at foot scale 1.
+        foot_heel_m: Sole extent behind the ankle at foot scale 1.
+        foot_half_width_m: Sole half width at foot scale 1.
+        margin_ratio: Support margin as a fraction of the sole extents (0.8).
+        margin_scales_with_foot: Scale the margin with the foot (the authors' code had no
+            foot-scaling parameter).
         torque_cap_nm: Cap on |dtau| (through a pre-clip of dp_c; 20 N m).
         cam_cap_nms: Cap on each component of h_des (15 N m s).
         damping_gain_per_s: k_d of the CAM damping inside the margin (7 s^-1).
@@ -30,9 +33,11 @@ class CmpParams:
         limit_damping_y: The same in y (the authors' code has it commented out).
     """
 
-    margin_front_m: float = 0.144
-    margin_back_m: float = 0.096
-    margin_side_m: float = 0.052
+    foot_toe_m: float = 0.18
+    foot_heel_m: float = 0.12
+    foot_half_width_m: float = 0.065
+    margin_ratio: float = 0.8
+    margin_scales_with_foot: bool = True
     torque_cap_nm: float = 20.0
     cam_cap_nms: float = 15.0
     damping_gain_per_s: float = 7.0
@@ -62,18 +67,22 @@ class CmpDecomposer:
 
     Args:
         params: Margins, caps and damping.
+        foot_scale: Scale of the sole (``robot.foot_scale``).
         mass_kg: Total mass.
         gravity_mps2: Gravity.
         dt_s: Tick.
     """
 
-    def __init__(self, params: CmpParams, mass_kg: float, gravity_mps2: float, dt_s: float) -> None:
+    def __init__(
+        self, params: CmpParams, foot_scale: float, mass_kg: float, gravity_mps2: float, dt_s: float
+    ) -> None:
         self.params = params
         self.mg = mass_kg * gravity_mps2
         self.dt_s = dt_s
+        scale = params.margin_ratio * (foot_scale if params.margin_scales_with_foot else 1.0)
         cap = params.torque_cap_nm / self.mg
-        self._lo = np.array([-params.margin_back_m, -params.margin_side_m])
-        self._hi = np.array([params.margin_front_m, params.margin_side_m])
+        self._lo = -scale * np.array([params.foot_heel_m, params.foot_half_width_m])
+        self._hi = scale * np.array([params.foot_toe_m, params.foot_half_width_m])
         self._pre_lo = self._lo - cap
         self._pre_hi = self._hi + cap
         self.out = CmpOutput(np.zeros(2), np.zeros(2), np.zeros(2), np.zeros(2, dtype=bool))

@@ -8,7 +8,7 @@ authors' direct ankle feed-forward torque F * dp_z.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -48,14 +48,14 @@ class ZmpParams:
     admittance_limit_rad: float = 0.15
     moment_limit_nm: float = 100.0
     moment_cutoff_hz: float = 6.0
-    ankle_feedforward: bool = True
+    ankle_feedforward: bool = False
     com_shift: bool = True
-    com_shift_gain_x: tuple[float, float] = (0.0083, 0.19)
-    com_shift_gain_y: tuple[float, float] = (-0.375, 0.125)
-    com_shift_ff: tuple[float, float] = (1.008, 0.625)
-    com_shift_cutoff_hz: tuple[float, float] = (3.0, 6.0)
-    com_shift_limit_m: tuple[float, float] = (0.02, 0.03)
-    com_shift_scale: tuple[float, float] = (0.15, 0.6)
+    com_shift_gain_x: list[float] = field(default_factory=lambda: [0.0083, 0.19])
+    com_shift_gain_y: list[float] = field(default_factory=lambda: [-0.375, 0.125])
+    com_shift_ff: list[float] = field(default_factory=lambda: [1.008, 0.625])
+    com_shift_cutoff_hz: list[float] = field(default_factory=lambda: [3.0, 6.0])
+    com_shift_limit_m: list[float] = field(default_factory=lambda: [0.02, 0.03])
+    com_shift_scale: list[float] = field(default_factory=lambda: [0.15, 0.6])
 
 
 class ZmpController:

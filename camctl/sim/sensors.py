@@ -88,6 +88,7 @@ class Sensors:
         self.state = RobotState(q_rad=np.zeros(n), qd_rad_s=np.zeros(n))
         m = robot.mj_model
         # Height of each F/T site above its sole plane, in the foot frame (m).
+        self._cop_in_site = np.zeros(3)
         self.ft_height_m = np.array(
             [
                 m.site_pos[ft][2] - m.site_pos[sole][2]
@@ -134,11 +135,14 @@ class Sensors:
             rot = data.site_xmat[site].reshape(3, 3)
             s.fz_n[foot] = rot[2] @ f
             d = self.ft_height_m[foot]
+            cop = self._cop_in_site
             if f[2] > CONTACT_FORCE_MIN_N:
-                cop_in_site = np.array([-(mo[1] + d * f[0]) / f[2], (mo[0] - d * f[1]) / f[2], -d])
+                cop[0] = -(mo[1] + d * f[0]) / f[2]
+                cop[1] = (mo[0] - d * f[1]) / f[2]
             else:
-                cop_in_site = np.array([0.0, 0.0, -d])
-            s.cop_in_world_m[foot] = data.site_xpos[site] + rot @ cop_in_site
+                cop[0:2] = 0.0
+            cop[2] = -d
+            s.cop_in_world_m[foot] = data.site_xpos[site] + rot @ cop
         weights = np.where(s.fz_n > CONTACT_FORCE_MIN_N, s.fz_n, 0.0)
         total = weights.sum()
         if total > 0.0:

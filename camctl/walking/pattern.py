@@ -12,36 +12,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from camctl.walking.plan import GaitTiming, in_place_plan, zmp_reference
+from camctl.walking.plan import WalkingParams, in_place_plan, zmp_reference
 from camctl.walking.preview import preview_gains, preview_trajectory
 from camctl.walking.swing import smoothstep, swing_height
 
 DOUBLE_SUPPORT = -1
-
-
-@dataclass(frozen=True, slots=True)
-class WalkingParams:
-    """Parameters of the walking pattern.
-
-    Attributes:
-        timing: Gait timing.
-        swing_height_m: Swing-foot lift.
-        zmp_inward_offset_m: Lateral offset of the support ZMP towards the other foot.
-        preview_com_height_m: Cart-table height of the preview controller.
-        preview_horizon_s: Preview horizon.
-        preview_gravity_mps2: Gravity in the preview model.
-        preview_q_e: ZMP-error weight.
-        preview_r: Jerk-increment weight.
-    """
-
-    timing: GaitTiming
-    swing_height_m: float = 0.055
-    zmp_inward_offset_m: float = 0.01
-    preview_com_height_m: float = 0.71
-    preview_horizon_s: float = 1.6
-    preview_gravity_mps2: float = 9.81
-    preview_q_e: float = 1.0
-    preview_r: float = 1e-6
 
 
 @dataclass(frozen=True, slots=True)
@@ -97,13 +72,12 @@ def build_pattern(
         initial_com_m: Measured initial CoM.
         omega_rad_s: LIPM natural frequency for the CP reference.
     """
-    timing = params.timing
-    plan = in_place_plan(initial_feet_m[:, :2], timing.n_steps)
+    plan = in_place_plan(initial_feet_m[:, :2], params.n_steps)
     horizon = round(params.preview_horizon_s / dt_s)
     t_all = np.arange(n_ticks + horizon) * dt_s
     com_xy = initial_com_m[:2]
-    p_ref = zmp_reference(t_all, timing, plan, com_xy, params.zmp_inward_offset_m)
-    p_plain = zmp_reference(t_all[:n_ticks], timing, plan, com_xy, 0.0)
+    p_ref = zmp_reference(t_all, params, plan, com_xy, params.zmp_inward_offset_m)
+    p_plain = zmp_reference(t_all[:n_ticks], params, plan, com_xy, 0.0)
     gains = preview_gains(
         dt_s,
         params.preview_com_height_m,
@@ -120,12 +94,12 @@ def build_pattern(
         com_vel[:, axis] = xs[:, 1]
 
     t = t_all[:n_ticks]
-    step = np.floor((t - timing.stand_s) / timing.step_s).astype(np.intp)
-    step[t < timing.stand_s] = -1
-    step = np.minimum(step, timing.n_steps)
-    walking = (step >= 0) & (step < timing.n_steps)
-    t_in_step = t - timing.stand_s - step * timing.step_s
-    tau = (t_in_step - timing.dsp_start_s) / timing.ssp_s
+    step = np.floor((t - params.stand_s) / params.step_s).astype(np.intp)
+    step[t < params.stand_s] = -1
+    step = np.minimum(step, params.n_steps)
+    walking = (step >= 0) & (step < params.n_steps)
+    t_in_step = t - params.stand_s - step * params.step_s
+    tau = (t_in_step - params.dsp_start_s) / params.ssp_s
     in_ssp = walking & (tau >= 0.0) & (tau < 1.0)
     step_support = np.zeros(n_ticks, dtype=np.intp)
     step_support[walking] = plan.support[step[walking]]
@@ -134,9 +108,9 @@ def build_pattern(
 
     feet = np.zeros((n_ticks, 2, 3))
     feet[:, :, 2] = initial_feet_m[:, 2]
-    before = np.clip(step, 0, timing.n_steps)  # feet positions before the current step
+    before = np.clip(step, 0, params.n_steps)  # feet positions before the current step
     feet[:, :, :2] = plan.feet_xy[before]
-    after_walk = step >= timing.n_steps
+    after_walk = step >= params.n_steps
     feet[after_walk, :, :2] = plan.feet_xy[-1]
     idx = np.nonzero(walking)[0]
     swing = 1 - step_support[idx]

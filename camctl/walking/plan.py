@@ -17,8 +17,8 @@ LEFT, RIGHT = 0, 1
 
 
 @dataclass(frozen=True, slots=True)
-class GaitTiming:
-    """Timing of the in-place walk (s).
+class WalkingParams:
+    """Parameters of the in-place walk: timing (s), swing, ZMP offset, preview control.
 
     Attributes:
         stand_s: Initial standing time before the first step.
@@ -26,6 +26,13 @@ class GaitTiming:
         dsp_start_s: Double support at the start of each step.
         dsp_end_s: Double support at the end of each step.
         n_steps: Number of steps.
+        swing_height_m: Swing-foot lift.
+        zmp_inward_offset_m: Lateral offset of the support ZMP towards the other foot.
+        preview_com_height_m: Cart-table height of the preview controller.
+        preview_horizon_s: Preview horizon.
+        preview_gravity_mps2: Gravity in the preview model.
+        preview_q_e: ZMP-error weight.
+        preview_r: Jerk-increment weight.
     """
 
     stand_s: float = 4.0
@@ -33,6 +40,13 @@ class GaitTiming:
     dsp_start_s: float = 0.23
     dsp_end_s: float = 0.23
     n_steps: int = 16
+    swing_height_m: float = 0.055
+    zmp_inward_offset_m: float = 0.01
+    preview_com_height_m: float = 0.71
+    preview_horizon_s: float = 1.6
+    preview_gravity_mps2: float = 9.81
+    preview_q_e: float = 1.0
+    preview_r: float = 1e-6
 
     @property
     def ssp_s(self) -> float:
@@ -98,7 +112,7 @@ def in_place_plan(
 
 def zmp_reference(
     t_s: np.ndarray,
-    timing: GaitTiming,
+    params: WalkingParams,
     plan: FootstepPlan,
     initial_com_xy: np.ndarray,
     inward_offset_m: float,
@@ -112,7 +126,7 @@ def zmp_reference(
 
     Args:
         t_s: Times (s).
-        timing: Gait timing.
+        params: Walking parameters (timing).
         plan: Footstep plan.
         initial_com_xy: Initial CoM (x, y).
         inward_offset_m: Lateral offset of each support ZMP towards the other foot.
@@ -125,7 +139,7 @@ def zmp_reference(
     p[:, 1] = initial_com_xy[1]
     start_point = np.array([ankle_x, initial_com_xy[1]])
     for k, s in enumerate(plan.support):
-        t0 = timing.step_start_s(k)
+        t0 = params.step_start_s(k)
         feet = plan.feet_xy[k + 1]
         z_support = feet[s] + offset[s]
         if k + 1 < len(plan.support):
@@ -136,15 +150,15 @@ def zmp_reference(
             z_end = feet.mean(axis=0)
         knots = [
             t0,
-            t0 + timing.dsp_start_s,
-            t0 + timing.step_s - timing.dsp_end_s,
-            t0 + timing.step_s,
+            t0 + params.dsp_start_s,
+            t0 + params.step_s - params.dsp_end_s,
+            t0 + params.step_s,
         ]
-        in_step = (t_s >= t0) & (t_s < t0 + timing.step_s)
+        in_step = (t_s >= t0) & (t_s < t0 + params.step_s)
         for axis in range(2):
             values = [start_point[axis], z_support[axis], z_support[axis], z_end[axis]]
             p[in_step, axis] = np.interp(t_s[in_step], knots, values)
         start_point = z_end
-    after = t_s >= timing.walk_end_s
+    after = t_s >= params.walk_end_s
     p[after] = start_point
     return p
