@@ -109,6 +109,7 @@ class BalanceConfig:
         pelvis_height_m: Pelvis height above the support ankle.
         pelvis_pitch_gain_per_s: IMU pitch feedback of the pelvis target.
         leg_blend_s: Blend of the leg targets from the initial joints to the IK.
+        support_switch_blend_s: Blend of the support-frame offset at a stance change.
         thigh_m: Hip-to-knee length of the leg IK.
         shank_m: Knee-to-ankle length of the leg IK.
         cmp: Algorithm 1 parameters.
@@ -122,6 +123,7 @@ class BalanceConfig:
     pelvis_height_m: float = 0.77172
     pelvis_pitch_gain_per_s: float = 1.5
     leg_blend_s: float = 1.0
+    support_switch_blend_s: float = 0.05
     thigh_m: float = 0.35
     shank_m: float = 0.35
     cmp: CmpParams = field(default_factory=CmpParams)

@@ -18,8 +18,8 @@ def walking_metrics(
 
     Returns:
         rms_cp_tracking_m and rms_zmp_tracking_m over the walk; min_cp_x_m and
-        cp_recovery_time_s (from the push start until |xi - xi_ref| stays under 1 cm; NaN if
-        never) after the push; zmp_saturated_time_s (time any axis of Algorithm 1 saturated).
+        cp_recovery_time_s (from the push start until |xi - xi_ref| is back under 1 cm after its
+        peak; NaN if never) after the push; zmp_saturated_time_s (time any axis saturated).
     """
     walk = ts[(ts["t_s"] >= walk_start_s) & (ts["t_s"] < walk_end_s)]
     cp_err = np.hypot(walk["cp_x_m"] - walk["cp_ref_x_m"], walk["cp_y_m"] - walk["cp_ref_y_m"])
@@ -28,13 +28,15 @@ def walking_metrics(
     err_after = np.hypot(
         after["cp_x_m"] - after["cp_ref_x_m"], after["cp_y_m"] - after["cp_ref_y_m"]
     )
-    above = np.nonzero(err_after.to_numpy() >= CP_RECOVERED_M)[0]
-    if len(after) == 0 or (len(above) and above[-1] == len(after) - 1):
+    err = err_after.to_numpy()
+    if len(err) == 0:
         recovery = math.nan
-    elif len(above) == 0:
-        recovery = 0.0
     else:
-        recovery = float(after["t_s"].iloc[above[-1] + 1] - push_start_s)
+        peak = int(np.argmax(err))
+        back = np.nonzero(err[peak:] < CP_RECOVERED_M)[0]
+        recovery = (
+            float(after["t_s"].iloc[peak + back[0]] - push_start_s) if len(back) else math.nan
+        )
     saturated = (ts["zmp_saturated_x"] > 0) | (ts["zmp_saturated_y"] > 0)
     return {
         "rms_cp_tracking_m": float(np.sqrt(np.nanmean(cp_err**2))) if len(walk) else math.nan,

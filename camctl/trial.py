@@ -20,6 +20,7 @@ from camctl.sim.fall import FallDetector
 from camctl.sim.pd import JointPD
 from camctl.sim.push import Push
 from camctl.sim.sensors import GRAVITY_MPS2, Sensors
+from camctl.sim.slip import FootSlip
 
 BASE_COLUMNS = (
     "t_s",
@@ -146,6 +147,7 @@ def run_trial(cfg: CamctlConfig, progress: Callable[[float], None] | None = None
     fall_time_s = math.nan
     progress_every = max(1, n_ticks // 100)
 
+    slip = FootSlip()
     wall_start = time.perf_counter()
     for tick in range(n_ticks + 1):
         state = sensors.read(data)
@@ -154,6 +156,7 @@ def run_trial(cfg: CamctlConfig, progress: Callable[[float], None] | None = None
             break
         if tick == n_ticks:
             break
+        slip.update(state.fz_n, state.sole_pos_in_world_m)
         command = controller.update(state)
         data.ctrl[:] = pd_ctrl.compute(
             command.q_des_rad, command.qd_des_rad_s, state.q_rad, state.qd_rad_s, command.tau_ff_nm
@@ -199,6 +202,7 @@ def run_trial(cfg: CamctlConfig, progress: Callable[[float], None] | None = None
                 cfg.sim.dt_s * cfg.sim.log_every,
             )
         )
+    metrics["foot_slip_max_m"] = slip.max_slip_m
     metrics["fall_reason"] = fall.reason if math.isfinite(fall_time_s) else ""
     return TrialResult(
         timeseries=timeseries, metrics=metrics, fall_reason=str(metrics["fall_reason"])

@@ -22,6 +22,7 @@ from camctl.robot.model import Robot
 from camctl.sim.pd import JointCommand
 from camctl.sim.sensors import GRAVITY_MPS2, RobotState, Sensors
 from camctl.walking.pattern import DOUBLE_SUPPORT, WalkingParams, WalkingPattern, build_pattern
+from camctl.walking.support_frame import SupportFrame
 
 LEG_NAMES = ("HipYaw", "HipRoll", "HipPitch", "Knee", "AnklePitch", "AnkleRoll")
 
@@ -62,6 +63,7 @@ class WalkingController:
         shank_m: Knee-to-ankle length.
         gravity_compensation: Add contact-consistent gravity torques.
         leg_blend_s: Time over which the leg targets blend from the initial joints to the IK.
+        support_switch_blend_s: Blend of the support-frame offset when the stance foot changes.
         upper_body: The upper-body policy.
     """
 
@@ -108,6 +110,7 @@ class WalkingController:
         shank_m: float,
         gravity_compensation: bool,
         leg_blend_s: float,
+        support_switch_blend_s: float,
         upper_body: UpperBody,
     ) -> None:
         self.robot = robot
@@ -145,6 +148,8 @@ class WalkingController:
         self._com_rel = np.zeros(2)
         self._pelvis = np.zeros(3)
         self._share = np.zeros(2)
+        self._com_plan = np.zeros(2)
+        self.support_frame = SupportFrame(round(support_switch_blend_s / dt_s))
 
     def reset(self, state: RobotState) -> None:
         """Build the walking pattern from the first measured state."""
@@ -157,6 +162,7 @@ class WalkingController:
         self.cp.reset(state.com_vel_in_world_m_s[:2])
         self.cmp.reset()
         self.zmp.reset()
+        self.support_frame.reset()
         self.q_start = state.q_rad.copy()
         self.ground_ankle_z_m = float(ankles[:, 2].mean())
         self.tick = 0
@@ -171,13 +177,17 @@ class WalkingController:
         support = int(pat.support[k])
         stance = int(pat.step_support[k])
         feet = pat.feet_m[k]
-        cmd.cp_ref_in_world_m[:] = pat.cp_ref_m[k]
+        # Measured positions in plan coordinates, relative to the real stance foot.
+        offset = self.support_frame.update(
+            stance, state.sole_pos_in_world_m[stance, :2], feet[stance, :2]
+        )
+        com = self._com_plan
+        np.subtract(state.com_in_world_m[:2], offset, out=com)
+        cmd.cp_ref_in_world_m[:] = pat.cp_ref_m[k] + offset
 
         # CP feedback and Algorithm 1 (relative to the stance ankle for the damping limit).
-        dp_c = self.cp.update(
-            state.com_in_world_m[:2], state.com_vel_in_world_m_s[:2], pat.cp_ref_m[k]
-        )
-        zmp_rel = state.zmp_in_world_m[:2] - feet[stance, :2]
+        dp_c = self.cp.update(com, state.com_vel_in_world_m_s[:2], pat.cp_ref_m[k])
+        zmp_rel = state.zmp_in_world_m[:2] - offset - feet[stance, :2]
         out = self.cmp.update(dp_c, zmp_rel)
         self.zmp_des_m[:] = pat.zmp_ref_plain_m[k] + out.dp_z_m
 
@@ -187,8 +197,8 @@ class WalkingController:
         self._moment[:, 0] = grm[:, 0] - d * grf[:, 1]
         self._moment[:, 1] = grm[:, 1] + d * grf[:, 0]
         com_rel = self._com_rel
-        com_rel[0] = state.com_in_world_m[0] - feet[stance, 0]
-        com_rel[1] = state.com_in_world_m[1] - 0.5 * (feet[0, 1] + feet[1, 1])
+        com_rel[0] = com[0] - feet[stance, 0]
+        com_rel[1] = com[1] - 0.5 * (feet[0, 1] + feet[1, 1])
         self.zmp.update(
             self.zmp_des_m,
             out.dp_z_m,
@@ -199,7 +209,7 @@ class WalkingController:
             self._moment,
             com_rel,
             pat.com_vel_ref_m_s[k],
-            float(state.com_in_world_m[1]),
+            float(com[1]),
         )
 
         # Pelvis target: per-tick kinematic CoM feedback, constant height, IMU pitch feedback.
@@ -208,8 +218,10 @@ class WalkingController:
         self.pelvis_pitch_rad += self.dt * self.pelvis_pitch_gain * (-pitch_meas)
         self.pelvis_pitch_rad = min(max(self.pelvis_pitch_rad, -math.radians(5)), math.radians(5))
         pelvis = self._pelvis
-        pelvis[:2] = state.base_pos_in_world_m[:2] + self.com_feedback_gain * (
-            pat.com_ref_m[k] - self.zmp.com_shift_m - state.com_in_world_m[:2]
+        pelvis[:2] = (
+            state.base_pos_in_world_m[:2]
+            - offset
+            + self.com_feedback_gain * (pat.com_ref_m[k] - self.zmp.com_shift_m - com)
         )
         pelvis[2] = self.ground_ankle_z_m + self.pelvis_height_m
         rot_pelvis = rot_y(self.pelvis_pitch_rad)
@@ -244,17 +256,18 @@ class WalkingController:
         assert pat is not None
         k = min(max(self.tick - 1, 0), len(pat.support) - 1)
         cmp = self.cmp_out
+        offset = self.support_frame.offset_m  # plan coordinates -> world
         out[0] = pat.support[k]
         out[1] = pat.step_index[k]
-        out[2:4] = pat.zmp_ref_m[k]
-        out[4:6] = self.zmp_des_m
-        out[6:8] = pat.com_ref_m[k]
-        out[8:10] = self.cp.cp_m
+        out[2:4] = pat.zmp_ref_m[k] + offset
+        out[4:6] = self.zmp_des_m + offset
+        out[6:8] = pat.com_ref_m[k] + offset
+        out[8:10] = self.cp.cp_m + offset
         out[10:12] = self.cp.dp_c_m
         out[12:14] = cmp.h_des_nms
         out[14:16] = cmp.saturated
-        out[16:18] = pat.feet_m[k, 0, :2]
-        out[18:20] = pat.feet_m[k, 1, :2]
+        out[16:18] = pat.feet_m[k, 0, :2] + offset
+        out[18:20] = pat.feet_m[k, 1, :2] + offset
 
 
 def make_walking_controller(
@@ -286,5 +299,6 @@ def make_walking_controller(
         b.shank_m,
         cfg.controller.gravity_compensation,
         b.leg_blend_s,
+        b.support_switch_blend_s,
         upper_body,
     )

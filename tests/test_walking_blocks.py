@@ -101,3 +101,23 @@ def test_h_des_is_capped():
     for _ in range(100000):
         out = cmp.update(np.array([-1.0, 0.0]), np.zeros(2))
     assert out.h_des_nms[1] == pytest.approx(-15.0)
+
+
+def test_support_frame_follows_the_real_stance_foot_with_a_smooth_blend():
+    from camctl.walking.support_frame import SupportFrame
+
+    frame = SupportFrame(blend_ticks=100)
+    planned = np.array([0.07, 0.12])
+    np.testing.assert_allclose(frame.update(0, planned, planned), 0.0)
+    # The right foot landed 2 cm ahead of its plan: the offset moves there over 100 ticks.
+    landed, plan_r = np.array([0.09, -0.12]), np.array([0.07, -0.12])
+    first = frame.update(1, landed, plan_r).copy()
+    assert 0.0 < first[0] < 0.001
+    for _ in range(49):
+        mid = frame.update(1, landed, plan_r).copy()
+    assert mid[0] == pytest.approx(0.01, abs=1e-4)
+    for _ in range(60):
+        end = frame.update(
+            1, landed + 0.05, plan_r
+        )  # later readings of the same stance are ignored
+    np.testing.assert_allclose(end, [0.02, 0.0], atol=1e-12)

@@ -48,7 +48,7 @@ class ZmpParams:
     admittance_limit_rad: float = 0.15
     moment_limit_nm: float = 100.0
     moment_cutoff_hz: float = 6.0
-    ankle_feedforward: bool = False
+    ankle_feedforward: bool = True
     com_shift: bool = True
     com_shift_gain_x: list[float] = field(default_factory=lambda: [0.0083, 0.19])
     com_shift_gain_y: list[float] = field(default_factory=lambda: [-0.375, 0.125])

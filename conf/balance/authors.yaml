@@ -6,6 +6,7 @@ com_feedback_gain: 0.7          # pelvis target = pelvis + 0.7 (c_ref - shift - 
 pelvis_height_m: 0.77172        # pelvis above the support ankle
 pelvis_pitch_gain_per_s: 1.5
 leg_blend_s: 1.0
+support_switch_blend_s: 0.05  # support-frame offset blend at a stance change (authors: 0.05 s in x)
 thigh_m: 0.35
 shank_m: 0.35
 cmp:                            # Algorithm 1
@@ -29,7 +30,7 @@ zmp:
   admittance_limit_rad: 0.15
   moment_limit_nm: 100.0
   moment_cutoff_hz: 6.0
-  ankle_feedforward: false      # authors: true; see the README fidelity table
+  ankle_feedforward: true       # F dp_z added to the ankle PD torque
   com_shift: true
   com_shift_gain_x: [0.0083, 0.19]
   com_shift_gain_y: [-0.375, 0.125]

@@ -1,0 +1,59 @@
+"""The support-foot frame: where the plan's stance foot really is.
+
+The authors express every walking quantity in the current support-foot frame, anchored at the
+measured support ankle. When a swing foot lands a little off its plan, that frame moves with it,
+so the references follow the real foot. camctl keeps its references in plan coordinates and
+carries the same information as an offset: measured stance ankle minus planned stance ankle,
+sampled when the stance foot changes and blended in over a short cubic (the authors smooth the
+resulting CoM jump over 0.05 s).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from camctl.walking.swing import smoothstep
+
+
+class SupportFrame:
+    """Offset (x, y) from plan coordinates to the world, following the real stance foot.
+
+    Args:
+        blend_ticks: Ticks over which a new offset replaces the old one.
+    """
+
+    def __init__(self, blend_ticks: int) -> None:
+        self.blend_ticks = max(1, blend_ticks)
+        self.offset_m = np.zeros(2)
+        self._from = np.zeros(2)
+        self._to = np.zeros(2)
+        self._stance = -1
+        self._since = 0
+
+    def reset(self) -> None:
+        """No offset, no stance foot yet."""
+        self.offset_m[:] = 0.0
+        self._from[:] = 0.0
+        self._to[:] = 0.0
+        self._stance = -1
+        self._since = 0
+
+    def update(
+        self, stance: int, measured_ankle_xy: np.ndarray, planned_ankle_xy: np.ndarray
+    ) -> np.ndarray:
+        """The offset for this tick; the returned array is reused.
+
+        Args:
+            stance: Stance foot of the current step (0 left, 1 right).
+            measured_ankle_xy: Measured position of that foot's ankle (world).
+            planned_ankle_xy: Its planned position (plan coordinates).
+        """
+        if stance != self._stance:
+            self._stance = stance
+            self._from[:] = self.offset_m
+            np.subtract(measured_ankle_xy, planned_ankle_xy, out=self._to)
+            self._since = 0
+        self._since += 1
+        blend = float(smoothstep(np.asarray(self._since / self.blend_ticks)))
+        np.add(self._from, blend * (self._to - self._from), out=self.offset_m)
+        return self.offset_m
