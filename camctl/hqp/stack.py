@@ -1,0 +1,203 @@
+"""Hierarchical quadratic programming: levels of weighted least-squares tasks, solved in order.
+
+Level k minimises sum_i w_i |A_i x - b_i|^2 over its tasks, subject to the shared bounds and
+inequalities, and to every task of a higher level staying within +-tolerance of the value it
+had at that level's optimum (eq. 14 of the paper generalised to N levels; a tolerance of 0 is a
+strict hierarchy and becomes an equality constraint). A task whose tolerance is None is a
+regulariser: lower levels do not preserve it. One level is the plain weighted QP.
+
+Each level is a ``qpsolvers.Problem`` handed to the backend named by ``solver``; nothing wraps
+a backend by hand.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import qpsolvers
+
+from camctl.errors import CamctlError
+
+
+@dataclass(frozen=True, slots=True)
+class Task:
+    """A weighted linear least-squares task A x ~ b.
+
+    Attributes:
+        A: Task matrix (m x n).
+        b: Target (m,).
+        weight: Weight of the task in its level's cost.
+        tolerance: How far lower levels may move A x from this level's optimum (per row, same
+            units as b); 0 is strict, None means lower levels do not preserve this task.
+    """
+
+    A: np.ndarray
+    b: np.ndarray
+    weight: float = 1.0
+    tolerance: float | None = 0.0
+
+
+@dataclass(frozen=True, slots=True)
+class LevelResult:
+    """What one level produced.
+
+    Attributes:
+        x: The level's solution (NaN if it failed).
+        residual: sum_i w_i |A_i x - b_i|^2 of the level's tasks at x.
+        tolerances: Tolerance this level's preserved tasks handed down (one per task).
+        active_bounds: Mask of variables at a bound (within 1e-9).
+        found: Whether the backend found a solution.
+        solve_time_s: Wall time of the backend call.
+    """
+
+    x: np.ndarray
+    residual: float
+    tolerances: tuple[float, ...]
+    active_bounds: np.ndarray
+    found: bool
+    solve_time_s: float
+
+
+@dataclass(frozen=True, slots=True)
+class StackResult:
+    """The result of a whole stack.
+
+    Attributes:
+        x: Solution of the last level that succeeded (NaN if the first failed).
+        levels: Per-level results, up to and including the first failure.
+    """
+
+    x: np.ndarray
+    levels: tuple[LevelResult, ...]
+
+    @property
+    def success(self) -> bool:
+        """Whether every level was solved."""
+        return all(level.found for level in self.levels)
+
+    @property
+    def solve_time_s(self) -> float:
+        """Total backend time over the levels."""
+        return sum(level.solve_time_s for level in self.levels)
+
+
+SOLVER_OPTIONS: dict[str, dict[str, Any]] = {
+    "osqp": {
+        "eps_abs": 1e-9,
+        "eps_rel": 1e-9,
+        "polish": True,
+        "max_iter": 200000,
+        "verbose": False,
+    },
+    "proxqp": {"eps_abs": 1e-10, "eps_rel": 0.0},
+    "piqp": {"eps_abs": 1e-10, "eps_rel": 1e-10},
+}
+"""Backend settings that bring the ADMM and interior-point backends to active-set accuracy."""
+
+
+class SolverError(CamctlError):
+    """An unknown or uninstalled QP backend."""
+
+
+def check_solver(solver: str) -> None:
+    """Raise SolverError unless qpsolvers has this backend installed."""
+    if solver not in qpsolvers.available_solvers:
+        available = ", ".join(sorted(qpsolvers.available_solvers))
+        raise SolverError(f"solver '{solver}' is not installed; available: {available}")
+
+
+def _cost(tasks: Sequence[Task], n: int, regularization: float) -> tuple[np.ndarray, np.ndarray]:
+    """P and q of 1/2 x'Px + q'x = sum w |A x - b|^2 (+ regularization |x|^2), constant dropped."""
+    P = np.zeros((n, n))
+    q = np.zeros(n)
+    for t in tasks:
+        P += (2.0 * t.weight) * (t.A.T @ t.A)
+        q -= (2.0 * t.weight) * (t.A.T @ t.b)
+    P[np.diag_indices(n)] += 2.0 * regularization
+    return P, q
+
+
+def solve_stack(
+    levels: Sequence[Sequence[Task]],
+    lb: np.ndarray | None = None,
+    ub: np.ndarray | None = None,
+    G: np.ndarray | None = None,
+    h: np.ndarray | None = None,
+    solver: str = "daqp",
+    regularization: float = 1e-12,
+    initvals: np.ndarray | None = None,
+) -> StackResult:
+    """Solve a stack of levels in priority order.
+
+    Args:
+        levels: Levels, highest priority first; each a sequence of tasks.
+        lb: Lower bounds on x (shared by every level).
+        ub: Upper bounds on x.
+        G: Shared linear inequalities G x <= h.
+        h: Their right-hand side.
+        solver: qpsolvers backend name.
+        regularization: Tiny weight on |x|^2 that keeps every level's Hessian positive definite.
+        initvals: Warm start for the first level, where the backend supports it.
+
+    Raises:
+        SolverError: The backend is not installed.
+    """
+    check_solver(solver)
+    n = levels[0][0].A.shape[1]
+    eq_A: list[np.ndarray] = []
+    eq_b: list[np.ndarray] = []
+    in_G: list[np.ndarray] = [] if G is None else [G]
+    in_h: list[np.ndarray] = [] if h is None else [h]
+    results: list[LevelResult] = []
+    x_last = np.full(n, np.nan)
+    warm = initvals
+    for tasks in levels:
+        P, q = _cost(tasks, n, regularization)
+        problem = qpsolvers.Problem(
+            P,
+            q,
+            np.vstack(in_G) if in_G else None,
+            np.concatenate(in_h) if in_h else None,
+            np.vstack(eq_A) if eq_A else None,
+            np.concatenate(eq_b) if eq_b else None,
+            lb,
+            ub,
+        )
+        start = time.perf_counter()
+        solution = qpsolvers.solve_problem(
+            problem, solver=solver, initvals=warm, **SOLVER_OPTIONS.get(solver, {})
+        )
+        elapsed = time.perf_counter() - start
+        found = bool(solution.found) and solution.x is not None and np.all(np.isfinite(solution.x))
+        if not found:
+            results.append(
+                LevelResult(np.full(n, np.nan), np.nan, (), np.zeros(n, dtype=bool), False, elapsed)
+            )
+            break
+        x = np.asarray(solution.x, dtype=float)
+        residual = float(sum(t.weight * np.sum((t.A @ x - t.b) ** 2) for t in tasks))
+        active = np.zeros(n, dtype=bool)
+        if lb is not None:
+            active |= np.abs(x - lb) <= 1e-9
+        if ub is not None:
+            active |= np.abs(x - ub) <= 1e-9
+        tolerances = []
+        for t in tasks:
+            if t.tolerance is None:
+                continue
+            value = t.A @ x
+            if t.tolerance == 0.0:
+                eq_A.append(t.A)
+                eq_b.append(value)
+            else:
+                in_G.append(np.vstack([t.A, -t.A]))
+                in_h.append(np.concatenate([value + t.tolerance, -(value - t.tolerance)]))
+            tolerances.append(float(t.tolerance))
+        results.append(LevelResult(x, residual, tuple(tolerances), active, True, elapsed))
+        x_last = x
+        warm = x
+    return StackResult(x=x_last, levels=tuple(results))

@@ -1,0 +1,1 @@
+"""Max-force search and sweeps over config grids."""
