@@ -24,6 +24,7 @@ from omegaconf.errors import OmegaConfBaseException
 
 from camctl.balance.cmp import CmpParams
 from camctl.balance.zmp_control import ZmpParams
+from camctl.cam.params import CamParams
 from camctl.errors import ConfigError
 from camctl.robot.model import ACTUATOR_SETS
 from camctl.walking.pattern import WalkingParams
@@ -83,11 +84,13 @@ class ControllerConfig:
         gravity_compensation: Add contact-consistent gravity torques to the joint PD.
         upper_body_init_deg: Initial upper-body pose (deg) by joint name; other joints keep
             the keyframe. The authors' CAM initial pose.
+        cam: Parameters of the CAM controllers (qp_cam, hqp_cam).
     """
 
     name: str = "stand"
     gravity_compensation: bool = True
     upper_body_init_deg: dict[str, float] = field(default_factory=dict)
+    cam: CamParams = field(default_factory=CamParams)
 
 
 @dataclass(frozen=True, slots=True)
@@ -151,7 +154,7 @@ class CamctlConfig:
     solver: SolverConfig = field(default_factory=SolverConfig)
 
 
-CONTROLLERS = ("stand", "zmp_only")
+CONTROLLERS = ("stand", "zmp_only", "qp_cam", "hqp_cam")
 """Controller names ``controller.name`` accepts."""
 
 

@@ -32,6 +32,9 @@ class Controller(Protocol):
     def log_values(self, out: np.ndarray) -> None:
         """Write the current values of ``log_columns`` into out."""
 
+    def metrics(self) -> dict[str, float]:
+        """Scalar outcomes of the controller for metrics.csv (QP statistics, ...)."""
+
 
 class StandController:
     """Hold the initial pose under joint PD: no balance control at all.
@@ -57,19 +60,35 @@ class StandController:
     def log_values(self, out: np.ndarray) -> None:
         """No controller columns."""
 
+    def metrics(self) -> dict[str, float]:
+        """No controller metrics."""
+        return {}
+
 
 def _walking(
     cfg: CamctlConfig, robot: Robot, sensors: Sensors, q_init: np.ndarray, n_ticks: int
 ) -> Controller:
-    from camctl.walker import HoldPose, make_walking_controller
+    from camctl.cam.controller import CamUpperBody
+    from camctl.walker import HoldPose, UpperBody, make_walking_controller
 
-    return make_walking_controller(cfg, robot, sensors, q_init, n_ticks, HoldPose())
+    name = cfg.controller.name
+    upper: UpperBody
+    if name == "zmp_only":
+        upper = HoldPose()
+    else:
+        hierarchical = name == "hqp_cam"
+        upper = CamUpperBody(
+            robot, sensors, cfg.controller.cam, hierarchical, cfg.solver.name, q_init, cfg.sim.dt_s
+        )
+    return make_walking_controller(cfg, robot, sensors, q_init, n_ticks, upper)
 
 
 ControllerFactory = Callable[[CamctlConfig, Robot, Sensors, np.ndarray, int], Controller]
 REGISTRY: dict[str, ControllerFactory] = {
     "stand": lambda cfg, robot, sensors, q_init, n_ticks: StandController(robot, q_init),
     "zmp_only": _walking,
+    "qp_cam": _walking,
+    "hqp_cam": _walking,
 }
 
 

@@ -47,6 +47,45 @@ def walking_metrics(
     }
 
 
+POSE_RETURNED_RAD = math.radians(1.0)
+"""Every CAM joint within this of its initial command counts as returned to the initial pose."""
+
+
+def _peak(values: pd.Series) -> float:
+    """The value of largest magnitude, with its sign."""
+    return float(values.iloc[int(values.abs().to_numpy().argmax())]) if len(values) else math.nan
+
+
+def cam_metrics(ts: pd.DataFrame, push_start_s: float, window_s: float = 0.5) -> dict[str, float]:
+    """Metrics of a CAM controller (needs the CAM columns).
+
+    Returns:
+        peak_cam_cmd_y_nms and peak_cam_des_y_nms (signed values of largest magnitude of the
+        commanded CAM A q_dot* and of h_des, y), rms_cam_error_nms (RMS of h_des - A q_dot* in y
+        over ``window_s`` from the push start), pose_return_time_s (from the push start until
+        every CAM joint command is back within 1 deg of its initial value for good; NaN if not).
+    """
+    window = ts[(ts["t_s"] >= push_start_s) & (ts["t_s"] < push_start_s + window_s)]
+    err = window["cam_des_y_nms"] - window["cam_cmd_y_nms"]
+    q_cols = [c for c in ts.columns if c.startswith("q_cmd_")]
+    q = ts[q_cols].to_numpy()
+    away = np.any(np.abs(q - q[0]) > POSE_RETURNED_RAD, axis=1)
+    after = ts["t_s"].to_numpy() >= push_start_s
+    moved = np.nonzero(away & after)[0]
+    if len(moved) == 0:
+        pose_return = 0.0
+    elif moved[-1] == len(ts) - 1:
+        pose_return = math.nan
+    else:
+        pose_return = float(ts["t_s"].iloc[moved[-1] + 1] - push_start_s)
+    return {
+        "peak_cam_cmd_y_nms": _peak(ts["cam_cmd_y_nms"]),
+        "peak_cam_des_y_nms": _peak(ts["cam_des_y_nms"]),
+        "rms_cam_error_nms": float(np.sqrt(np.mean(err**2))) if len(err) else math.nan,
+        "pose_return_time_s": pose_return,
+    }
+
+
 def trial_metrics(
     ts: pd.DataFrame,
     *,

@@ -14,7 +14,7 @@ import pandas as pd
 from camctl.config import CamctlConfig
 from camctl.controllers import make_controller
 from camctl.errors import ConfigError
-from camctl.metrics import trial_metrics, walking_metrics
+from camctl.metrics import cam_metrics, trial_metrics, walking_metrics
 from camctl.robot.model import Robot, load_robot
 from camctl.sim.fall import FallDetector
 from camctl.sim.pd import JointPD
@@ -202,7 +202,10 @@ def run_trial(cfg: CamctlConfig, progress: Callable[[float], None] | None = None
                 cfg.sim.dt_s * cfg.sim.log_every,
             )
         )
+    if "cam_cmd_y_nms" in timeseries:
+        metrics.update(cam_metrics(timeseries, cfg.push.start_s))
     metrics["foot_slip_max_m"] = slip.max_slip_m
+    metrics.update(controller.metrics())
     metrics["fall_reason"] = fall.reason if math.isfinite(fall_time_s) else ""
     return TrialResult(
         timeseries=timeseries, metrics=metrics, fall_reason=str(metrics["fall_reason"])

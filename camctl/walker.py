@@ -28,17 +28,38 @@ LEG_NAMES = ("HipYaw", "HipRoll", "HipPitch", "Knee", "AnklePitch", "AnkleRoll")
 
 
 class UpperBody(Protocol):
-    """The upper-body policy: joint targets of the CAM joints from the desired CAM."""
+    """The upper-body policy: joint targets of the CAM joints from the desired CAM.
+
+    Attributes:
+        log_columns: Its own time-series columns.
+    """
+
+    log_columns: tuple[str, ...]
 
     def update(self, state: RobotState, h_des_nms: np.ndarray, command: JointCommand) -> None:
         """Write upper-body targets into the command."""
+
+    def log_values(self, out: np.ndarray) -> None:
+        """Write the values of ``log_columns``."""
+
+    def metrics(self) -> dict[str, float]:
+        """Scalar outcomes for metrics.csv."""
 
 
 class HoldPose:
     """zmp_only: the upper body holds its initial pose; h_des is computed and logged only."""
 
+    log_columns: tuple[str, ...] = ()
+
     def update(self, state: RobotState, h_des_nms: np.ndarray, command: JointCommand) -> None:
         """Nothing to do: the initial targets stay."""
+
+    def log_values(self, out: np.ndarray) -> None:
+        """No columns."""
+
+    def metrics(self) -> dict[str, float]:
+        """No metrics."""
+        return {}
 
 
 class WalkingController:
@@ -67,7 +88,7 @@ class WalkingController:
         upper_body: The upper-body policy.
     """
 
-    log_columns: tuple[str, ...] = (
+    walker_columns: tuple[str, ...] = (
         "support",
         "step",
         "zmp_ref_x_m",
@@ -136,6 +157,7 @@ class WalkingController:
         self.pelvis_pitch_gain = pelvis_pitch_gain
         self.leg_blend_ticks = max(1, round(leg_blend_s / dt_s))
         self.upper_body = upper_body
+        self.log_columns = self.walker_columns + upper_body.log_columns
         self.command = JointCommand.zeros(jm.n)
         self.command.q_des_rad[:] = q_init_rad
         self.q_start = q_init_rad.copy()
@@ -268,6 +290,11 @@ class WalkingController:
         out[14:16] = cmp.saturated
         out[16:18] = pat.feet_m[k, 0, :2] + offset
         out[18:20] = pat.feet_m[k, 1, :2] + offset
+        self.upper_body.log_values(out[len(self.walker_columns) :])
+
+    def metrics(self) -> dict[str, float]:
+        """The upper body's metrics."""
+        return self.upper_body.metrics()
 
 
 def make_walking_controller(

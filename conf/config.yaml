@@ -5,7 +5,7 @@ defaults:
   - robot: tocabi
   - sim: default
   - push: paper_350n
-  - controller: zmp_only
+  - controller: hqp_cam
   - gains: authors_sim
   - walking: authors
   - balance: authors

@@ -1,0 +1,154 @@
+"""QP-CAM (paper eq. 12) and HQP-CAM (eqs. 13-14) over the 8 CAM joints.
+
+Each tick: A_cam = the x, y angular rows of Pinocchio's centroidal momentum matrix (the
+sensors' one pass) at the CAM joints' columns; q_dot_init = K_init (q_init - q_cmd); bounds
+clamp(K_q (q_lim - q_cmd), -v, v); one stack solved with the configured backend;
+q_cmd += q_dot* dt; q_cmd and q_dot* go to the upper-body PD.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from camctl.cam.params import CamParams
+from camctl.cam.tolerance import cam_tolerance
+from camctl.errors import ConfigError
+from camctl.hqp import Task, solve_stack
+from camctl.hqp.stack import check_solver
+from camctl.robot.joints import CAM_JOINTS
+from camctl.robot.model import Robot
+from camctl.sim.pd import JointCommand
+from camctl.sim.sensors import RobotState, Sensors
+
+ON_FAILURE = ("hold", "zero")
+CAM_LOG_COLUMNS: tuple[str, ...] = (
+    "cam_des_x_nms",
+    "cam_des_y_nms",
+    "cam_cmd_x_nms",
+    "cam_cmd_y_nms",
+    "cam_tolerance_nms",
+    *(f"q_cmd_{name.removesuffix('_Joint')}_rad" for name in CAM_JOINTS),
+)
+
+
+class CamUpperBody:
+    """The upper body of ``qp_cam`` (one level) or ``hqp_cam`` (two levels).
+
+    Args:
+        robot: The loaded robot.
+        sensors: The trial's sensors; their Pinocchio pass provides the CMM.
+        params: Weights, gains, bounds and tolerance.
+        hierarchical: True for HQP-CAM, False for QP-CAM.
+        solver: qpsolvers backend name.
+        q_init_rad: Initial joint positions (actuator order); the CAM joints return to them.
+        dt_s: Tick.
+
+    Raises:
+        ConfigError: An unknown failure policy, a soft range missing or reversed, or a backend
+            that is not installed.
+    """
+
+    log_columns = CAM_LOG_COLUMNS
+
+    def __init__(
+        self,
+        robot: Robot,
+        sensors: Sensors,
+        params: CamParams,
+        hierarchical: bool,
+        solver: str,
+        q_init_rad: np.ndarray,
+        dt_s: float,
+    ) -> None:
+        if params.on_failure not in ON_FAILURE:
+            raise ConfigError(
+                "controller.cam.on_failure",
+                f"unknown policy '{params.on_failure}'; choose one of: {', '.join(ON_FAILURE)}",
+            )
+        try:
+            check_solver(solver)
+        except Exception as exc:
+            raise ConfigError("solver.name", str(exc)) from exc
+        self.sensors = sensors
+        self.params = params
+        self.hierarchical = hierarchical
+        self.solver = solver
+        self.dt = dt_s
+        jm = robot.joints
+        self.idx = jm.groups.cam
+        self.pin_v = jm.pin_v[self.idx]
+        lo, hi = [], []
+        for name in CAM_JOINTS:
+            rng = params.soft_ranges_deg.get(name)
+            if rng is None or len(rng) != 2 or rng[0] >= rng[1]:
+                raise ConfigError(
+                    f"controller.cam.soft_ranges_deg.{name}", "must be [min, max] with min < max"
+                )
+            lo.append(math.radians(rng[0]))
+            hi.append(math.radians(rng[1]))
+        self.q_min = np.array(lo)
+        self.q_max = np.array(hi)
+        self.q_init = q_init_rad[self.idx].copy()
+        self.q_cmd = self.q_init.copy()
+        self.qd_cmd = np.zeros(len(self.idx))
+        self.cam_cmd = np.zeros(2)
+        self.h_des = np.zeros(2)
+        self.tolerance = 0.0
+        self._eye = np.eye(len(self.idx))
+        self._zeros = np.zeros(len(self.idx))
+        self.failures = 0
+        self.solve_times_s: list[float] = []
+
+    def update(self, state: RobotState, h_des_nms: np.ndarray, command: JointCommand) -> None:
+        """Solve this tick's QP or HQP and write q_cmd, q_dot* into the command."""
+        p = self.params
+        A = self.sensors.pin_data.Ag[3:5, self.pin_v]
+        h = np.array(h_des_nms, dtype=float)
+        qd_init = p.k_init_per_s * (self.q_init - self.q_cmd)
+        v = p.velocity_limit_rad_s
+        lb = np.clip(p.k_q_per_s * (self.q_min - self.q_cmd), -v, v)
+        ub = np.clip(p.k_q_per_s * (self.q_max - self.q_cmd), -v, v)
+        if self.hierarchical:
+            self.tolerance = cam_tolerance(
+                float(np.hypot(*h)), p.eps_max_nms, p.eps_h_min_nms, p.eps_h_max_nms
+            )
+            levels = [
+                [Task(A, h, p.w_cam, self.tolerance), Task(self._eye, self._zeros, p.w_q, None)],
+                [Task(self._eye, qd_init, p.w_init)],
+            ]
+        else:
+            tasks = [Task(A, h, p.w_cam), Task(self._eye, qd_init, p.w_init)]
+            if p.w_q > 0.0:
+                tasks.append(Task(self._eye, self._zeros, p.w_q))
+            levels = [tasks]
+        result = solve_stack(levels, lb, ub, solver=self.solver, initvals=self.qd_cmd)
+        self.solve_times_s.append(result.solve_time_s)
+        if not result.success:
+            self.failures += 1
+        if result.levels[0].found:
+            self.qd_cmd[:] = result.x
+        elif p.on_failure == "zero":
+            self.qd_cmd[:] = 0.0
+        self.q_cmd += self.qd_cmd * self.dt
+        self.cam_cmd[:] = A @ self.qd_cmd
+        self.h_des[:] = h
+        command.q_des_rad[self.idx] = self.q_cmd
+        command.qd_des_rad_s[self.idx] = self.qd_cmd
+
+    def log_values(self, out: np.ndarray) -> None:
+        """Desired and commanded CAM, the tolerance and the 8 joint commands."""
+        out[0:2] = self.h_des
+        out[2:4] = self.cam_cmd
+        out[4] = self.tolerance
+        out[5:13] = self.q_cmd
+
+    def metrics(self) -> dict[str, float]:
+        """QP failures and solve-time statistics (us)."""
+        times = np.array(self.solve_times_s) * 1e6
+        return {
+            "qp_failures": float(self.failures),
+            "qp_solve_us_mean": float(times.mean()) if len(times) else math.nan,
+            "qp_solve_us_p99": float(np.percentile(times, 99)) if len(times) else math.nan,
+        }

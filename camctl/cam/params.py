@@ -1,0 +1,51 @@
+"""Parameters of the CAM controllers (fact sheet section 7), all of them config values."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+CAM_SOFT_RANGES_DEG: dict[str, list[float]] = {
+    "Waist2_Joint": [-20.0, 20.0],
+    "Upperbody_Joint": [-20.0, 20.0],
+    "L_Shoulder2_Joint": [-40.0, 40.0],
+    "L_Shoulder3_Joint": [30.0, 80.0],
+    "L_Elbow_Joint": [-110.0, 40.0],
+    "R_Shoulder2_Joint": [-40.0, 40.0],
+    "R_Shoulder3_Joint": [-80.0, -30.0],
+    "R_Elbow_Joint": [-40.0, 110.0],
+}
+"""The authors' soft position ranges of the 8 CAM joints in the HQP (deg)."""
+
+
+@dataclass(frozen=True, slots=True)
+class CamParams:
+    """Weights, gains, bounds and tolerance of the QP-CAM and HQP-CAM controllers.
+
+    Attributes:
+        w_cam: Weight of the CAM task |A q_dot - h_des|^2.
+        w_q: Weight of the velocity regulariser |q_dot|^2 (level 1 of the HQP; QP if > 0).
+        w_init: Weight of the return task |q_dot - q_dot_init|^2 (QP) or of level 2 (HQP).
+        k_init_per_s: q_dot_init = k_init (q_init - q_cmd).
+        k_q_per_s: Position-limit bounds K_q (q_lim - q_cmd).
+        velocity_limit_rad_s: |q_dot| bound of every CAM joint.
+        soft_ranges_deg: Position range of each CAM joint (deg).
+        eps_max_nms: HQP tolerance for small |h_des|.
+        eps_h_min_nms: |h_des| up to which the tolerance is eps_max.
+        eps_h_max_nms: |h_des| from which the tolerance is 0.
+        on_failure: "hold" (keep the last q_dot*) or "zero" when the first level fails.
+    """
+
+    w_cam: float = 2500.0
+    w_q: float = 50.0
+    w_init: float = 2500.0
+    k_init_per_s: float = 20.0
+    k_q_per_s: float = 50.0
+    velocity_limit_rad_s: float = 3.0 * math.pi
+    soft_ranges_deg: dict[str, list[float]] = field(
+        default_factory=lambda: dict(CAM_SOFT_RANGES_DEG)
+    )
+    eps_max_nms: float = 0.4
+    eps_h_min_nms: float = 1.0
+    eps_h_max_nms: float = 3.0
+    on_failure: str = "hold"
