@@ -69,8 +69,9 @@ def test_the_tolerance_is_the_papers_cubic(h, eps):
 def test_the_tolerance_is_smooth_at_both_ends():
     def slope(h):
         return (
-            (cam_tolerance(h + 1e-6, 0.4, 1.0, 3.0) - cam_tolerance(h - 1e-6, 0.4, 1.0, 3.0)) / 2e-6
-        )
+            cam_tolerance(h + 1e-6, 0.4, 1.0, 3.0) - cam_tolerance(h - 1e-6, 0.4, 1.0, 3.0)
+        ) / 2e-6
+
     assert abs(slope(1.0)) < 1e-4 and abs(slope(3.0)) < 1e-4
     assert slope(2.0) == pytest.approx(-0.3, rel=1e-4)
 

@@ -3,8 +3,10 @@
 Level k minimises sum_i w_i |A_i x - b_i|^2 over its tasks, subject to the shared bounds and
 inequalities, and to every task of a higher level staying within +-tolerance of the value it
 had at that level's optimum (eq. 14 of the paper generalised to N levels; a tolerance of 0 is a
-strict hierarchy and becomes an equality constraint). A task whose tolerance is None is a
-regulariser: lower levels do not preserve it. One level is the plain weighted QP.
+strict hierarchy, enforced as a band of +-1e-9 rather than an equality, because equalities
+that coincide with active bounds make quadprog and piqp report failure). A task whose
+tolerance is None is a regulariser: lower levels do not preserve it. One level is the plain
+weighted QP.
 
 Each level is a ``qpsolvers.Problem`` handed to the backend named by ``solver``; nothing wraps
 a backend by hand.
@@ -13,12 +15,14 @@ a backend by hand.
 from __future__ import annotations
 
 import time
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 import qpsolvers
+from qpsolvers.warnings import SparseConversionWarning
 
 from camctl.errors import CamctlError
 
@@ -85,16 +89,21 @@ class StackResult:
         return sum(level.solve_time_s for level in self.levels)
 
 
+# OSQP takes sparse matrices; the 8-variable problems here are dense on purpose.
+warnings.filterwarnings("ignore", category=SparseConversionWarning)
+
+STRICT_BAND = 1e-9
+"""Half-width (task units) of the band that enforces a tolerance of 0."""
 SOLVER_OPTIONS: dict[str, dict[str, Any]] = {
     "osqp": {
         "eps_abs": 1e-9,
         "eps_rel": 1e-9,
-        "polish": True,
+        "polishing": False,
         "max_iter": 200000,
-        "verbose": False,
+        "raise_error": False,
     },
-    "proxqp": {"eps_abs": 1e-10, "eps_rel": 0.0},
-    "piqp": {"eps_abs": 1e-10, "eps_rel": 1e-10},
+    "proxqp": {"eps_abs": 1e-10, "eps_rel": 0.0, "max_iter": 10000},
+    "piqp": {"eps_abs": 1e-10, "eps_rel": 1e-10, "max_iter": 1000},
 }
 """Backend settings that bring the ADMM and interior-point backends to active-set accuracy."""
 
@@ -148,8 +157,6 @@ def solve_stack(
     """
     check_solver(solver)
     n = levels[0][0].A.shape[1]
-    eq_A: list[np.ndarray] = []
-    eq_b: list[np.ndarray] = []
     in_G: list[np.ndarray] = [] if G is None else [G]
     in_h: list[np.ndarray] = [] if h is None else [h]
     results: list[LevelResult] = []
@@ -162,8 +169,8 @@ def solve_stack(
             q,
             np.vstack(in_G) if in_G else None,
             np.concatenate(in_h) if in_h else None,
-            np.vstack(eq_A) if eq_A else None,
-            np.concatenate(eq_b) if eq_b else None,
+            None,
+            None,
             lb,
             ub,
         )
@@ -190,12 +197,9 @@ def solve_stack(
             if t.tolerance is None:
                 continue
             value = t.A @ x
-            if t.tolerance == 0.0:
-                eq_A.append(t.A)
-                eq_b.append(value)
-            else:
-                in_G.append(np.vstack([t.A, -t.A]))
-                in_h.append(np.concatenate([value + t.tolerance, -(value - t.tolerance)]))
+            band = max(t.tolerance, STRICT_BAND)
+            in_G.append(np.vstack([t.A, -t.A]))
+            in_h.append(np.concatenate([value + band, -(value - band)]))
             tolerances.append(float(t.tolerance))
         results.append(LevelResult(x, residual, tuple(tolerances), active, True, elapsed))
         x_last = x
