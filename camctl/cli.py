@@ -11,6 +11,7 @@ import pandas as pd
 import typer
 from rich.console import Console
 from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+from rich.table import Table
 
 from camctl.config import load_config, to_yaml
 from camctl.errors import CamctlError
@@ -43,7 +44,7 @@ OverridesArg = Annotated[
 
 @app.callback()
 def main() -> None:
-    """camctl: humanoid push-recovery experiments (run; sweep, report and bench as they land)."""
+    """camctl: humanoid push-recovery experiments (run, bench; sweep and report as they land)."""
 
 
 def _fail(exc: CamctlError) -> typer.Exit:
@@ -109,6 +110,71 @@ def run(
         f"({m['real_time_factor']:.2f}x real time)\n-> {folder}",
         highlight=False,
     )
+
+
+@app.command()
+def bench(
+    overrides: OverridesArg = None,
+    out: Annotated[
+        Path | None,
+        typer.Option(
+            "--out",
+            help="CSV to write (default: outputs/bench-<time>.csv); a second "
+            "CSV with the backends is written beside it.",
+        ),
+    ] = None,
+    controllers: Annotated[
+        str, typer.Option("--controllers", help="Comma-separated controllers to run.")
+    ] = "zmp_only,qp_cam,hqp_cam",
+) -> None:
+    """Speed of each controller against physics alone, per stage, and QP latency per backend.
+
+    Runs each controller on the scenario (default: the paper's Fig. 6), then the same number of
+    MuJoCo steps under a PD hold, then replays the QPs recorded from the hqp_cam trial on every
+    installed backend. Ratios come from one run on this machine.
+
+    Example: camctl bench sim.duration_s=12 --controllers hqp_cam
+    """
+    from camctl.bench import bench as run_bench
+
+    names = [c.strip() for c in controllers.split(",") if c.strip()]
+    try:
+        for name in names:
+            load_config([*(overrides or []), f"controller={name}"])
+        target = (
+            out
+            if out is not None
+            else Path("outputs") / f"bench-{time.strftime('%Y%m%d-%H%M%S')}.csv"
+        )
+        with err_console.status("bench") as status:
+            table, backends = run_bench(
+                overrides or [], names, progress=lambda msg: status.update(f"bench: {msg}")
+            )
+        target.parent.mkdir(parents=True, exist_ok=True)
+        table.to_csv(target, index=False)
+        backends.to_csv(target.with_name(target.stem + "-backends.csv"), index=False)
+    except CamctlError as exc:
+        raise _fail(exc) from None
+    console.print(
+        _rich_table(
+            "Per tick (us) and against physics alone",
+            table.set_index("controller").T.reset_index(names=""),
+        )
+    )
+    if len(backends):
+        console.print(
+            _rich_table("QP latency per tick (us), problems recorded from hqp_cam", backends)
+        )
+    console.print(f"-> {target}", highlight=False)
+
+
+def _rich_table(title: str, df: pd.DataFrame) -> Table:
+    table = Table(title=title)
+    for column in df.columns:
+        table.add_column(str(column), justify="right")
+    for _, row in df.iterrows():
+        table.add_row(*(f"{v:.3g}" if isinstance(v, float) else str(v) for v in row))
+    return table
 
 
 def _fmt(value: object, unit: str) -> str:

@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 
 from camctl.config import CamctlConfig
-from camctl.controllers import make_controller
+from camctl.controllers import Controller, make_controller
 from camctl.errors import ConfigError
 from camctl.metrics import cam_metrics, trial_metrics, walking_metrics
 from camctl.robot.model import Robot, load_robot
@@ -55,11 +55,17 @@ class TrialResult:
             controller's own.
         metrics: One row of scalar outcomes (see ``camctl.metrics``).
         fall_reason: Why the trial ended early, or "" if it did not.
+        stage_s: Wall time of each stage of the loop over the whole trial: ``state`` (sensors,
+            the Pinocchio pass, fall check), ``controller``, ``pd`` (joint PD, push, logging),
+            ``physics`` (mj_step).
+        ticks: Ticks simulated.
     """
 
     timeseries: pd.DataFrame
     metrics: dict[str, float | bool | str]
     fall_reason: str
+    stage_s: dict[str, float]
+    ticks: int
 
 
 def _gains(cfg: CamctlConfig, robot: Robot) -> tuple[np.ndarray, np.ndarray]:
@@ -90,12 +96,18 @@ def _push(cfg: CamctlConfig, robot: Robot) -> Push:
     return Push.from_seconds(force, p.start_s, p.duration_s, cfg.sim.dt_s, body)
 
 
-def run_trial(cfg: CamctlConfig, progress: Callable[[float], None] | None = None) -> TrialResult:
+def run_trial(
+    cfg: CamctlConfig,
+    progress: Callable[[float], None] | None = None,
+    inspect: Callable[[Controller], None] | None = None,
+) -> TrialResult:
     """Simulate one trial.
 
     Args:
         cfg: A validated configuration.
         progress: Called now and then with the fraction of simulated time done.
+        inspect: Called once with the controller before the first tick (benchmarks use it
+            to record the QPs).
 
     Raises:
         ConfigError: A value that only the loaded model can reject (unknown joint or body).
@@ -138,6 +150,8 @@ def run_trial(cfg: CamctlConfig, progress: Callable[[float], None] | None = None
     n_ticks = round(cfg.sim.duration_s / cfg.sim.dt_s)
     controller = make_controller(cfg, robot, sensors, q_init, n_ticks)
     controller.reset(state)
+    if inspect is not None:
+        inspect(controller)
 
     log_every = cfg.sim.log_every
     columns = BASE_COLUMNS + controller.log_columns
@@ -148,8 +162,12 @@ def run_trial(cfg: CamctlConfig, progress: Callable[[float], None] | None = None
     progress_every = max(1, n_ticks // 100)
 
     slip = FootSlip()
-    wall_start = time.perf_counter()
+    clock = time.perf_counter
+    t_state = t_controller = t_pd = t_physics = 0.0
+    ticks = 0
+    wall_start = clock()
     for tick in range(n_ticks + 1):
+        t0 = clock()
         state = sensors.read(data)
         if fall.fallen(data):
             fall_time_s = state.t_s
@@ -157,7 +175,9 @@ def run_trial(cfg: CamctlConfig, progress: Callable[[float], None] | None = None
         if tick == n_ticks:
             break
         slip.update(state.fz_n, state.sole_pos_in_world_m)
+        t1 = clock()
         command = controller.update(state)
+        t2 = clock()
         data.ctrl[:] = pd_ctrl.compute(
             command.q_des_rad, command.qd_des_rad_s, state.q_rad, state.qd_rad_s, command.tau_ff_nm
         )
@@ -176,10 +196,17 @@ def run_trial(cfg: CamctlConfig, progress: Callable[[float], None] | None = None
             row[18] = push_fx_n
             controller.log_values(row[n_base:])
             n_rows += 1
+        t3 = clock()
         mujoco.mj_step(model, data)
+        t4 = clock()
+        t_state += t1 - t0
+        t_controller += t2 - t1
+        t_pd += t3 - t2
+        t_physics += t4 - t3
+        ticks += 1
         if progress is not None and tick % progress_every == 0:
             progress(tick / n_ticks)
-    wall_time_s = time.perf_counter() - wall_start
+    wall_time_s = clock() - wall_start
     if progress is not None:
         progress(1.0)
 
@@ -208,5 +235,9 @@ def run_trial(cfg: CamctlConfig, progress: Callable[[float], None] | None = None
     metrics.update(controller.metrics())
     metrics["fall_reason"] = fall.reason if math.isfinite(fall_time_s) else ""
     return TrialResult(
-        timeseries=timeseries, metrics=metrics, fall_reason=str(metrics["fall_reason"])
+        timeseries=timeseries,
+        metrics=metrics,
+        fall_reason=str(metrics["fall_reason"]),
+        stage_s={"state": t_state, "controller": t_controller, "pd": t_pd, "physics": t_physics},
+        ticks=ticks,
     )

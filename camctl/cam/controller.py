@@ -9,6 +9,8 @@ q_cmd += q_dot* dt; q_cmd and q_dot* go to the upper-body PD.
 from __future__ import annotations
 
 import math
+import time
+from collections.abc import Callable
 
 import numpy as np
 
@@ -100,9 +102,13 @@ class CamUpperBody:
         self._zeros = np.zeros(len(self.idx))
         self.failures = 0
         self.solve_times_s: list[float] = []
+        self.update_time_s = 0.0
+        self.recorder: Callable[[list[list[Task]], np.ndarray, np.ndarray], None] | None = None
+        """Called with (levels, lb, ub) before each solve when set (benchmarks record the QPs)."""
 
     def update(self, state: RobotState, h_des_nms: np.ndarray, command: JointCommand) -> None:
         """Solve this tick's QP or HQP and write q_cmd, q_dot* into the command."""
+        start = time.perf_counter()
         p = self.params
         A = self.sensors.pin_data.Ag[3:5, self.pin_v]
         h = np.array(h_des_nms, dtype=float)
@@ -123,6 +129,8 @@ class CamUpperBody:
             if p.w_q > 0.0:
                 tasks.append(Task(self._eye, self._zeros, p.w_q))
             levels = [tasks]
+        if self.recorder is not None:
+            self.recorder(levels, lb, ub)
         result = solve_stack(levels, lb, ub, solver=self.solver, initvals=self.qd_cmd)
         self.solve_times_s.append(result.solve_time_s)
         if not result.success:
@@ -136,6 +144,7 @@ class CamUpperBody:
         self.h_des[:] = h
         command.q_des_rad[self.idx] = self.q_cmd
         command.qd_des_rad_s[self.idx] = self.qd_cmd
+        self.update_time_s += time.perf_counter() - start
 
     def log_values(self, out: np.ndarray) -> None:
         """Desired and commanded CAM, the tolerance and the 8 joint commands."""
@@ -145,9 +154,10 @@ class CamUpperBody:
         out[5:13] = self.q_cmd
 
     def metrics(self) -> dict[str, float]:
-        """QP failures and solve-time statistics (us)."""
+        """QP failures, solve-time statistics (us) and the total CAM update time (s)."""
         times = np.array(self.solve_times_s) * 1e6
         return {
+            "cam_update_s": self.update_time_s,
             "qp_failures": float(self.failures),
             "qp_solve_us_mean": float(times.mean()) if len(times) else math.nan,
             "qp_solve_us_p99": float(np.percentile(times, 99)) if len(times) else math.nan,

@@ -1,0 +1,141 @@
+"""Speed: trials against physics alone, cost per tick by stage, QP latency per backend.
+
+Each controller's trial is timed against the same number of MuJoCo steps under a PD hold, its
+loop split by stage, and the QPs recorded from the hqp_cam trial are replayed on every installed
+backend.
+
+All numbers of one report come from one run on one machine, so their ratios are meaningful;
+absolute times are not comparable across machines.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from collections.abc import Callable, Sequence
+
+import mujoco
+import numpy as np
+import pandas as pd
+import qpsolvers
+
+from camctl.cam.controller import CamUpperBody
+from camctl.config import CamctlConfig, load_config
+from camctl.controllers import Controller
+from camctl.hqp import Task, solve_stack
+from camctl.robot.model import load_robot
+from camctl.trial import _gains, run_trial
+
+BACKENDS = ("daqp", "quadprog", "piqp", "proxqp", "osqp")
+Problem = tuple[list[list[Task]], np.ndarray, np.ndarray]
+
+
+def physics_only_s(cfg: CamctlConfig, n_ticks: int) -> float:
+    """Wall time of n_ticks MuJoCo steps of the same model under a joint PD hold (s)."""
+    robot = load_robot(
+        cfg.robot.model, cfg.robot.foot_scale, cfg.robot.actuators, cfg.robot.keyframe
+    )
+    model = robot.mj_model
+    model.opt.timestep = cfg.sim.dt_s
+    data = mujoco.MjData(model)
+    data.qpos[:] = robot.q_keyframe
+    mujoco.mj_forward(model, data)
+    kp, kd = _gains(cfg, robot)
+    qa, va = robot.joints.mj_qpos, robot.joints.mj_dof
+    q0 = robot.q_keyframe[qa]
+    limit = robot.torque_limit_nm
+    start = time.perf_counter()
+    for _ in range(n_ticks):
+        data.ctrl[:] = np.clip(kp * (q0 - data.qpos[qa]) - kd * data.qvel[va], -limit, limit)
+        mujoco.mj_step(model, data)
+    return time.perf_counter() - start
+
+
+def _recorder(problems: list[Problem], every: int) -> Callable[[Controller], None]:
+    """An ``inspect`` hook that records every ``every``-th QP of a CAM controller."""
+
+    def hook(controller: Controller) -> None:
+        upper = getattr(controller, "upper_body", None)
+        if not isinstance(upper, CamUpperBody):
+            return
+        seen = [0]
+
+        def record(levels: list[list[Task]], lb: np.ndarray, ub: np.ndarray) -> None:
+            if seen[0] % every == 0:
+                problems.append((levels, lb.copy(), ub.copy()))
+            seen[0] += 1
+
+        upper.recorder = record
+
+    return hook
+
+
+def bench(
+    overrides: Sequence[str] = (),
+    controllers: Sequence[str] = ("zmp_only", "qp_cam", "hqp_cam"),
+    record_every: int = 20,
+    progress: Callable[[str], None] | None = None,
+) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Benchmark the controllers on one scenario and the QP backends on its recorded problems.
+
+    Args:
+        overrides: Hydra overrides of the scenario (default: the paper's Fig. 6).
+        controllers: Controllers to run.
+        record_every: Record one QP every this many ticks of the hqp_cam trial.
+        progress: Called with a short description before each step.
+
+    Returns:
+        (per-controller table, per-backend table); times per tick in microseconds.
+    """
+    rows = []
+    problems: list[Problem] = []
+    for name in controllers:
+        cfg = load_config([*overrides, f"controller={name}"])
+        if progress is not None:
+            progress(f"trial {name}")
+        hook = _recorder(problems, record_every) if name == "hqp_cam" else None
+        result = run_trial(cfg, inspect=hook)
+        n = result.ticks
+        if progress is not None:
+            progress(f"physics only, {n} steps")
+        physics = physics_only_s(dataclasses.replace(cfg), n)
+        wall = float(result.metrics["wall_time_s"])
+        us = {k: 1e6 * v / n for k, v in result.stage_s.items()}
+        cam_us = 1e6 * float(result.metrics.get("cam_update_s", 0.0)) / n
+        rows.append(
+            {
+                "controller": name,
+                "ticks": n,
+                "wall_s": wall,
+                "real_time_factor": float(result.metrics["real_time_factor"]),
+                "physics_only_s": physics,
+                "wall_over_physics": wall / physics,
+                "state_us": us["state"],
+                "walking_balance_us": us["controller"] - cam_us,
+                "cam_qp_us": cam_us,
+                "pd_log_us": us["pd"],
+                "physics_us": us["physics"],
+                "total_us": 1e6 * wall / n,
+                "survived": bool(result.metrics["survived"]),
+            }
+        )
+    backends = []
+    for backend in [b for b in BACKENDS if b in qpsolvers.available_solvers]:
+        if not problems:
+            break
+        if progress is not None:
+            progress(f"QP latency, {backend}, {len(problems)} problems")
+        times = []
+        for levels, lb, ub in problems:
+            times.append(solve_stack(levels, lb, ub, solver=backend).solve_time_s)
+        t = 1e6 * np.array(times)
+        backends.append(
+            {
+                "backend": backend,
+                "problems": len(t),
+                "mean_us": float(t.mean()),
+                "p50_us": float(np.percentile(t, 50)),
+                "p99_us": float(np.percentile(t, 99)),
+            }
+        )
+    return pd.DataFrame(rows), pd.DataFrame(backends)

@@ -1,0 +1,62 @@
+"""camctl bench: the table it computes is consistent (no timing thresholds)."""
+
+import qpsolvers
+from typer.testing import CliRunner
+
+from camctl.bench import bench
+from camctl.cli import app
+
+
+def test_bench_splits_the_loop_by_stage_and_replays_recorded_qps_on_every_backend():
+    table, backends = bench(
+        ["push=none", "sim.duration_s=0.1"], ["zmp_only", "hqp_cam"], record_every=10
+    )
+    assert list(table["controller"]) == ["zmp_only", "hqp_cam"]
+    for _, row in table.iterrows():
+        assert row["ticks"] == 200
+        stages = (
+            row["state_us"]
+            + row["walking_balance_us"]
+            + row["cam_qp_us"]
+            + row["pd_log_us"]
+            + row["physics_us"]
+        )
+        assert stages <= row["total_us"] * 1.001  # the stages are inside the loop's wall time
+        assert stages >= 0.8 * row["total_us"]  # and they cover most of it
+        assert row["wall_over_physics"] > 0
+    assert table.loc[0, "cam_qp_us"] == 0.0  # zmp_only solves no QP
+    assert table.loc[1, "cam_qp_us"] > 0.0
+    expected = [
+        b
+        for b in ("daqp", "quadprog", "piqp", "proxqp", "osqp")
+        if b in qpsolvers.available_solvers
+    ]
+    assert list(backends["backend"]) == expected
+    assert (backends["problems"] == 20).all()
+    assert (backends["p99_us"] >= backends["p50_us"]).all()
+
+
+def test_bench_cli_writes_both_csvs(tmp_path):
+    out = tmp_path / "bench.csv"
+    result = CliRunner().invoke(
+        app,
+        [
+            "bench",
+            "push=none",
+            "sim.duration_s=0.05",
+            "--controllers",
+            "hqp_cam",
+            "--out",
+            str(out),
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    assert out.is_file() and (tmp_path / "bench-backends.csv").is_file()
+
+
+def test_bench_rejects_an_unknown_controller_with_exit_2(tmp_path):
+    result = CliRunner().invoke(
+        app, ["bench", "--controllers", "hqp", "--out", str(tmp_path / "b.csv")]
+    )
+    assert result.exit_code == 2
+    assert "controller: unknown option 'hqp'" in result.stderr
