@@ -9,12 +9,13 @@ from typing import Annotated
 
 import pandas as pd
 import typer
+import yaml
 from rich.console import Console
 from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 from rich.table import Table
 
 from camctl.config import load_config, to_yaml
-from camctl.errors import CamctlError
+from camctl.errors import CamctlError, ConfigError
 from camctl.run_folder import default_run_dir, run_meta, staged_dir, write_json
 from camctl.trial import run_trial
 
@@ -44,7 +45,7 @@ OverridesArg = Annotated[
 
 @app.callback()
 def main() -> None:
-    """camctl: humanoid push-recovery experiments (run, bench; sweep and report as they land)."""
+    """camctl: humanoid push-recovery experiments (run, sweep, bench; report as it lands)."""
 
 
 def _fail(exc: CamctlError) -> typer.Exit:
@@ -110,6 +111,103 @@ def run(
         f"({m['real_time_factor']:.2f}x real time)\n-> {folder}",
         highlight=False,
     )
+
+
+@app.command()
+def sweep(
+    overrides: OverridesArg = None,
+    out: Annotated[
+        Path | None,
+        typer.Option(
+            "--out",
+            help="Sweep folder; an existing one is resumed (default: outputs/sweep-<time>).",
+        ),
+    ] = None,
+    jobs: Annotated[
+        int | None, typer.Option("--jobs", help="Local worker processes (default: cores).")
+    ] = None,
+    executor: Annotated[
+        str | None, typer.Option("--executor", help="local (default) or dask.")
+    ] = None,
+    scheduler: Annotated[
+        str | None,
+        typer.Option("--scheduler", help="Dask scheduler address; none starts a LocalCluster."),
+    ] = None,
+    axis: Annotated[
+        list[str] | None,
+        typer.Option("--axis", help="KEY=V1,V2,... ; repeat for more axes; replaces sweep.axes."),
+    ] = None,
+) -> None:
+    """Max survived push force for every cell of a grid (default: the paper's Table I).
+
+    Writes trials.csv (every trial, appended as it finishes), table.csv and table.md; a killed
+    sweep resumes when rerun into the same folder. Axes: sweep.axes in conf/sweep/.
+
+    Example: camctl sweep --out outputs/table1 --jobs 2
+    Example: camctl sweep controller=hqp_cam --axis push.duration_s=0.05,0.1,0.2
+    """
+    from camctl.sweep.runner import grid, run_sweep
+    from camctl.sweep.table import write_tables
+
+    extra = [
+        f"sweep.{key}={value}"
+        for key, value in (("jobs", jobs), ("executor", executor), ("scheduler", scheduler))
+        if value is not None
+    ]
+    args = [*(overrides or []), *extra]
+    try:
+        axes = dict(_parse_axis(a) for a in axis) if axis else None
+        cfg = load_config(args)
+        folder = (
+            out if out is not None else Path("outputs") / f"sweep-{time.strftime('%Y%m%d-%H%M%S')}"
+        )
+        resumed = (folder / "trials.csv").is_file()
+        n_cells = len(grid(axes if axes is not None else cfg.sweep.axes))
+        started = time.perf_counter()
+        with Progress(
+            TextColumn("[bold]sweep[/] {task.description}"),
+            BarColumn(),
+            TextColumn("{task.completed}/{task.total} cells"),
+            TimeRemainingColumn(),
+            console=err_console,
+            transient=True,
+        ) as bar:
+            task = bar.add_task("starting", total=n_cells)
+
+            def progress(event: str, cells: int, trials: int) -> None:
+                bar.update(task, completed=cells, description=f"{trials} trials")
+
+            results = run_sweep(args, folder, progress=progress, axes=axes)
+        (folder / "config.yaml").write_text(to_yaml(cfg))
+        write_json(folder / "meta.json", run_meta({"total": time.perf_counter() - started}))
+        table = write_tables(results, folder)
+    except KeyboardInterrupt:
+        err_console.print(
+            "camctl: sweep interrupted; rerun the same command to resume", highlight=False
+        )
+        raise typer.Exit(code=130) from None
+    except CamctlError as exc:
+        raise _fail(exc) from None
+    note = " (resumed)" if resumed else ""
+    console.print((folder / "table.md").read_text(), highlight=False, markup=False)
+    console.print(
+        f"{len(table)} cells{note} in {time.perf_counter() - started:.0f} s -> {folder}",
+        highlight=False,
+    )
+
+
+def _parse_axis(axis: str) -> tuple[str, list[object]]:
+    """KEY=V1,V2,... -> (KEY, [V1, V2, ...]) with YAML-typed values.
+
+    Raises:
+        ConfigError: The axis is not KEY=V1,V2,...
+    """
+    key, sep, values = axis.partition("=")
+    if not sep or not key or not values:
+        raise ConfigError(
+            "--axis", f"'{axis}' is not KEY=V1,V2,...; e.g. robot.foot_scale=1.0,0.85,0.7"
+        )
+    return key, [yaml.safe_load(v) for v in values.split(",")]
 
 
 @app.command()

@@ -31,7 +31,17 @@ from camctl.walking.pattern import WalkingParams
 
 CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
 """The ``conf/`` folder of the project."""
-GROUPS = ("robot", "sim", "push", "controller", "gains", "walking", "balance", "solver")
+GROUPS = (
+    "robot",
+    "sim",
+    "push",
+    "controller",
+    "gains",
+    "walking",
+    "balance",
+    "solver",
+    "sweep",
+)
 """Config groups: each is a folder of ``conf/`` whose files are the group's options."""
 
 
@@ -141,6 +151,35 @@ class GainsConfig:
 
 
 @dataclass(frozen=True, slots=True)
+class SweepConfig:
+    """A max-force sweep over a grid of config values (``camctl sweep``).
+
+    Attributes:
+        axes: Config key -> the values it takes; the grid is their product.
+        lo_n: A force every cell should survive (N); checked first.
+        hi_n: A force every cell should fall under (N); checked first.
+        resolution_n: Resolution of the max force (N).
+        neighbourhood_n: Offsets (N) re-checked below and above the threshold.
+        branch: Simulate each cell's walk up to the push once and branch every force from it.
+        jobs: Local worker processes (0: one per core).
+        executor: ``local`` or ``dask``.
+        scheduler: Dask scheduler address; empty starts a LocalCluster.
+        retries: Dask retries of a trial whose worker died.
+    """
+
+    axes: dict[str, list[Any]] = field(default_factory=dict)
+    lo_n: float = 150.0
+    hi_n: float = 600.0
+    resolution_n: float = 1.0
+    neighbourhood_n: list[float] = field(default_factory=lambda: [5.0, 10.0])
+    branch: bool = True
+    jobs: int = 0
+    executor: str = "local"
+    scheduler: str = ""
+    retries: int = 1
+
+
+@dataclass(frozen=True, slots=True)
 class CamctlConfig:
     """The whole configuration of one trial."""
 
@@ -152,6 +191,7 @@ class CamctlConfig:
     walking: WalkingParams = field(default_factory=WalkingParams)
     balance: BalanceConfig = field(default_factory=BalanceConfig)
     solver: SolverConfig = field(default_factory=SolverConfig)
+    sweep: SweepConfig = field(default_factory=SweepConfig)
 
 
 CONTROLLERS = ("stand", "zmp_only", "qp_cam", "hqp_cam")
@@ -356,6 +396,21 @@ def validate(cfg: CamctlConfig) -> CamctlConfig:
         "balance.cp_velocity_cutoff_hz",
         f"must be > 0, got {cfg.balance.cp_velocity_cutoff_hz}",
     )
+    sw = cfg.sweep
+    _require(
+        0.0 <= sw.lo_n < sw.hi_n,
+        "sweep.lo_n",
+        f"must satisfy 0 <= lo_n < hi_n, got {sw.lo_n}, {sw.hi_n}",
+    )
+    _require(sw.resolution_n > 0.0, "sweep.resolution_n", f"must be > 0, got {sw.resolution_n}")
+    _require(sw.jobs >= 0, "sweep.jobs", f"must be >= 0 (0 = one per core), got {sw.jobs}")
+    _require(
+        sw.executor in ("local", "dask"),
+        "sweep.executor",
+        f"unknown executor '{sw.executor}'; choose one of: local, dask",
+    )
+    for key, values in sw.axes.items():
+        _require(len(values) > 0, f"sweep.axes.{key}", "must list at least one value")
     for joint, gains in cfg.gains.joints.items():
         _require(
             len(gains) == 2 and min(gains) >= 0.0,

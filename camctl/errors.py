@@ -19,6 +19,11 @@ class ConfigError(CamctlError):
     def __init__(self, key: str, message: str) -> None:
         super().__init__(f"{key}: {message}")
         self.key = key
+        self.message = message
+
+    def __reduce__(self) -> tuple[type, tuple[str, str]]:
+        """Pickle with both arguments, so the error crosses process boundaries intact."""
+        return (type(self), (self.key, self.message))
 
 
 class ModelError(CamctlError):

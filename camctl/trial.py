@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import copy
+import dataclasses
 import math
 import time
 from collections.abc import Callable
@@ -96,148 +98,228 @@ def _push(cfg: CamctlConfig, robot: Robot) -> Push:
     return Push.from_seconds(force, p.start_s, p.duration_s, cfg.sim.dt_s, body)
 
 
-def run_trial(
-    cfg: CamctlConfig,
-    progress: Callable[[float], None] | None = None,
-    inspect: Callable[[Controller], None] | None = None,
-) -> TrialResult:
-    """Simulate one trial.
+class Trial:
+    """A trial in progress: robot, MuJoCo data, controller and every state, advanced tick by tick.
+
+    Everything a trial depends on lives in this object, so ``copy.deepcopy`` is a checkpoint.
+    ``branch`` starts a trial with a different push from such a checkpoint taken before the
+    push: that is how a sweep simulates the walk up to the push once per cell.
 
     Args:
         cfg: A validated configuration.
-        progress: Called now and then with the fraction of simulated time done.
         inspect: Called once with the controller before the first tick (benchmarks use it
             to record the QPs).
 
     Raises:
         ConfigError: A value that only the loaded model can reject (unknown joint or body).
     """
-    robot = load_robot(
-        cfg.robot.model, cfg.robot.foot_scale, cfg.robot.actuators, cfg.robot.keyframe
-    )
-    model = robot.mj_model
-    model.opt.timestep = cfg.sim.dt_s
-    data = mujoco.MjData(model)
-    data.qpos[:] = robot.q_keyframe
-    init = cfg.controller.upper_body_init_deg
-    unknown = sorted(set(init) - set(robot.joints.names))
-    if unknown:
-        raise ConfigError(
-            f"controller.upper_body_init_deg.{unknown[0]}", "not a joint of the model"
+
+    def __init__(
+        self, cfg: CamctlConfig, inspect: Callable[[Controller], None] | None = None
+    ) -> None:
+        self.cfg = cfg
+        robot = load_robot(
+            cfg.robot.model, cfg.robot.foot_scale, cfg.robot.actuators, cfg.robot.keyframe
         )
-    for name, deg in init.items():
-        data.qpos[robot.joints.mj_qpos[robot.joints.index([name])[0]]] = math.radians(deg)
-    mujoco.mj_forward(model, data)
-    q_init = data.qpos[robot.joints.mj_qpos].copy()
-
-    kp, kd = _gains(cfg, robot)
-    pd_ctrl = JointPD(kp, kd, robot.torque_limit_nm)
-    push = _push(cfg, robot)
-    fall = FallDetector(
-        model,
-        robot.floor_geom,
-        robot.sole_geoms,
-        robot.pelvis_body,
-        cfg.sim.fall.min_pelvis_height_m,
-        cfg.sim.fall.max_trunk_tilt_deg,
-        cfg.sim.fall.non_sole_contact,
-    )
-    sensors = Sensors(robot, omega_rad_s=1.0)
-    state = sensors.read(data)
-    ankle_z_m = float(np.mean(state.sole_pos_in_world_m[:, 2])) + robot.ankle_height_m
-    sensors.omega_rad_s = math.sqrt(GRAVITY_MPS2 / (state.com_in_world_m[2] - ankle_z_m))
-    state = sensors.read(data)
-    n_ticks = round(cfg.sim.duration_s / cfg.sim.dt_s)
-    controller = make_controller(cfg, robot, sensors, q_init, n_ticks)
-    controller.reset(state)
-    if inspect is not None:
-        inspect(controller)
-
-    log_every = cfg.sim.log_every
-    columns = BASE_COLUMNS + controller.log_columns
-    log = np.full((n_ticks // log_every + 1, len(columns)), np.nan)
-    n_base = len(BASE_COLUMNS)
-    n_rows = 0
-    fall_time_s = math.nan
-    progress_every = max(1, n_ticks // 100)
-
-    slip = FootSlip()
-    clock = time.perf_counter
-    t_state = t_controller = t_pd = t_physics = 0.0
-    ticks = 0
-    wall_start = clock()
-    for tick in range(n_ticks + 1):
-        t0 = clock()
-        state = sensors.read(data)
-        if fall.fallen(data):
-            fall_time_s = state.t_s
-            break
-        if tick == n_ticks:
-            break
-        slip.update(state.fz_n, state.sole_pos_in_world_m)
-        t1 = clock()
-        command = controller.update(state)
-        t2 = clock()
-        data.ctrl[:] = pd_ctrl.compute(
-            command.q_des_rad, command.qd_des_rad_s, state.q_rad, state.qd_rad_s, command.tau_ff_nm
-        )
-        push_fx_n = push.apply(data.xfrc_applied, tick)
-        if tick % log_every == 0:
-            row = log[n_rows]
-            row[0] = tick * cfg.sim.dt_s
-            row[1] = state.base_pos_in_world_m[2]
-            row[2:5] = state.com_in_world_m
-            row[5:7] = state.com_vel_in_world_m_s[:2]
-            row[7:9] = state.cp_in_world_m
-            row[9:11] = command.cp_ref_in_world_m
-            row[11:13] = state.zmp_in_world_m[:2]
-            row[13:16] = state.cam_in_world_nms
-            row[16:18] = state.fz_n
-            row[18] = push_fx_n
-            controller.log_values(row[n_base:])
-            n_rows += 1
-        t3 = clock()
-        mujoco.mj_step(model, data)
-        t4 = clock()
-        t_state += t1 - t0
-        t_controller += t2 - t1
-        t_pd += t3 - t2
-        t_physics += t4 - t3
-        ticks += 1
-        if progress is not None and tick % progress_every == 0:
-            progress(tick / n_ticks)
-    wall_time_s = clock() - wall_start
-    if progress is not None:
-        progress(1.0)
-
-    timeseries = pd.DataFrame(log[:n_rows], columns=list(columns))
-    metrics = trial_metrics(
-        timeseries,
-        fall_time_s=fall_time_s,
-        push_start_s=cfg.push.start_s,
-        simulated_s=float(data.time),
-        wall_time_s=wall_time_s,
-    )
-    if "zmp_des_x_m" in timeseries:
-        w = cfg.walking
-        metrics.update(
-            walking_metrics(
-                timeseries,
-                w.stand_s,
-                w.stand_s + w.n_steps * w.step_s,
-                cfg.push.start_s,
-                cfg.sim.dt_s * cfg.sim.log_every,
+        self.robot = robot
+        model = robot.mj_model
+        model.opt.timestep = cfg.sim.dt_s
+        data = mujoco.MjData(model)
+        data.qpos[:] = robot.q_keyframe
+        init = cfg.controller.upper_body_init_deg
+        unknown = sorted(set(init) - set(robot.joints.names))
+        if unknown:
+            raise ConfigError(
+                f"controller.upper_body_init_deg.{unknown[0]}", "not a joint of the model"
             )
+        for name, deg in init.items():
+            data.qpos[robot.joints.mj_qpos[robot.joints.index([name])[0]]] = math.radians(deg)
+        mujoco.mj_forward(model, data)
+        self.data = data
+        q_init = data.qpos[robot.joints.mj_qpos].copy()
+
+        kp, kd = _gains(cfg, robot)
+        self.pd = JointPD(kp, kd, robot.torque_limit_nm)
+        self.push = _push(cfg, robot)
+        self.fall = FallDetector(
+            model,
+            robot.floor_geom,
+            robot.sole_geoms,
+            robot.pelvis_body,
+            cfg.sim.fall.min_pelvis_height_m,
+            cfg.sim.fall.max_trunk_tilt_deg,
+            cfg.sim.fall.non_sole_contact,
         )
-    if "cam_cmd_y_nms" in timeseries:
-        metrics.update(cam_metrics(timeseries, cfg.push.start_s))
-    metrics["foot_slip_max_m"] = slip.max_slip_m
-    metrics.update(controller.metrics())
-    metrics["fall_reason"] = fall.reason if math.isfinite(fall_time_s) else ""
-    return TrialResult(
-        timeseries=timeseries,
-        metrics=metrics,
-        fall_reason=str(metrics["fall_reason"]),
-        stage_s={"state": t_state, "controller": t_controller, "pd": t_pd, "physics": t_physics},
-        ticks=ticks,
-    )
+        self.sensors = Sensors(robot, omega_rad_s=1.0)
+        state = self.sensors.read(data)
+        ankle_z_m = float(np.mean(state.sole_pos_in_world_m[:, 2])) + robot.ankle_height_m
+        self.sensors.omega_rad_s = math.sqrt(GRAVITY_MPS2 / (state.com_in_world_m[2] - ankle_z_m))
+        state = self.sensors.read(data)
+        self.n_ticks = round(cfg.sim.duration_s / cfg.sim.dt_s)
+        self.controller = make_controller(cfg, robot, self.sensors, q_init, self.n_ticks)
+        self.controller.reset(state)
+        if inspect is not None:
+            inspect(self.controller)
+
+        self.columns = BASE_COLUMNS + self.controller.log_columns
+        self.log = np.full((self.n_ticks // cfg.sim.log_every + 1, len(self.columns)), np.nan)
+        self.n_rows = 0
+        self.tick = 0
+        self.fall_time_s = math.nan
+        self.done = False
+        self.slip = FootSlip()
+        self.stage_s = {"state": 0.0, "controller": 0.0, "pd": 0.0, "physics": 0.0}
+        self.wall_s = 0.0
+
+    def branch(self, cfg: CamctlConfig) -> Trial:
+        """A copy of this trial that continues with the push of ``cfg``.
+
+        Raises:
+            ConfigError: ``cfg`` differs from this trial's in more than ``push.force_n``, or
+                the push has already started.
+        """
+        if (
+            dataclasses.replace(cfg, push=self.cfg.push) != self.cfg
+            or dataclasses.replace(cfg.push, force_n=self.cfg.push.force_n) != self.cfg.push
+        ):
+            raise ConfigError("push.force_n", "a branch may change the push force and nothing else")
+        if self.tick > self.push.start_tick:
+            raise ConfigError(
+                "push.start_s",
+                f"the trial is at tick {self.tick}, past the push start; cannot branch",
+            )
+        child = copy.deepcopy(self)
+        child.cfg = cfg
+        child.push = _push(cfg, child.robot)
+        return child
+
+    def run(
+        self, until_tick: int | None = None, progress: Callable[[float], None] | None = None
+    ) -> Trial:
+        """Advance to ``until_tick`` (default: the end), or until the robot falls.
+
+        Returns:
+            self, for chaining.
+        """
+        end = self.n_ticks if until_tick is None else min(until_tick, self.n_ticks)
+        cfg, data, sensors, controller = self.cfg, self.data, self.sensors, self.controller
+        model = self.robot.mj_model
+        log, log_every, dt = self.log, cfg.sim.log_every, cfg.sim.dt_s
+        n_base = len(BASE_COLUMNS)
+        progress_every = max(1, self.n_ticks // 100)
+        clock = time.perf_counter
+        t_state = t_controller = t_pd = t_physics = 0.0
+        wall_start = clock()
+        while not self.done and self.tick <= end:
+            tick = self.tick
+            t0 = clock()
+            state = sensors.read(data)
+            if self.fall.fallen(data):
+                self.fall_time_s = state.t_s
+                self.done = True
+                break
+            if tick == self.n_ticks:
+                self.done = True
+                break
+            if tick == end:
+                break
+            self.slip.update(state.fz_n, state.sole_pos_in_world_m)
+            t1 = clock()
+            command = controller.update(state)
+            t2 = clock()
+            data.ctrl[:] = self.pd.compute(
+                command.q_des_rad,
+                command.qd_des_rad_s,
+                state.q_rad,
+                state.qd_rad_s,
+                command.tau_ff_nm,
+            )
+            push_fx_n = self.push.apply(data.xfrc_applied, tick)
+            if tick % log_every == 0:
+                row = log[self.n_rows]
+                row[0] = tick * dt
+                row[1] = state.base_pos_in_world_m[2]
+                row[2:5] = state.com_in_world_m
+                row[5:7] = state.com_vel_in_world_m_s[:2]
+                row[7:9] = state.cp_in_world_m
+                row[9:11] = command.cp_ref_in_world_m
+                row[11:13] = state.zmp_in_world_m[:2]
+                row[13:16] = state.cam_in_world_nms
+                row[16:18] = state.fz_n
+                row[18] = push_fx_n
+                controller.log_values(row[n_base:])
+                self.n_rows += 1
+            t3 = clock()
+            mujoco.mj_step(model, data)
+            t4 = clock()
+            t_state += t1 - t0
+            t_controller += t2 - t1
+            t_pd += t3 - t2
+            t_physics += t4 - t3
+            self.tick += 1
+            if progress is not None and tick % progress_every == 0:
+                progress(tick / self.n_ticks)
+        self.wall_s += clock() - wall_start
+        for key, value in (
+            ("state", t_state),
+            ("controller", t_controller),
+            ("pd", t_pd),
+            ("physics", t_physics),
+        ):
+            self.stage_s[key] += value
+        if progress is not None and self.done:
+            progress(1.0)
+        return self
+
+    def result(self) -> TrialResult:
+        """The time series and metrics of the trial so far."""
+        cfg = self.cfg
+        timeseries = pd.DataFrame(self.log[: self.n_rows], columns=list(self.columns))
+        metrics = trial_metrics(
+            timeseries,
+            fall_time_s=self.fall_time_s,
+            push_start_s=cfg.push.start_s,
+            simulated_s=float(self.data.time),
+            wall_time_s=self.wall_s,
+        )
+        if "zmp_des_x_m" in timeseries:
+            w = cfg.walking
+            metrics.update(
+                walking_metrics(
+                    timeseries,
+                    w.stand_s,
+                    w.stand_s + w.n_steps * w.step_s,
+                    cfg.push.start_s,
+                    cfg.sim.dt_s * cfg.sim.log_every,
+                )
+            )
+        if "cam_cmd_y_nms" in timeseries:
+            metrics.update(cam_metrics(timeseries, cfg.push.start_s))
+        metrics["foot_slip_max_m"] = self.slip.max_slip_m
+        metrics.update(self.controller.metrics())
+        metrics["fall_reason"] = self.fall.reason if math.isfinite(self.fall_time_s) else ""
+        return TrialResult(
+            timeseries=timeseries,
+            metrics=metrics,
+            fall_reason=str(metrics["fall_reason"]),
+            stage_s=dict(self.stage_s),
+            ticks=self.tick,
+        )
+
+
+def run_trial(
+    cfg: CamctlConfig,
+    progress: Callable[[float], None] | None = None,
+    inspect: Callable[[Controller], None] | None = None,
+) -> TrialResult:
+    """Simulate one trial from t = 0 to the end or the fall.
+
+    Args:
+        cfg: A validated configuration.
+        progress: Called now and then with the fraction of simulated time done.
+        inspect: Called once with the controller before the first tick.
+
+    Raises:
+        ConfigError: A value that only the loaded model can reject (unknown joint or body).
+    """
+    return Trial(cfg, inspect).run(progress=progress).result()

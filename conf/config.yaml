@@ -10,4 +10,5 @@ defaults:
   - walking: authors
   - balance: authors
   - solver: daqp
+  - sweep: table1
   - _self_

@@ -1,0 +1,74 @@
+"""trials.csv: one row per finished trial, append-only, so a killed sweep resumes.
+
+Each row is written with a single ``os.write`` of one whole line on a file opened for appending,
+then fsync'ed: a sweep killed at any moment loses at most the trials in flight, and a partly
+written last line (power loss) is ignored on reading.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+import os
+from pathlib import Path
+
+COLUMNS = (
+    "cell",
+    "force_n",
+    "survived",
+    "fall_time_s",
+    "peak_cp_error_m",
+    "min_cp_x_m",
+    "peak_cam_cmd_y_nms",
+    "rms_cam_error_nms",
+    "qp_failures",
+    "wall_time_s",
+)
+
+
+class TrialLog:
+    """The trials of a sweep folder: what is done, and appending what finishes.
+
+    Args:
+        path: ``trials.csv`` in the sweep folder (created with a header if missing).
+    """
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        self.rows: dict[tuple[str, float], dict[str, str]] = {}
+        if path.is_file():
+            with path.open(newline="") as f:
+                for row in csv.DictReader(f):
+                    if None in row.values() or row.get("survived") not in ("True", "False"):
+                        continue  # a line cut short by a kill
+                    self.rows[(row["cell"], float(row["force_n"]))] = row
+        else:
+            self._write_line(COLUMNS)
+
+    def _write_line(self, values: tuple[object, ...] | list[object]) -> None:
+        buffer = io.StringIO()
+        csv.writer(buffer, lineterminator="\n").writerow(values)
+        fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+        try:
+            os.write(fd, buffer.getvalue().encode())
+            os.fsync(fd)
+        finally:
+            os.close(fd)
+
+    def outcome(self, cell: str, force_n: float) -> bool | None:
+        """Whether this trial survived, or None if it has not been run."""
+        row = self.rows.get((cell, float(force_n)))
+        return None if row is None else row["survived"] == "True"
+
+    def append(self, cell: str, force_n: float, metrics: dict[str, object]) -> None:
+        """Record a finished trial (at most once per cell and force)."""
+        key = (cell, float(force_n))
+        if key in self.rows:
+            return
+        values: list[object] = [cell, float(force_n)]
+        for column in COLUMNS[2:]:
+            value = metrics.get(column, math.nan)
+            values.append(value)
+        self._write_line(values)
+        self.rows[key] = {c: str(v) for c, v in zip(COLUMNS, values, strict=True)}

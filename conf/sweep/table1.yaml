@@ -1,0 +1,14 @@
+# The paper's Table I: the largest -x push (0.1 s from 7.5 s) survived, to 1 N, per controller
+# and foot size. Any config key can be an axis; values are override values.
+axes:
+  controller: [zmp_only, qp_cam, hqp_cam]
+  robot.foot_scale: [1.0, 0.85, 0.7]
+lo_n: 150.0            # a force every cell should survive (checked)
+hi_n: 600.0            # a force every cell should fall under (checked)
+resolution_n: 1.0
+neighbourhood_n: [5.0, 10.0]   # re-checked around the threshold to expose non-monotone outcomes
+branch: true           # simulate each cell's walk up to the push once and branch every force
+jobs: 0                # local worker processes; 0 = the number of cores
+executor: local        # local | dask
+scheduler: ""          # dask scheduler address; empty = a LocalCluster on this machine
+retries: 1             # dask: a trial whose worker died is retried this many times

@@ -1,0 +1,114 @@
+"""camctl sweep: tables, resumption after SIGINT / SIGKILL, the Dask executor."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pandas as pd
+import pytest
+
+from camctl.sweep.executors import DaskExecutor, LocalExecutor
+from camctl.sweep.runner import run_sweep
+from camctl.sweep.table import write_tables
+
+# A quick grid: PD-only standing, pushed 0.3 s in, 0.5 s to fall or not; 100 N resolution.
+QUICK = [
+    "controller=stand",
+    "push.start_s=0.3",
+    "sim.duration_s=0.8",
+    "sweep.lo_n=0",
+    "sweep.hi_n=3000",
+    "sweep.resolution_n=100",
+    "sweep.neighbourhood_n=[100]",
+]
+AXES = {"robot.foot_scale": [1.0, 0.7]}
+
+
+def quick_table(folder, executor):
+    results = run_sweep(QUICK, folder, executor=executor, axes=AXES)
+    return write_tables(results, folder), pd.read_csv(folder / "trials.csv")
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("reference")
+    pool = LocalExecutor(2)
+    try:
+        return quick_table(folder, pool)
+    finally:
+        pool.close()
+
+
+def test_the_sweep_brackets_each_cell_to_its_resolution(reference):
+    table, trials = reference
+    assert list(table["robot.foot_scale"]) == [1.0, 0.7]
+    assert ((table["min_fallen_n"] - table["max_force_n"]) <= 100).all()
+    assert table["monotone"].all()
+    assert ((table["max_force_n"] > 0) & (table["min_fallen_n"] < 3000)).all()  # inside the bracket
+    assert not trials.duplicated(["cell", "force_n"]).any()
+
+
+def test_a_rerun_into_a_finished_folder_runs_nothing(reference, tmp_path):
+    table, trials = reference
+    trials.to_csv(tmp_path / "trials.csv", index=False)
+
+    class NoWork:
+        workers = 2
+
+        def submit(self, *args):
+            raise AssertionError("a finished sweep must not run trials again")
+
+    rerun = write_tables(run_sweep(QUICK, tmp_path, executor=NoWork(), axes=AXES), tmp_path)
+    pd.testing.assert_frame_equal(rerun, table)
+
+
+@pytest.mark.slow
+def test_a_dask_local_cluster_gives_the_same_table(reference, tmp_path):
+    pytest.importorskip("dask.distributed")
+    table, _ = reference
+    dask = DaskExecutor(jobs=2)
+    try:
+        assert dask.workers == 2
+        dask_table, _ = quick_table(tmp_path, dask)
+    finally:
+        dask.close()
+    pd.testing.assert_frame_equal(dask_table, table)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGKILL])
+def test_a_killed_sweep_resumes_without_repeating_a_trial(reference, tmp_path, sig):
+    table, _ = reference
+    command = [
+        sys.executable,
+        "-m",
+        "camctl.cli",
+        "sweep",
+        *QUICK,
+        "--axis",
+        "robot.foot_scale=1.0,0.7",
+        "--jobs",
+        "2",
+        "--out",
+        str(tmp_path),
+    ]
+    process = subprocess.Popen(
+        command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
+    )
+    trials = tmp_path / "trials.csv"
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline:
+        if trials.is_file() and len(trials.read_text().splitlines()) > 5:
+            break
+        time.sleep(0.2)
+    os.killpg(process.pid, sig) if sig == signal.SIGKILL else process.send_signal(sig)
+    process.wait(timeout=60)
+    done_before = len(pd.read_csv(trials))
+    assert 0 < done_before
+    finished = subprocess.run(command, capture_output=True, text=True, timeout=300)
+    assert finished.returncode == 0, finished.stderr
+    resumed = pd.read_csv(trials)
+    assert not resumed.duplicated(["cell", "force_n"]).any()
+    pd.testing.assert_frame_equal(pd.read_csv(tmp_path / "table.csv"), table)
