@@ -45,7 +45,7 @@ OverridesArg = Annotated[
 
 @app.callback()
 def main() -> None:
-    """camctl: humanoid push-recovery experiments (run, sweep, bench; report as it lands)."""
+    """camctl: humanoid push-recovery experiments: run, sweep, report, bench."""
 
 
 def _fail(exc: CamctlError) -> typer.Exit:
@@ -208,6 +208,31 @@ def _parse_axis(axis: str) -> tuple[str, list[object]]:
             "--axis", f"'{axis}' is not KEY=V1,V2,...; e.g. robot.foot_scale=1.0,0.85,0.7"
         )
     return key, [yaml.safe_load(v) for v in values.split(",")]
+
+
+@app.command()
+def report(
+    folders: Annotated[
+        list[Path],
+        typer.Argument(help="Run and sweep folders (searched recursively).", show_default=False),
+    ],
+    out: Annotated[Path, typer.Option("--out", help="Report folder.")] = Path("outputs/report"),
+) -> None:
+    """Figures (PNG and PDF) and report.md from run and sweep folders, beside the paper's numbers.
+
+    From run folders: desired vs commanded CAM and reference vs measured CP for every push force
+    (the paper's Figs. 6-7), and the QP weight-ratio ablation; from sweep folders: Table I.
+
+    Example: camctl report reports/paper/fig6 reports/paper/table1 --out reports/paper
+    """
+    from camctl.report.build import build_report
+
+    try:
+        written = build_report(folders, out)
+    except CamctlError as exc:
+        raise _fail(exc) from None
+    for path in written:
+        console.print(f"-> {path}", highlight=False)
 
 
 @app.command()

@@ -1,0 +1,119 @@
+"""camctl report: every figure the folders support, and report.md tying them together."""
+
+from __future__ import annotations
+
+import math
+from collections import defaultdict
+from pathlib import Path
+
+import pandas as pd
+
+from camctl.report.figures import ablation_figure, cam_and_cp_figure, save, table_figure
+from camctl.report.folders import Run, find_folders
+
+PAPER_FIG = {
+    350.0: {"hqp_cam": (-9.4, 0.12), "qp_cam": (-7.3, 0.58)},
+    317.0: {"hqp_cam": (-7.3, 0.12), "qp_cam": (-6.8, 0.56)},
+}
+"""Peak commanded CAM y and RMS CAM error (N m s) of the paper's Figs. 6 and 7."""
+FIGURE_OF_FORCE = {350.0: " (the paper's Fig. 6)", 317.0: " (the paper's Fig. 7)"}
+PAPER_ABLATION = {"qp_cam 5:1": -7.8, "qp_cam 10:1": -8.1, "hqp_cam": -9.4, "qp_cam": -7.3}
+
+
+def _fmt(value: object, digits: int = 2) -> str:
+    return f"{value:.{digits}f}" if isinstance(value, float) and math.isfinite(value) else "-"
+
+
+def build_report(folders: list[Path], out: Path) -> list[Path]:
+    """Write the figures (PNG and PDF) and report.md into ``out``; return the files written.
+
+    Raises:
+        ReportError: A folder is neither a run nor a sweep folder.
+    """
+    runs, sweeps = find_folders(folders)
+    out.mkdir(parents=True, exist_ok=True)
+    written: list[Path] = []
+    md = [
+        "# camctl report",
+        "",
+        f"Regenerate: `camctl report {' '.join(str(f) for f in folders)} --out {out}`",
+        "",
+    ]
+
+    by_force: dict[float, list[Run]] = defaultdict(list)
+    for run in runs:
+        by_force[run.force_n].append(run)
+    order = {"hqp_cam": 0, "qp_cam": 1, "zmp_only": 2}
+    for force, group in sorted(by_force.items(), reverse=True):
+        paper_runs = sorted((r for r in group if r.label in order), key=lambda r: order[r.label])
+        if paper_runs:
+            name = f"cam_cp_{force:.0f}n"
+            written += save(cam_and_cp_figure(paper_runs), out, name)
+            md += [
+                f"## {force:.0f} N push{FIGURE_OF_FORCE.get(force, '')}",
+                "",
+                f"![]({name}.png)",
+                "",
+                "| controller | outcome | peak commanded CAM y (N m s) | RMS CAM error, 0.5 s "
+                "(N m s) | paper peak / RMS | min CP x - ref (cm) | run folder |",
+                "|---|---|---|---|---|---|---|",
+            ]
+            for r in paper_runs:
+                m = r.metrics
+                outcome = (
+                    "survives" if bool(m["survived"]) else f"falls at {m['fall_time_s']:.2f} s"
+                )
+                paper = PAPER_FIG.get(force, {}).get(r.controller)
+                paper_s = (
+                    f"{paper[0]} / {paper[1]}"
+                    if paper
+                    else ("falls" if r.controller == "zmp_only" else "-")
+                )
+                ts = r.timeseries
+                window = ts[(ts["t_s"] >= 7.5) & (ts["t_s"] < 8.5)]
+                min_cp = (
+                    100 * float((window["cp_x_m"] - window["cp_ref_x_m"]).min())
+                    if len(window)
+                    else math.nan
+                )
+                md.append(
+                    f"| {r.label} | {outcome} | {_fmt(m.get('peak_cam_cmd_y_nms'))} | "
+                    f"{_fmt(m.get('rms_cam_error_nms'), 3)} | {paper_s} | {_fmt(min_cp, 1)} | "
+                    f"`{r.path}` |"
+                )
+            md.append("")
+        ablation = sorted(
+            (r for r in group if r.controller in ("qp_cam", "hqp_cam")),
+            key=lambda r: (r.controller != "hqp_cam", r.label),
+        )
+        if len({r.label for r in ablation}) >= 3:
+            name = f"weight_ratio_{force:.0f}n"
+            written += save(ablation_figure(ablation), out, name)
+            md += [
+                f"## QP weight ratio, {force:.0f} N",
+                "",
+                f"![]({name}.png)",
+                "",
+                "| controller | outcome | peak commanded CAM y (N m s) | paper | pose return (s) |",
+                "|---|---|---|---|---|",
+            ]
+            for r in ablation:
+                m = r.metrics
+                md.append(
+                    f"| {r.label} | {'survives' if bool(m['survived']) else 'falls'} | "
+                    f"{_fmt(m.get('peak_cam_cmd_y_nms'))} | {PAPER_ABLATION.get(r.label, '-')} | "
+                    f"{_fmt(m.get('pose_return_time_s'))} |"
+                )
+            md.append("")
+
+    for i, folder in enumerate(sweeps):
+        table = pd.read_csv(folder / "table.csv")
+        md += [f"## Sweep `{folder}`", ""]
+        if {"controller", "robot.foot_scale"} <= set(table.columns):
+            name = "table1" if i == 0 else f"table1_{i}"
+            written += save(table_figure(table), out, name)
+            md += [f"![]({name}.png)", ""]
+        md += [(folder / "table.md").read_text(), ""]
+    report = out / "report.md"
+    report.write_text("\n".join(md) + "\n")
+    return [*written, report]

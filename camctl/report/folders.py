@@ -1,0 +1,86 @@
+"""Find and read run and sweep folders."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import pandas as pd
+import yaml
+
+from camctl.errors import CamctlError
+
+
+class ReportError(CamctlError):
+    """A folder given to camctl report is neither a run nor a sweep folder."""
+
+
+@dataclass(frozen=True, slots=True)
+class Run:
+    """A run folder.
+
+    Attributes:
+        path: The folder.
+        controller: controller.name of its config.
+        force_n: push.force_n of its config.
+        config: The resolved config (nested dict).
+        timeseries: Its time series.
+        metrics: Its metrics row.
+    """
+
+    path: Path
+    controller: str
+    force_n: float
+    config: dict
+    timeseries: pd.DataFrame
+    metrics: pd.Series
+
+    @property
+    def label(self) -> str:
+        """controller, with the QP weight ratio where it is not 1:1."""
+        cam = self.config.get("controller", {}).get("cam", {})
+        if self.controller == "qp_cam" and cam.get("w_init"):
+            ratio = cam["w_cam"] / cam["w_init"]
+            if abs(ratio - 1.0) > 1e-9:
+                return f"qp_cam {ratio:g}:1"
+        return self.controller
+
+
+def find_folders(paths: list[Path]) -> tuple[list[Run], list[Path]]:
+    """Every run folder (has timeseries.csv) and sweep folder (has table.csv) under paths.
+
+    Raises:
+        ReportError: A path does not exist or holds neither.
+    """
+    runs: list[Run] = []
+    sweeps: list[Path] = []
+    for root in paths:
+        if not root.exists():
+            raise ReportError(f"{root}: no such folder")
+        candidates = [root, *sorted(p for p in root.rglob("*") if p.is_dir())]
+        found = False
+        for folder in candidates:
+            if (folder / "timeseries.csv").is_file() and (folder / "config.yaml").is_file():
+                runs.append(read_run(folder))
+                found = True
+            elif (folder / "table.csv").is_file():
+                sweeps.append(folder)
+                found = True
+        if not found:
+            raise ReportError(
+                f"{root}: holds no run folder (timeseries.csv) and no sweep folder (table.csv)"
+            )
+    return runs, sweeps
+
+
+def read_run(folder: Path) -> Run:
+    """Read one run folder."""
+    config = yaml.safe_load((folder / "config.yaml").read_text())
+    return Run(
+        path=folder,
+        controller=str(config["controller"]["name"]),
+        force_n=float(config["push"]["force_n"]),
+        config=config,
+        timeseries=pd.read_csv(folder / "timeseries.csv"),
+        metrics=pd.read_csv(folder / "metrics.csv").iloc[0],
+    )
