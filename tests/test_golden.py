@@ -1,0 +1,33 @@
+"""The 2 kHz loop reproduces a stored trace: any change of results is a deliberate one.
+
+tests/data/golden_hqp_cam.csv was written by the loop before its speed work (hqp_cam, a 350 N
+push at 1.0 s of a 1.6 s trial, 0.5 s stand). Regenerate it only when a change of results is
+intended, and say so in the commit.
+"""
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from camctl.config import load_config
+from camctl.trial import run_trial
+
+GOLDEN = Path(__file__).parent / "data" / "golden_hqp_cam.csv"
+OVERRIDES = [
+    "controller=hqp_cam",
+    "push.start_s=1.0",
+    "push.force_n=350",
+    "sim.duration_s=1.6",
+    "walking.stand_s=0.5",
+]
+
+
+def test_the_loop_reproduces_the_golden_trace():
+    golden = pd.read_csv(GOLDEN)
+    ts = run_trial(load_config(OVERRIDES)).timeseries[golden.columns]
+    assert len(ts) == len(golden)
+    np.testing.assert_allclose(
+        ts.to_numpy(), golden.to_numpy(), rtol=1e-9, atol=1e-9, equal_nan=True
+    )
+    assert golden["cam_cmd_y_nms"].min() < -1.0  # the trace does exercise the HQP
