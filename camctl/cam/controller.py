@@ -98,7 +98,6 @@ class CamUpperBody:
         self.cam_cmd = np.zeros(2)
         self.h_des = np.zeros(2)
         self.tolerance = 0.0
-        self._eye = np.eye(len(self.idx))
         self._zeros = np.zeros(len(self.idx))
         self.failures = 0
         self.solve_times_s: list[float] = []
@@ -121,13 +120,13 @@ class CamUpperBody:
                 float(np.hypot(*h)), p.eps_max_nms, p.eps_h_min_nms, p.eps_h_max_nms
             )
             levels = [
-                [Task(A, h, p.w_cam, self.tolerance), Task(self._eye, self._zeros, p.w_q, None)],
-                [Task(self._eye, qd_init, p.w_init)],
+                [Task(A, h, p.w_cam, self.tolerance), Task(None, self._zeros, p.w_q, None)],
+                [Task(None, qd_init, p.w_init)],
             ]
         else:
-            tasks = [Task(A, h, p.w_cam), Task(self._eye, qd_init, p.w_init)]
+            tasks = [Task(A, h, p.w_cam), Task(None, qd_init, p.w_init)]
             if p.w_q > 0.0:
-                tasks.append(Task(self._eye, self._zeros, p.w_q))
+                tasks.append(Task(None, self._zeros, p.w_q))
             levels = [tasks]
         if self.recorder is not None:
             self.recorder(levels, lb, ub)

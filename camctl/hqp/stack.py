@@ -32,17 +32,26 @@ class Task:
     """A weighted linear least-squares task A x ~ b.
 
     Attributes:
-        A: Task matrix (m x n).
+        A: Task matrix (m x n); None means the identity (a task on x itself, m = n), which
+            the stack handles without forming the matrix.
         b: Target (m,).
         weight: Weight of the task in its level's cost.
         tolerance: How far lower levels may move A x from this level's optimum (per row, same
             units as b); 0 is strict, None means lower levels do not preserve this task.
     """
 
-    A: np.ndarray
+    A: np.ndarray | None
     b: np.ndarray
     weight: float = 1.0
     tolerance: float | None = 0.0
+
+    def matrix(self, n: int) -> np.ndarray:
+        """The task matrix, the identity of size n when A is None."""
+        return np.eye(n) if self.A is None else self.A
+
+    def values(self, x: np.ndarray) -> np.ndarray:
+        """A x."""
+        return x if self.A is None else self.A @ x
 
 
 @dataclass(frozen=True, slots=True)
@@ -123,10 +132,16 @@ def _cost(tasks: Sequence[Task], n: int, regularization: float) -> tuple[np.ndar
     """P and q of 1/2 x'Px + q'x = sum w |A x - b|^2 (+ regularization |x|^2), constant dropped."""
     P = np.zeros((n, n))
     q = np.zeros(n)
+    diagonal = P.reshape(-1)[:: n + 1]  # a view on the diagonal
     for t in tasks:
-        P += (2.0 * t.weight) * (t.A.T @ t.A)
-        q -= (2.0 * t.weight) * (t.A.T @ t.b)
-    P[np.diag_indices(n)] += 2.0 * regularization
+        w2 = 2.0 * t.weight
+        if t.A is None:
+            diagonal += w2
+            q -= w2 * t.b
+        else:
+            P += w2 * (t.A.T @ t.A)
+            q -= w2 * (t.A.T @ t.b)
+    diagonal += 2.0 * regularization
     return P, q
 
 
@@ -156,7 +171,8 @@ def solve_stack(
         SolverError: The backend is not installed.
     """
     check_solver(solver)
-    n = levels[0][0].A.shape[1]
+    first = levels[0][0]
+    n = len(first.b) if first.A is None else first.A.shape[1]
     in_G: list[np.ndarray] = [] if G is None else [G]
     in_h: list[np.ndarray] = [] if h is None else [h]
     results: list[LevelResult] = []
@@ -186,7 +202,10 @@ def solve_stack(
             )
             break
         x = np.asarray(solution.x, dtype=float)
-        residual = float(sum(t.weight * np.sum((t.A @ x - t.b) ** 2) for t in tasks))
+        residual = 0.0
+        for t in tasks:
+            r = t.values(x) - t.b
+            residual += t.weight * float(r @ r)
         active = np.zeros(n, dtype=bool)
         if lb is not None:
             active |= np.abs(x - lb) <= 1e-9
@@ -196,9 +215,10 @@ def solve_stack(
         for t in tasks:
             if t.tolerance is None:
                 continue
-            value = t.A @ x
+            value = t.values(x)
             band = max(t.tolerance, STRICT_BAND)
-            in_G.append(np.vstack([t.A, -t.A]))
+            A = t.matrix(n)
+            in_G.append(np.vstack([A, -A]))
             in_h.append(np.concatenate([value + band, -(value - band)]))
             tolerances.append(float(t.tolerance))
         results.append(LevelResult(x, residual, tuple(tolerances), active, True, elapsed))
