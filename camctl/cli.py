@@ -90,6 +90,8 @@ def run(
             (staging / "config.yaml").write_text(to_yaml(cfg))
             result.timeseries.to_csv(staging / "timeseries.csv", index=False, float_format="%.6g")
             pd.DataFrame([result.metrics]).to_csv(staging / "metrics.csv", index=False)
+            if len(result.snapshots):
+                result.snapshots.to_csv(staging / "snapshots.csv", index=False, float_format="%.9g")
             write_json(
                 staging / "meta.json",
                 run_meta(

@@ -66,11 +66,21 @@ class FallConfig:
 
 @dataclass(frozen=True, slots=True)
 class SimConfig:
-    """Simulation rate, length and logging."""
+    """Simulation rate, length and logging.
+
+    Attributes:
+        dt_s: Physics and control tick (s).
+        duration_s: Trial length (s).
+        log_every: Ticks between time-series rows.
+        snapshot_times_s: Times (s) at which the full MuJoCo qpos is saved (snapshots.csv),
+            for the report's snapshot strip.
+        fall: Fall-detection thresholds.
+    """
 
     dt_s: float = 0.0005
     duration_s: float = 12.0
     log_every: int = 10
+    snapshot_times_s: list[float] = field(default_factory=list)
     fall: FallConfig = field(default_factory=FallConfig)
 
 

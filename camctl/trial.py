@@ -57,6 +57,7 @@ class TrialResult:
             controller's own.
         metrics: One row of scalar outcomes (see ``camctl.metrics``).
         fall_reason: Why the trial ended early, or "" if it did not.
+        snapshots: Full MuJoCo qpos at ``sim.snapshot_times_s`` reached (time_s, qpos...).
         stage_s: Wall time of each stage of the loop over the whole trial: ``state`` (sensors,
             the Pinocchio pass, fall check), ``controller``, ``pd`` (joint PD, push, logging),
             ``physics`` (mj_step).
@@ -66,6 +67,7 @@ class TrialResult:
     timeseries: pd.DataFrame
     metrics: dict[str, float | bool | str]
     fall_reason: str
+    snapshots: pd.DataFrame
     stage_s: dict[str, float]
     ticks: int
 
@@ -169,6 +171,8 @@ class Trial:
         self.done = False
         self.slip = FootSlip()
         self.stage_s = {"state": 0.0, "controller": 0.0, "pd": 0.0, "physics": 0.0}
+        self.snapshot_ticks = {round(t / cfg.sim.dt_s) for t in cfg.sim.snapshot_times_s}
+        self.snapshots: list[np.ndarray] = []
         self.wall_s = 0.0
 
     def branch(self, cfg: CamctlConfig) -> Trial:
@@ -235,6 +239,8 @@ class Trial:
                 command.tau_ff_nm,
             )
             push_fx_n = self.push.apply(data.xfrc_applied, tick)
+            if tick in self.snapshot_ticks:
+                self.snapshots.append(np.concatenate([[tick * dt], data.qpos]))
             if tick % log_every == 0:
                 row = log[self.n_rows]
                 row[0] = tick * dt
@@ -298,10 +304,12 @@ class Trial:
         metrics["foot_slip_max_m"] = self.slip.max_slip_m
         metrics.update(self.controller.metrics())
         metrics["fall_reason"] = self.fall.reason if math.isfinite(self.fall_time_s) else ""
+        qpos_columns = ["t_s", *(f"qpos_{i}" for i in range(self.robot.mj_model.nq))]
         return TrialResult(
             timeseries=timeseries,
             metrics=metrics,
             fall_reason=str(metrics["fall_reason"]),
+            snapshots=pd.DataFrame(self.snapshots, columns=qpos_columns),
             stage_s=dict(self.stage_s),
             ticks=self.tick,
         )

@@ -6,7 +6,13 @@ from typer.testing import CliRunner
 from camctl.cli import app
 
 runner = CliRunner()
-SHORT = ["push.start_s=0.1", "push.duration_s=0.05", "sim.duration_s=0.3", "walking.stand_s=0.2"]
+SHORT = [
+    "push.start_s=0.1",
+    "push.duration_s=0.05",
+    "sim.duration_s=0.3",
+    "walking.stand_s=0.2",
+    "sim.snapshot_times_s=[0.1,0.25]",
+]
 
 
 def test_report_draws_the_cam_figure_and_table_from_folders(tmp_path):
@@ -45,8 +51,14 @@ def test_report_draws_the_cam_figure_and_table_from_folders(tmp_path):
     result = runner.invoke(app, ["report", str(tmp_path / "runs"), str(sweep), "--out", str(out)])
     assert result.exit_code == 0, result.output
     names = sorted(p.name for p in out.iterdir())
-    assert names == ["cam_cp_350n.pdf", "cam_cp_350n.png", "report.md", "table1.pdf", "table1.png"]
     report = (out / "report.md").read_text()
+    # The snapshot strip needs an offscreen OpenGL context (MUJOCO_GL); without one it is skipped.
+    strip = ["snapshots_350n.pdf", "snapshots_350n.png"] if "snapshots_350n.png" in names else []
+    assert strip or "Snapshot strip skipped" in report
+    expected = sorted(
+        ["cam_cp_350n.pdf", "cam_cp_350n.png", "report.md", "table1.pdf", "table1.png", *strip]
+    )
+    assert names == expected
     assert (
         "(the paper's Fig. 6)" in report and "| hqp_cam |" in report and "![](table1.png)" in report
     )

@@ -24,6 +24,26 @@ def _fmt(value: object, digits: int = 2) -> str:
     return f"{value:.{digits}f}" if isinstance(value, float) and math.isfinite(value) else "-"
 
 
+def _snapshot_section(runs: list[Run], out: Path, force: float, written: list[Path]) -> list[str]:
+    """Render the snapshot strip of the HQP and QP runs when both saved snapshots."""
+    pairs = [(r, r.path / "snapshots.csv") for r in runs if r.controller in ("hqp_cam", "qp_cam")]
+    pairs = [(r, p) for r, p in pairs if p.is_file()]
+    if len(pairs) < 2:
+        return []
+    from camctl.report.snapshots import snapshot_strip
+
+    name = f"snapshots_{force:.0f}n"
+    try:
+        fig = snapshot_strip([(r, pd.read_csv(p)) for r, p in pairs])
+    except Exception as exc:  # no OpenGL context: the rest of the report does not need one
+        return [
+            f"Snapshot strip skipped ({type(exc).__name__}: {exc}); set MUJOCO_GL=egl or osmesa.",
+            "",
+        ]
+    written += save(fig, out, name)
+    return [f"![]({name}.png)", ""]
+
+
 def build_report(folders: list[Path], out: Path) -> list[Path]:
     """Write the figures (PNG and PDF) and report.md into ``out``; return the files written.
 
@@ -82,6 +102,7 @@ def build_report(folders: list[Path], out: Path) -> list[Path]:
                     f"`{r.path}` |"
                 )
             md.append("")
+            md += _snapshot_section(paper_runs, out, force, written)
         ablation = sorted(
             (r for r in group if r.controller in ("qp_cam", "hqp_cam")),
             key=lambda r: (r.controller != "hqp_cam", r.label),

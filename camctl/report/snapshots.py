@@ -1,0 +1,76 @@
+"""The snapshot strip of the paper's Fig. 5: HQP and QP at the same instants, rendered offscreen.
+
+Rendering uses MuJoCo's own renderer and needs an OpenGL context without a screen: set
+``MUJOCO_GL=egl`` (or ``osmesa``). Everything else in the report works without it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import matplotlib.pyplot as plt
+import mujoco
+import numpy as np
+import pandas as pd
+from matplotlib.figure import Figure
+
+from camctl.report.folders import Run
+from camctl.robot.model import load_robot
+
+
+def render_poses(
+    run: Run, qpos_rows: np.ndarray, size: tuple[int, int] = (360, 300)
+) -> list[np.ndarray]:
+    """Images (H x W x 3) of the run's robot at each qpos, seen from its side, tracking the pelvis.
+
+    Raises:
+        RuntimeError: No OpenGL context can be made (MUJOCO_GL unset or unsupported).
+    """
+    robot_cfg = run.config["robot"]
+    robot = load_robot(
+        robot_cfg["model"], robot_cfg["foot_scale"], robot_cfg["actuators"], robot_cfg["keyframe"]
+    )
+    model = robot.mj_model
+    data = mujoco.MjData(model)
+    camera = mujoco.MjvCamera()
+    camera.type = mujoco.mjtCamera.mjCAMERA_FREE
+    camera.azimuth, camera.elevation, camera.distance = 90.0, -8.0, 2.6
+    images = []
+    with mujoco.Renderer(model, size[0], size[1]) as renderer:
+        for qpos in qpos_rows:
+            data.qpos[:] = qpos
+            mujoco.mj_forward(model, data)
+            camera.lookat[:] = [data.qpos[0], data.qpos[1], 0.75]
+            renderer.update_scene(data, camera)
+            images.append(renderer.render().copy())
+    return images
+
+
+def snapshot_strip(runs: Sequence[tuple[Run, pd.DataFrame]]) -> Figure:
+    """A grid of snapshots: one row per run, one column per saved instant.
+
+    Args:
+        runs: (run, snapshots DataFrame with t_s and qpos_* columns) pairs, sharing the instants.
+    """
+    times = list(runs[0][1]["t_s"])
+    fig, axes = plt.subplots(
+        len(runs), len(times), figsize=(1.6 * len(times), 2.1 * len(runs)), squeeze=False
+    )
+    for row, (run, snaps) in enumerate(runs):
+        qpos = snaps[[c for c in snaps.columns if c.startswith("qpos_")]].to_numpy()
+        for col, image in enumerate(render_poses(run, qpos)):
+            ax = axes[row][col]
+            ax.imshow(image)
+            ax.set_xticks([])
+            ax.set_yticks([])
+            if row == 0:
+                ax.set_title(f"{times[col]:.1f} s", fontsize=9)
+            if col == 0:
+                ax.set_ylabel(run.label, fontsize=9)
+    fig.suptitle(
+        f"Snapshots, {runs[0][0].force_n:.0f} N push at {runs[0][0].config['push']['start_s']} s "
+        "(the paper's Fig. 5)",
+        fontsize=10,
+    )
+    fig.tight_layout()
+    return fig
