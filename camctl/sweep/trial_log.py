@@ -13,9 +13,7 @@ import math
 import os
 from pathlib import Path
 
-COLUMNS = (
-    "cell",
-    "force_n",
+KEPT_METRICS = (
     "survived",
     "fall_time_s",
     "peak_cp_error_m",
@@ -25,6 +23,8 @@ COLUMNS = (
     "qp_failures",
     "wall_time_s",
 )
+"""The metrics of a trial a sweep keeps."""
+COLUMNS = ("cell", "force_n", *KEPT_METRICS)
 
 
 class TrialLog:

@@ -5,18 +5,8 @@ from __future__ import annotations
 import pickle
 
 from camctl.config import load_config
+from camctl.sweep.trial_log import KEPT_METRICS
 from camctl.trial import Trial
-
-KEPT_METRICS = (
-    "survived",
-    "fall_time_s",
-    "peak_cp_error_m",
-    "min_cp_x_m",
-    "peak_cam_cmd_y_nms",
-    "rms_cam_error_nms",
-    "qp_failures",
-    "wall_time_s",
-)
 
 
 def checkpoint(overrides: tuple[str, ...]) -> bytes:
