@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 import time
 from pathlib import Path
@@ -180,8 +181,7 @@ def sweep(
                 bar.update(task, completed=cells, description=f"{trials} trials")
 
             results = run_sweep(args, folder, progress=progress, axes=axes)
-        (folder / "config.yaml").write_text(to_yaml(cfg))
-        write_json(folder / "meta.json", run_meta({"total": time.perf_counter() - started}))
+        _write_sweep_meta(folder / "meta.json", time.perf_counter() - started, resumed)
         table = write_tables(results, folder)
     except KeyboardInterrupt:
         err_console.print(
@@ -196,6 +196,18 @@ def sweep(
         f"{len(table)} cells{note} in {time.perf_counter() - started:.0f} s -> {folder}",
         highlight=False,
     )
+
+
+def _write_sweep_meta(path: Path, total_s: float, resumed: bool) -> None:
+    """meta.json of a sweep; a resumed sweep keeps the earlier runs' entries and adds its own."""
+    meta = run_meta({"total": total_s})
+    meta["resumed"] = resumed
+    earlier: list[object] = []
+    if path.is_file():
+        previous = json.loads(path.read_text())
+        earlier = [*previous.pop("earlier_runs", []), previous]
+    meta["earlier_runs"] = earlier
+    write_json(path, meta)
 
 
 def _parse_axis(axis: str) -> tuple[str, list[object]]:

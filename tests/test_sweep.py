@@ -112,3 +112,11 @@ def test_a_killed_sweep_resumes_without_repeating_a_trial(reference, tmp_path, s
     resumed = pd.read_csv(trials)
     assert not resumed.duplicated(["cell", "force_n"]).any()
     pd.testing.assert_frame_equal(pd.read_csv(tmp_path / "table.csv"), table)
+
+
+def test_a_folder_of_another_sweep_is_refused(tmp_path):
+    from camctl.errors import OutputError
+
+    (tmp_path / "config.yaml").write_text("robot: {}\n")
+    with pytest.raises(OutputError, match="holds a sweep of a different configuration or grid"):
+        run_sweep(QUICK, tmp_path, axes=AXES)

@@ -14,7 +14,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from camctl.config import CamctlConfig, load_config
+import yaml
+
+from camctl.config import CamctlConfig, load_config, to_yaml
+from camctl.errors import OutputError
 from camctl.sweep.executors import Executor, make_executor
 from camctl.sweep.search import SearchResult, max_force
 from camctl.sweep.trial_log import TrialLog
@@ -58,6 +61,22 @@ def grid(axes: dict[str, list[Any]]) -> list[Cell]:
     ]
 
 
+def _claim(folder: Path, cfg: CamctlConfig, axes: dict[str, list[Any]]) -> None:
+    """Record the sweep's configuration in the folder, or check a resumed folder holds the same.
+
+    Raises:
+        OutputError: The folder holds trials of a different configuration or grid.
+    """
+    signature = to_yaml(cfg) + "\n# axes\n" + yaml.safe_dump({"axes": axes}, sort_keys=False)
+    path = folder / "config.yaml"
+    if path.is_file() and path.read_text() != signature:
+        raise OutputError(
+            f"--out {folder}: holds a sweep of a different configuration or grid; "
+            "choose a new folder, or rerun with the same overrides to resume"
+        )
+    path.write_text(signature)
+
+
 Progress = Callable[[str, int, int], None]
 """progress(event, cells_done, trials_done), event one of "trial", "cell"."""
 
@@ -87,6 +106,7 @@ def run_sweep(
     for cell in cells:  # fail on a bad axis before any work is started
         load_config([*overrides, *cell.overrides])
     folder.mkdir(parents=True, exist_ok=True)
+    _claim(folder, cfg, axes if axes is not None else sw.axes)
     log = TrialLog(folder / "trials.csv")
     own = executor is None
     pool = (

@@ -7,6 +7,13 @@ sim:
   dt_s: 0.0005
   duration_s: 24.0
   log_every: 10
+  snapshot_times_s:
+  - 7.4
+  - 7.7
+  - 8.0
+  - 8.4
+  - 8.9
+  - 9.6
   fall:
     min_pelvis_height_m: 0.55
     max_trunk_tilt_deg: 45.0
@@ -257,3 +264,14 @@ sweep:
   executor: local
   scheduler: ''
   retries: 1
+
+# axes
+axes:
+  controller:
+  - zmp_only
+  - qp_cam
+  - hqp_cam
+  robot.foot_scale:
+  - 1.0
+  - 0.85
+  - 0.7
