@@ -1,0 +1,174 @@
+"""The configuration schema: typed, frozen dataclasses; the values live in ``conf/``."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from camctl.balance.cmp import CmpParams
+from camctl.balance.zmp_control import ZmpParams
+from camctl.cam.params import CamParams
+from camctl.walking.plan import WalkingParams
+
+
+@dataclass(frozen=True, slots=True)
+class RobotConfig:
+    """Which robot model and how it is modified at load time."""
+
+    model: str = "tocabi"
+    foot_scale: float = 1.0
+    actuators: str = "paper_era"
+    keyframe: str = "front"
+
+
+@dataclass(frozen=True, slots=True)
+class FallConfig:
+    """Fall-detection thresholds; a fall ends the trial."""
+
+    min_pelvis_height_m: float = 0.55
+    max_trunk_tilt_deg: float = 45.0
+    non_sole_contact: bool = True
+
+
+@dataclass(frozen=True, slots=True)
+class SimConfig:
+    """Simulation rate, length and logging.
+
+    Attributes:
+        dt_s: Physics and control tick (s).
+        duration_s: Trial length (s).
+        log_every: Ticks between time-series rows.
+        snapshot_times_s: Times (s) at which the full MuJoCo qpos is saved (snapshots.csv),
+            for the report's snapshot strip.
+        fall: Fall-detection thresholds.
+    """
+
+    dt_s: float = 0.0005
+    duration_s: float = 12.0
+    log_every: int = 10
+    snapshot_times_s: list[float] = field(default_factory=list)
+    fall: FallConfig = field(default_factory=FallConfig)
+
+
+@dataclass(frozen=True, slots=True)
+class PushConfig:
+    """A constant push at a body's CoM: ``force_n * direction``, direction normalised."""
+
+    force_n: float = 350.0
+    direction: list[float] = field(default_factory=lambda: [-1.0, 0.0, 0.0])
+    start_s: float = 7.5
+    duration_s: float = 0.1
+    body: str = "base_link"
+
+
+@dataclass(frozen=True, slots=True)
+class ControllerConfig:
+    """The controller under study.
+
+    Attributes:
+        name: One of ``CONTROLLERS``.
+        gravity_compensation: Add contact-consistent gravity torques to the joint PD.
+        upper_body_init_deg: Initial upper-body pose (deg) by joint name; other joints keep
+            the keyframe. The authors' CAM initial pose.
+        cam: Parameters of the CAM controllers (qp_cam, hqp_cam).
+    """
+
+    name: str = "stand"
+    gravity_compensation: bool = True
+    upper_body_init_deg: dict[str, float] = field(default_factory=dict)
+    cam: CamParams = field(default_factory=CamParams)
+
+
+@dataclass(frozen=True, slots=True)
+class SolverConfig:
+    """QP backend of the CAM controllers, by its qpsolvers name."""
+
+    name: str = "daqp"
+
+
+@dataclass(frozen=True, slots=True)
+class BalanceConfig:
+    """CP feedback, Algorithm 1 (``cmp``), ZMP control (``zmp``) and the pelvis target.
+
+    Attributes:
+        cp_gain_x: CP feedback gain (1 - k_p / omega) in x.
+        cp_gain_y: The same in y.
+        cp_velocity_cutoff_hz: Low-pass of the CoM velocity in the measured CP.
+        com_feedback_gain: Pelvis target = measured pelvis + gain (c_ref - shift - c).
+        pelvis_height_m: Pelvis height above the support ankle.
+        pelvis_pitch_gain_per_s: IMU pitch feedback of the pelvis target.
+        leg_blend_s: Blend of the leg targets from the initial joints to the IK.
+        support_switch_blend_s: Blend of the support-frame offset at a stance change.
+        thigh_m: Hip-to-knee length of the leg IK.
+        shank_m: Knee-to-ankle length of the leg IK.
+        cmp: Algorithm 1 parameters.
+        zmp: ZMP-controller parameters.
+    """
+
+    cp_gain_x: float = 1.4
+    cp_gain_y: float = 1.3
+    cp_velocity_cutoff_hz: float = 6.0
+    com_feedback_gain: float = 0.7
+    pelvis_height_m: float = 0.77172
+    pelvis_pitch_gain_per_s: float = 1.5
+    leg_blend_s: float = 1.0
+    support_switch_blend_s: float = 0.05
+    thigh_m: float = 0.35
+    shank_m: float = 0.35
+    cmp: CmpParams = field(default_factory=CmpParams)
+    zmp: ZmpParams = field(default_factory=ZmpParams)
+
+
+@dataclass(frozen=True, slots=True)
+class GainsConfig:
+    """Joint PD gains: joint name -> [kp N m/rad, kd N m s/rad]."""
+
+    joints: dict[str, list[float]] = field(default_factory=dict)
+
+
+@dataclass(frozen=True, slots=True)
+class SweepConfig:
+    """A max-force sweep over a grid of config values (``camctl sweep``).
+
+    Attributes:
+        axes: Config key -> the values it takes; the grid is their product.
+        lo_n: A force every cell should survive (N); checked first.
+        hi_n: A force every cell should fall under (N); checked first.
+        resolution_n: Resolution of the max force (N).
+        neighbourhood_n: Offsets (N) re-checked below and above the threshold.
+        branch: Simulate each cell's walk up to the push once and branch every force from it.
+        jobs: Local worker processes (0: one per core).
+        executor: ``local`` or ``dask``.
+        scheduler: Dask scheduler address; empty starts a LocalCluster.
+        retries: Dask retries of a trial whose worker died.
+    """
+
+    axes: dict[str, list[Any]] = field(default_factory=dict)
+    lo_n: float = 150.0
+    hi_n: float = 600.0
+    resolution_n: float = 1.0
+    neighbourhood_n: list[float] = field(default_factory=lambda: [5.0, 10.0])
+    branch: bool = True
+    jobs: int = 0
+    executor: str = "local"
+    scheduler: str = ""
+    retries: int = 1
+
+
+@dataclass(frozen=True, slots=True)
+class CamctlConfig:
+    """The whole configuration of one trial."""
+
+    robot: RobotConfig = field(default_factory=RobotConfig)
+    sim: SimConfig = field(default_factory=SimConfig)
+    push: PushConfig = field(default_factory=PushConfig)
+    controller: ControllerConfig = field(default_factory=ControllerConfig)
+    gains: GainsConfig = field(default_factory=GainsConfig)
+    walking: WalkingParams = field(default_factory=WalkingParams)
+    balance: BalanceConfig = field(default_factory=BalanceConfig)
+    solver: SolverConfig = field(default_factory=SolverConfig)
+    sweep: SweepConfig = field(default_factory=SweepConfig)
+
+
+CONTROLLERS = ("stand", "zmp_only", "qp_cam", "hqp_cam")
+"""Controller names ``controller.name`` accepts."""
