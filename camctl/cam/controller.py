@@ -113,11 +113,12 @@ class CamUpperBody:
         h = np.array(h_des_nms, dtype=float)
         qd_init = p.k_init_per_s * (self.q_init - self.q_cmd)
         v = p.velocity_limit_rad_s
-        lb = np.clip(p.k_q_per_s * (self.q_min - self.q_cmd), -v, v)
-        ub = np.clip(p.k_q_per_s * (self.q_max - self.q_cmd), -v, v)
+        # np.minimum / np.maximum give np.clip's result at a fraction of its cost on 8 values.
+        lb = np.minimum(np.maximum(p.k_q_per_s * (self.q_min - self.q_cmd), -v), v)
+        ub = np.minimum(np.maximum(p.k_q_per_s * (self.q_max - self.q_cmd), -v), v)
         if self.hierarchical:
             self.tolerance = cam_tolerance(
-                float(np.hypot(*h)), p.eps_max_nms, p.eps_h_min_nms, p.eps_h_max_nms
+                math.hypot(h[0], h[1]), p.eps_max_nms, p.eps_h_min_nms, p.eps_h_max_nms
             )
             levels = [
                 [Task(A, h, p.w_cam, self.tolerance), Task(None, self._zeros, p.w_q, None)],

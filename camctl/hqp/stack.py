@@ -180,42 +180,34 @@ def solve_stack(
     warm = initvals
     for tasks in levels:
         P, q = _cost(tasks, n, regularization)
-        problem = qpsolvers.Problem(
-            P,
-            q,
-            np.vstack(in_G) if in_G else None,
-            np.concatenate(in_h) if in_h else None,
-            None,
-            None,
-            lb,
-            ub,
-        )
+        G_level = None if not in_G else in_G[0] if len(in_G) == 1 else np.vstack(in_G)
+        h_level = None if not in_h else in_h[0] if len(in_h) == 1 else np.concatenate(in_h)
+        problem = qpsolvers.Problem(P, q, G_level, h_level, None, None, lb, ub)
         start = time.perf_counter()
         solution = qpsolvers.solve_problem(
             problem, solver=solver, initvals=warm, **SOLVER_OPTIONS.get(solver, {})
         )
         elapsed = time.perf_counter() - start
-        found = bool(solution.found) and solution.x is not None and np.all(np.isfinite(solution.x))
+        found = bool(solution.found) and solution.x is not None and np.isfinite(solution.x).all()
         if not found:
             results.append(
                 LevelResult(np.full(n, np.nan), np.nan, (), np.zeros(n, dtype=bool), False, elapsed)
             )
             break
         x = np.asarray(solution.x, dtype=float)
-        residual = 0.0
-        for t in tasks:
-            r = t.values(x) - t.b
-            residual += t.weight * float(r @ r)
         active = np.zeros(n, dtype=bool)
         if lb is not None:
             active |= np.abs(x - lb) <= 1e-9
         if ub is not None:
             active |= np.abs(x - ub) <= 1e-9
+        residual = 0.0
         tolerances = []
         for t in tasks:
+            value = t.values(x)
+            r = value - t.b
+            residual += t.weight * float(r @ r)
             if t.tolerance is None:
                 continue
-            value = t.values(x)
             band = max(t.tolerance, STRICT_BAND)
             A = t.matrix(n)
             in_G.append(np.vstack([A, -A]))

@@ -9,21 +9,10 @@ Joints are mapped by name (``JointMap``), never by position.
 
 from __future__ import annotations
 
+import mujoco
 import numpy as np
 
 from camctl.robot.joints import JointMap
-
-
-def quat_wxyz_to_matrix(quat_wxyz: np.ndarray) -> np.ndarray:
-    """Rotation matrix of a unit quaternion given as w, x, y, z."""
-    w, x, y, z = quat_wxyz
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-        ]
-    )
 
 
 class StateConverter:
@@ -41,6 +30,7 @@ class StateConverter:
         self._nv_mj = nv_mj
         self.q_pin = np.zeros(nq_mj)
         self.v_pin = np.zeros(nv_mj)
+        self._rotation = np.zeros(9)
 
     def to_pinocchio(self, qpos: np.ndarray, qvel: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Pinocchio (q, v) of a MuJoCo (qpos, qvel); the returned arrays are reused per call."""
@@ -49,7 +39,8 @@ class StateConverter:
         q[3:6] = qpos[4:7]
         q[6] = qpos[3]
         q[jm.pin_q] = qpos[jm.mj_qpos]
-        rotation_base_in_world = quat_wxyz_to_matrix(qpos[3:7])
+        mujoco.mju_quat2Mat(self._rotation, qpos[3:7])
+        rotation_base_in_world = self._rotation.reshape(3, 3)
         v[0:3] = rotation_base_in_world.T @ qvel[0:3]
         v[3:6] = qvel[3:6]
         v[jm.pin_v] = qvel[jm.mj_dof]
@@ -64,7 +55,9 @@ class StateConverter:
         qpos[3] = q[6]
         qpos[4:7] = q[3:6]
         qpos[jm.mj_qpos] = q[jm.pin_q]
-        rotation_base_in_world = quat_wxyz_to_matrix(qpos[3:7])
+        rotation = np.zeros(9)
+        mujoco.mju_quat2Mat(rotation, qpos[3:7])
+        rotation_base_in_world = rotation.reshape(3, 3)
         qvel[0:3] = rotation_base_in_world @ v[0:3]
         qvel[3:6] = v[3:6]
         qvel[jm.mj_dof] = v[jm.pin_v]
