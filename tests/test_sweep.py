@@ -57,8 +57,10 @@ def test_a_rerun_into_a_finished_folder_runs_nothing(reference, tmp_path):
     class NoWork:
         workers = 2
 
-        def submit(self, *args):
+        def call(self, *args):
             raise AssertionError("a finished sweep must not run trials again")
+
+        run = call
 
     rerun = write_tables(run_sweep(QUICK, tmp_path, executor=NoWork(), axes=AXES), tmp_path)
     pd.testing.assert_frame_equal(rerun, table)
@@ -75,6 +77,25 @@ def test_a_dask_local_cluster_gives_the_same_table(reference, tmp_path):
     finally:
         dask.close()
     pd.testing.assert_frame_equal(dask_table, table)
+
+
+def _die_once(marker, value):
+    """Kill the worker process on the first call (marker file absent), return value after."""
+    if not os.path.exists(marker):
+        open(marker, "w").close()
+        os._exit(1)
+    return value
+
+
+def test_a_local_worker_that_dies_costs_a_retried_call_not_the_sweep(tmp_path):
+    pool = LocalExecutor(2, retries=1)
+    try:
+        marker = str(tmp_path / "died")
+        results = dict(pool.run(_die_once, [(marker, 1), (marker, 2), (marker, 3)]))
+    finally:
+        pool.close()
+    assert results == {0: 1, 1: 2, 2: 3}
+    assert os.path.exists(marker)
 
 
 @pytest.mark.slow

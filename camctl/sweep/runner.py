@@ -130,12 +130,10 @@ def run_sweep(
             ) -> list[bool]:
                 todo = [f for f in forces if log.outcome(cell.name, f) is None]
                 if todo and not start:
-                    start.append(
-                        pool.submit(checkpoint, cell_overrides).result() if sw.branch else None
-                    )
-                futures = {pool.submit(run_force, cell_overrides, f, start[0]): f for f in todo}
-                for future in pool.as_completed(futures) if futures else ():
-                    log.append(cell.name, futures[future], future.result())
+                    start.append(pool.call(checkpoint, cell_overrides) if sw.branch else None)
+                calls = [(cell_overrides, f, start[0]) for f in todo]
+                for i, metrics in pool.run(run_force, calls) if calls else ():
+                    log.append(cell.name, todo[i], metrics)
                     counters["trials"] += 1
                     if progress is not None:
                         progress("trial", counters["cells"], counters["trials"])
