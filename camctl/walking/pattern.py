@@ -7,7 +7,6 @@ loop only indexes arrays.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -142,8 +141,3 @@ def build_pattern(
         step_index=step,
         feet_xy_plan=plan.feet_xy,
     )
-
-
-def lipm_omega(com_height_m: float, gravity_mps2: float) -> float:
-    """Natural frequency sqrt(g / z_c) of the linear inverted pendulum (rad/s)."""
-    return math.sqrt(gravity_mps2 / com_height_m)
