@@ -268,7 +268,7 @@ class WalkingController:
             if support != DOUBLE_SUPPORT:
                 share[:] = 0.0
                 share[support] = 1.0
-            cmd.tau_ff_nm += self.gravity.compute(self.sensors.converter.q_pin, share)
+            cmd.tau_ff_nm += self.gravity.compute(self.sensors.pin_data, share)
         self.tick += 1
         return cmd
 

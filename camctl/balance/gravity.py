@@ -3,6 +3,10 @@
 The joint torques that hold the robot still against gravity, with the weight carried by the
 feet in given shares: the floating-base rows of g(q) = sum_i J_i' f_i fix the foot wrenches
 (least weighted norm when both feet carry weight), and the joint rows give the torques.
+
+Everything comes from the tick's one Pinocchio pass (``ccrba`` with its forward kinematics):
+the generalised gravity is g(q) = g0 * m * J_com,z' = g0 * Ag[2]' (the gradient of m g0 z_com),
+and the sole Jacobians are assembled from the joint placements that pass left in ``data``.
 """
 
 from __future__ import annotations
@@ -29,29 +33,32 @@ class GravityCompensation:
         min_share: float = 1e-3,
     ) -> None:
         self.model = model
-        self.data = model.createData()
+        self.gravity_mps2 = float(-model.gravity.linear[2])
         self.frames = sole_frames
         self.joint_v = joint_v
         self.min_share = min_share
         self.tau_nm = np.zeros(len(joint_v))
 
-    def compute(self, q: np.ndarray, shares: np.ndarray) -> np.ndarray:
-        """Gravity torques in actuator order (N m) for Pinocchio q and shares (left, right)."""
-        model, data = self.model, self.data
-        g = pin.computeGeneralizedGravity(model, data, q)
-        pin.computeJointJacobians(model, data, q)
-        jacobians = [
-            pin.getFrameJacobian(model, data, f, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
-            for f in self.frames
+    def compute(self, data: pin.Data, shares: np.ndarray) -> np.ndarray:
+        """Gravity torques in actuator order (N m) for shares (left, right) of the weight.
+
+        Args:
+            data: Pinocchio data on which ``ccrba`` has run at the current configuration.
+            shares: Fraction of the weight on each foot; below ``min_share`` a foot is free.
+        """
+        model = self.model
+        g = self.gravity_mps2 * data.Ag[2]
+        pin.computeJointJacobians(model, data)  # from the placements ccrba computed
+        feet = [
+            (w, pin.getFrameJacobian(model, data, f, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED))
+            for w, f in zip(shares, self.frames, strict=True)
+            if w > self.min_share
         ]
-        weights = np.where(shares > self.min_share, shares, 0.0)
-        normal = sum(
-            w * J[:, :6].T @ J[:, :6] for w, J in zip(weights, jacobians, strict=True) if w > 0
-        )
+        normal = feet[0][0] * feet[0][1][:, :6].T @ feet[0][1][:, :6]
+        for w, J in feet[1:]:
+            normal += w * J[:, :6].T @ J[:, :6]
         lam = np.linalg.solve(normal, g[:6])
-        tau = g.copy()
-        for w, J in zip(weights, jacobians, strict=True):
-            if w > 0:
-                tau -= J.T @ (w * (J[:, :6] @ lam))
-        self.tau_nm[:] = tau[self.joint_v]
+        for w, J in feet:
+            g -= J.T @ (w * (J[:, :6] @ lam))
+        self.tau_nm[:] = g[self.joint_v]
         return self.tau_nm

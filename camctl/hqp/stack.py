@@ -14,6 +14,7 @@ a backend by hand.
 
 from __future__ import annotations
 
+import math
 import time
 import warnings
 from collections.abc import Sequence
@@ -62,17 +63,28 @@ class LevelResult:
         x: The level's solution (NaN if it failed).
         residual: sum_i w_i |A_i x - b_i|^2 of the level's tasks at x.
         tolerances: Tolerance this level's preserved tasks handed down (one per task).
-        active_bounds: Mask of variables at a bound (within 1e-9).
         found: Whether the backend found a solution.
         solve_time_s: Wall time of the backend call.
+        lb: The lower bounds the level was solved under (None if unbounded).
+        ub: The upper bounds.
     """
 
     x: np.ndarray
     residual: float
     tolerances: tuple[float, ...]
-    active_bounds: np.ndarray
     found: bool
     solve_time_s: float
+    lb: np.ndarray | None = None
+    ub: np.ndarray | None = None
+
+    @property
+    def active_bounds(self) -> np.ndarray:
+        """Mask of variables at a bound (within 1e-9)."""
+        active = np.zeros(len(self.x), dtype=bool)
+        for bound in (self.lb, self.ub):
+            if bound is not None:
+                active |= np.abs(self.x - bound) <= ACTIVE_BOUND
+        return active
 
 
 @dataclass(frozen=True, slots=True)
@@ -103,6 +115,8 @@ warnings.filterwarnings("ignore", category=SparseConversionWarning)
 
 STRICT_BAND = 1e-9
 """Half-width (task units) of the band that enforces a tolerance of 0."""
+ACTIVE_BOUND = 1e-9
+"""Distance to a bound (units of x) within which a variable counts as at the bound."""
 SOLVER_OPTIONS: dict[str, dict[str, Any]] = {
     "osqp": {
         "eps_abs": 1e-9,
@@ -121,10 +135,13 @@ class SolverError(CamctlError):
     """An unknown or uninstalled QP backend."""
 
 
+_INSTALLED = frozenset(qpsolvers.available_solvers)
+
+
 def check_solver(solver: str) -> None:
     """Raise SolverError unless qpsolvers has this backend installed."""
-    if solver not in qpsolvers.available_solvers:
-        available = ", ".join(sorted(qpsolvers.available_solvers))
+    if solver not in _INSTALLED:
+        available = ", ".join(sorted(_INSTALLED))
         raise SolverError(f"solver '{solver}' is not installed; available: {available}")
 
 
@@ -143,6 +160,26 @@ def _cost(tasks: Sequence[Task], n: int, regularization: float) -> tuple[np.ndar
             q -= w2 * (t.A.T @ t.b)
     diagonal += 2.0 * regularization
     return P, q
+
+
+def _bands(
+    tasks: Sequence[Task], x: np.ndarray, G: np.ndarray | None, h: np.ndarray | None
+) -> tuple[np.ndarray | None, np.ndarray | None]:
+    """G x <= h extended by  value - band <= A x <= value + band  for each preserved task."""
+    n = len(x)
+    rows_G = [] if G is None else [G]
+    rows_h = [] if h is None else [h]
+    for t in tasks:
+        if t.tolerance is None:
+            continue
+        band = max(t.tolerance, STRICT_BAND)
+        A = t.matrix(n)
+        value = t.values(x)
+        rows_G += [A, -A]
+        rows_h += [value + band, band - value]
+    if len(rows_G) == (0 if G is None else 1):
+        return G, h
+    return np.vstack(rows_G), np.concatenate(rows_h)
 
 
 def solve_stack(
@@ -173,47 +210,32 @@ def solve_stack(
     check_solver(solver)
     first = levels[0][0]
     n = len(first.b) if first.A is None else first.A.shape[1]
-    in_G: list[np.ndarray] = [] if G is None else [G]
-    in_h: list[np.ndarray] = [] if h is None else [h]
+    options = SOLVER_OPTIONS.get(solver, {})
     results: list[LevelResult] = []
-    x_last = np.full(n, np.nan)
+    x_last = None
     warm = initvals
-    for tasks in levels:
+    last = len(levels) - 1
+    for k, tasks in enumerate(levels):
         P, q = _cost(tasks, n, regularization)
-        G_level = None if not in_G else in_G[0] if len(in_G) == 1 else np.vstack(in_G)
-        h_level = None if not in_h else in_h[0] if len(in_h) == 1 else np.concatenate(in_h)
-        problem = qpsolvers.Problem(P, q, G_level, h_level, None, None, lb, ub)
+        problem = qpsolvers.Problem(P, q, G, h, None, None, lb, ub)
         start = time.perf_counter()
-        solution = qpsolvers.solve_problem(
-            problem, solver=solver, initvals=warm, **SOLVER_OPTIONS.get(solver, {})
-        )
+        solution = qpsolvers.solve_problem(problem, solver=solver, initvals=warm, **options)
         elapsed = time.perf_counter() - start
-        found = bool(solution.found) and solution.x is not None and np.isfinite(solution.x).all()
-        if not found:
-            results.append(
-                LevelResult(np.full(n, np.nan), np.nan, (), np.zeros(n, dtype=bool), False, elapsed)
-            )
+        x = solution.x
+        # A sum is finite only if every term is: one reduction instead of isfinite + all.
+        if not solution.found or x is None or not math.isfinite(x.sum()):
+            results.append(LevelResult(np.full(n, np.nan), np.nan, (), False, elapsed))
             break
-        x = np.asarray(solution.x, dtype=float)
-        active = np.zeros(n, dtype=bool)
-        if lb is not None:
-            active |= np.abs(x - lb) <= 1e-9
-        if ub is not None:
-            active |= np.abs(x - ub) <= 1e-9
+        x = np.asarray(x, dtype=float)
         residual = 0.0
-        tolerances = []
         for t in tasks:
-            value = t.values(x)
-            r = value - t.b
+            r = t.values(x) - t.b
             residual += t.weight * float(r @ r)
-            if t.tolerance is None:
-                continue
-            band = max(t.tolerance, STRICT_BAND)
-            A = t.matrix(n)
-            in_G.append(np.vstack([A, -A]))
-            in_h.append(np.concatenate([value + band, -(value - band)]))
-            tolerances.append(float(t.tolerance))
-        results.append(LevelResult(x, residual, tuple(tolerances), active, True, elapsed))
-        x_last = x
-        warm = x
+        tolerances = tuple(float(t.tolerance) for t in tasks if t.tolerance is not None)
+        results.append(LevelResult(x, residual, tolerances, True, elapsed, lb, ub))
+        if k < last:
+            G, h = _bands(tasks, x, G, h)
+        x_last = warm = x
+    if x_last is None:
+        x_last = np.full(n, np.nan)
     return StackResult(x=x_last, levels=tuple(results))

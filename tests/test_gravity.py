@@ -1,0 +1,51 @@
+"""Gravity compensation from the tick's one Pinocchio pass is contact-consistent and exact."""
+
+import numpy as np
+import pinocchio as pin
+import pytest
+from conftest import random_qpos
+
+from camctl.balance.gravity import GravityCompensation
+from camctl.robot.state import StateConverter
+
+
+def _pass(robot, rng):
+    """A random configuration and a data on which the sensors' ccrba pass has run."""
+    m = robot.mj_model
+    conv = StateConverter(robot.joints, m.nq, m.nv)
+    q, v = conv.to_pinocchio(random_qpos(robot, rng), rng.normal(size=m.nv))
+    data = robot.pin_model.createData()
+    pin.ccrba(robot.pin_model, data, q, v)
+    return q.copy(), data
+
+
+def test_generalised_gravity_from_the_momentum_matrix_equals_rnea(robot, rng):
+    comp = GravityCompensation(robot.pin_model, robot.sole_frames, robot.joints.pin_v)
+    for _ in range(10):
+        q, data = _pass(robot, rng)
+        reference = pin.computeGeneralizedGravity(robot.pin_model, robot.pin_model.createData(), q)
+        np.testing.assert_allclose(comp.gravity_mps2 * data.Ag[2], reference, atol=1e-9)
+
+
+@pytest.mark.parametrize("shares", [(1.0, 0.0), (0.0, 1.0), (0.3, 0.7)])
+def test_the_torques_leave_a_residual_the_loaded_feet_can_carry(robot, rng, shares):
+    """g - S' tau = sum_i J_i' f_i for some wrenches of the loaded feet, and of no others."""
+    model = robot.pin_model
+    comp = GravityCompensation(model, robot.sole_frames, robot.joints.pin_v)
+    for _ in range(10):
+        q, data = _pass(robot, rng)
+        tau = comp.compute(data, np.array(shares))
+        full = np.zeros(model.nv)
+        full[robot.joints.pin_v] = tau
+        g = pin.computeGeneralizedGravity(model, model.createData(), q)
+        jacobians = [
+            pin.computeFrameJacobian(model, model.createData(), q, f, pin.LOCAL_WORLD_ALIGNED)
+            for f, w in zip(robot.sole_frames, shares, strict=True)
+            if w > 0
+        ]
+        Jt = np.hstack([J.T for J in jacobians])
+        wrenches, *_ = np.linalg.lstsq(Jt, g - full, rcond=None)
+        np.testing.assert_allclose(Jt @ wrenches, g - full, atol=1e-8)
+        # Each loaded foot carries its share of the weight (world z force, N).
+        if len(jacobians) == 1:
+            assert wrenches[2] == pytest.approx(robot.mass_kg * comp.gravity_mps2, rel=1e-9)
