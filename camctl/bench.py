@@ -62,7 +62,14 @@ def _recorder(problems: list[Problem], every: int) -> Callable[[Controller], Non
 
         def record(levels: list[list[Task]], lb: np.ndarray, ub: np.ndarray) -> None:
             if seen[0] % every == 0:
-                problems.append((levels, lb.copy(), ub.copy()))
+                copied = [
+                    [
+                        Task(None if t.A is None else t.A.copy(), t.b.copy(), t.weight, t.tolerance)
+                        for t in tasks
+                    ]
+                    for tasks in levels
+                ]
+                problems.append((copied, lb.copy(), ub.copy()))
             seen[0] += 1
 
         upper.recorder = record

@@ -15,7 +15,7 @@ import numpy as np
 from camctl.balance.cmp import CmpDecomposer, CmpOutput, CmpParams
 from camctl.balance.cp_feedback import CpFeedback
 from camctl.balance.gravity import GravityCompensation
-from camctl.balance.leg_ik import leg_ik, rot_x, rot_y
+from camctl.balance.leg_ik import leg_ik
 from camctl.balance.zmp_control import ZmpController, ZmpParams
 from camctl.config import CamctlConfig
 from camctl.robot.model import Robot
@@ -23,8 +23,11 @@ from camctl.sim.pd import JointCommand
 from camctl.sim.sensors import GRAVITY_MPS2, RobotState, Sensors
 from camctl.walking.pattern import DOUBLE_SUPPORT, WalkingParams, WalkingPattern, build_pattern
 from camctl.walking.support_frame import SupportFrame
+from camctl.walking.swing import smoothstep
 
 LEG_NAMES = ("HipYaw", "HipRoll", "HipPitch", "Knee", "AnklePitch", "AnkleRoll")
+PELVIS_PITCH_LIMIT_RAD = math.radians(5.0)
+"""Clip of the integrated pelvis pitch target."""
 
 
 class UpperBody(Protocol):
@@ -140,9 +143,12 @@ class WalkingController:
         self.dt = dt_s
         self.n_ticks = n_ticks
         jm = robot.joints
-        self.legs = [jm.index([f"{s}_{n}_Joint" for n in LEG_NAMES]) for s in ("L", "R")]
+        legs = [jm.index([f"{s}_{n}_Joint" for n in LEG_NAMES]) for s in ("L", "R")]
+        self.leg_joints = np.concatenate(legs)
+        # Ankle pitch and roll of each foot, in the order of ZmpController.ankle_torque_nm.
+        self.ankle_joints = np.array([legs[0][4], legs[0][5], legs[1][4], legs[1][5]])
         m = robot.mj_model
-        self.hip_offset = np.array([m.body(f"{s}_HipRoll_Link").pos for s in ("L", "R")])
+        self.hip_offset = [tuple(m.body(f"{s}_HipRoll_Link").pos.tolist()) for s in ("L", "R")]
         self.thigh_m, self.shank_m = thigh_m, shank_m
         self.cp = CpFeedback(np.array(cp_gain), 1.0, cp_velocity_cutoff_hz, dt_s)
         self.cmp = CmpDecomposer(cmp, foot_scale, robot.mass_kg, GRAVITY_MPS2, dt_s)
@@ -160,15 +166,13 @@ class WalkingController:
         self.log_columns = self.walker_columns + upper_body.log_columns
         self.command = JointCommand.zeros(jm.n)
         self.command.q_des_rad[:] = q_init_rad
-        self.q_start = q_init_rad.copy()
+        self.q_start_legs = q_init_rad[self.leg_joints].copy()
         self.pattern: WalkingPattern | None = None
         self.tick = 0
         self.pelvis_pitch_rad = 0.0
         self.cmp_out: CmpOutput = self.cmp.out
         self.zmp_des_m = np.zeros(2)
-        self._moment = np.zeros((2, 2))
         self._com_rel = np.zeros(2)
-        self._pelvis = np.zeros(3)
         self._share = np.zeros(2)
         self._com_plan = np.zeros(2)
         self.support_frame = SupportFrame(round(support_switch_blend_s / dt_s))
@@ -185,7 +189,7 @@ class WalkingController:
         self.cmp.reset()
         self.zmp.reset()
         self.support_frame.reset()
-        self.q_start = state.q_rad.copy()
+        self.q_start_legs = state.q_rad[self.leg_joints].copy()
         self.ground_ankle_z_m = float(ankles[:, 2].mean())
         self.tick = 0
         self.pelvis_pitch_rad = 0.0
@@ -214,10 +218,6 @@ class WalkingController:
         self.zmp_des_m[:] = pat.zmp_ref_plain_m[k] + out.dp_z_m
 
         # ZMP controller from the measured ground-reaction moments about each ankle's sole point.
-        grf, grm = state.grf_at_ft_n, state.grm_at_ft_nm
-        d = self.sensors.ft_height_m
-        self._moment[:, 0] = grm[:, 0] - d * grf[:, 1]
-        self._moment[:, 1] = grm[:, 1] + d * grf[:, 0]
         com_rel = self._com_rel
         com_rel[0] = com[0] - feet[stance, 0]
         com_rel[1] = com[1] - 0.5 * (feet[0, 1] + feet[1, 1])
@@ -228,7 +228,7 @@ class WalkingController:
             support,
             feet[:, :2],
             state.fz_n,
-            self._moment,
+            state.moment_at_sole_nm,
             com_rel,
             pat.com_vel_ref_m_s[k],
             float(com[1]),
@@ -237,29 +237,46 @@ class WalkingController:
         # Pelvis target: per-tick kinematic CoM feedback, constant height, IMU pitch feedback.
         rot_base = state.base_rot_in_world
         pitch_meas = math.atan2(-rot_base[2, 0], rot_base[2, 2])
-        self.pelvis_pitch_rad += self.dt * self.pelvis_pitch_gain * (-pitch_meas)
-        self.pelvis_pitch_rad = min(max(self.pelvis_pitch_rad, -math.radians(5)), math.radians(5))
-        pelvis = self._pelvis
-        pelvis[:2] = (
+        pitch = self.pelvis_pitch_rad + self.dt * self.pelvis_pitch_gain * (-pitch_meas)
+        pitch = min(max(pitch, -PELVIS_PITCH_LIMIT_RAD), PELVIS_PITCH_LIMIT_RAD)
+        self.pelvis_pitch_rad = pitch
+        zmp = self.zmp
+        pelvis_xy = (
             state.base_pos_in_world_m[:2]
             - offset
-            + self.com_feedback_gain * (pat.com_ref_m[k] - self.zmp.com_shift_m - com)
+            + self.com_feedback_gain * (pat.com_ref_m[k] - zmp.com_shift_m - com)
         )
-        pelvis[2] = self.ground_ankle_z_m + self.pelvis_height_m
-        rot_pelvis = rot_y(self.pelvis_pitch_rad)
+        p_x, p_y = pelvis_xy.tolist()
+        p_z = self.ground_ankle_z_m + self.pelvis_height_m
+        c_p, s_p = math.cos(pitch), math.sin(pitch)
+        rot_pelvis = ((c_p, 0.0, s_p), (0.0, 1.0, 0.0), (-s_p, 0.0, c_p))
 
+        # Leg IK on floats: hip = pelvis + R_pelvis offset; foot = Ry(pitch) Rx(roll).
+        q_legs: list[float] = []
+        lift = 0.5 * zmp.height_offset_m
+        for (o_x, o_y, o_z), (a_x, a_y, a_z), sign, f_pitch, f_roll in zip(
+            self.hip_offset,
+            feet.tolist(),
+            (-1.0, 1.0),
+            zmp.foot_pitch_rad.tolist(),
+            zmp.foot_roll_rad.tolist(),
+            strict=True,
+        ):
+            hip = (p_x + c_p * o_x + s_p * o_z, p_y + o_y, p_z - s_p * o_x + c_p * o_z)
+            c_y, s_y, c_x, s_x = (
+                math.cos(f_pitch),
+                math.sin(f_pitch),
+                math.cos(f_roll),
+                math.sin(f_roll),
+            )
+            rot_foot = ((c_y, s_y * s_x, s_y * c_x), (0.0, c_x, -s_x), (-s_y, c_y * s_x, c_y * c_x))
+            ankle = (a_x, a_y, a_z + sign * lift)
+            q_legs += leg_ik(hip, rot_pelvis, ankle, rot_foot, self.thigh_m, self.shank_m)
+        blend = smoothstep(min(1.0, self.tick / self.leg_blend_ticks))
+        legs, q_start = self.leg_joints, self.q_start_legs
+        cmd.q_des_rad[legs] = q_start + blend * (np.array(q_legs) - q_start)
         cmd.tau_ff_nm[:] = 0.0
-        blend = min(1.0, self.tick / self.leg_blend_ticks)
-        blend = blend * blend * (3.0 - 2.0 * blend)
-        for foot, (idx, sign) in enumerate(zip(self.legs, (-1.0, 1.0), strict=True)):
-            ankle = feet[foot].copy()
-            ankle[2] += 0.5 * sign * self.zmp.height_offset_m
-            rot_foot = rot_y(self.zmp.foot_pitch_rad[foot]) @ rot_x(self.zmp.foot_roll_rad[foot])
-            hip = pelvis + rot_pelvis @ self.hip_offset[foot]
-            q_leg = leg_ik(hip, rot_pelvis, ankle, rot_foot, self.thigh_m, self.shank_m)
-            cmd.q_des_rad[idx] = self.q_start[idx] + blend * (q_leg - self.q_start[idx])
-            cmd.tau_ff_nm[idx[4]] = self.zmp.ankle_torque_nm[foot, 0]
-            cmd.tau_ff_nm[idx[5]] = self.zmp.ankle_torque_nm[foot, 1]
+        cmd.tau_ff_nm[self.ankle_joints] = zmp.ankle_torque_nm.ravel()
 
         self.upper_body.update(state, out.h_des_nms, cmd)
         if self.gravity is not None:

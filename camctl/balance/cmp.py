@@ -10,6 +10,7 @@ p_c = p_z + tau_y / (m g), so tau_y goes with x and tau_x with -y.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -100,32 +101,36 @@ class CmpDecomposer:
                 damping limit; NaN disables the limit this tick.
         """
         p, out, mg = self.params, self.out, self.mg
-        dp_c = np.clip(dp_c_m, self._pre_lo, self._pre_hi)
-        np.clip(dp_c, self._lo, self._hi, out=out.dp_z_m)
-        excess = dp_c - out.dp_z_m
-        out.saturated[:] = excess != 0.0
-        h = out.h_des_nms
-        # x axis sets tau_y (index 1); y axis sets tau_x (index 0) with the sign flipped.
-        if out.saturated[0]:
-            out.dtau_nm[1] = excess[0] * mg
+        (lo_x, lo_y), (hi_x, hi_y) = self._lo.tolist(), self._hi.tolist()
+        (pre_lo_x, pre_lo_y), (pre_hi_x, pre_hi_y) = self._pre_lo.tolist(), self._pre_hi.tolist()
+        c_x, c_y = dp_c_m.tolist()
+        z_x, z_y = zmp_meas_rel_m.tolist()
+        # Pre-clip (the torque cap), then clip to the margin; the excess becomes a torque.
+        c_x = min(max(c_x, pre_lo_x), pre_hi_x)
+        c_y = min(max(c_y, pre_lo_y), pre_hi_y)
+        p_x = min(max(c_x, lo_x), hi_x)
+        p_y = min(max(c_y, lo_y), hi_y)
+        excess_x, excess_y = c_x - p_x, c_y - p_y
+        h_x, h_y = out.h_des_nms.tolist()
+        # x axis sets tau_y; y axis sets tau_x with the sign flipped.
+        if excess_x != 0.0:
+            tau_y = excess_x * mg
         else:
-            tau = -p.damping_gain_per_s * h[1]
-            if p.limit_damping_x and np.isfinite(zmp_meas_rel_m[0]):
-                tau = min(
-                    max(tau, (self._lo[0] - zmp_meas_rel_m[0]) * mg),
-                    (self._hi[0] - zmp_meas_rel_m[0]) * mg,
-                )
-            out.dtau_nm[1] = tau
-        if out.saturated[1]:
-            out.dtau_nm[0] = -excess[1] * mg
+            tau_y = -p.damping_gain_per_s * h_y
+            if p.limit_damping_x and math.isfinite(z_x):
+                tau_y = min(max(tau_y, (lo_x - z_x) * mg), (hi_x - z_x) * mg)
+        if excess_y != 0.0:
+            tau_x = -excess_y * mg
         else:
-            tau = -p.damping_gain_per_s * h[0]
-            if p.limit_damping_y and np.isfinite(zmp_meas_rel_m[1]):
-                tau = min(
-                    max(tau, -(self._hi[1] - zmp_meas_rel_m[1]) * mg),
-                    -(self._lo[1] - zmp_meas_rel_m[1]) * mg,
-                )
-            out.dtau_nm[0] = tau
-        h += out.dtau_nm * self.dt_s
-        np.clip(h, -p.cam_cap_nms, p.cam_cap_nms, out=h)
+            tau_x = -p.damping_gain_per_s * h_x
+            if p.limit_damping_y and math.isfinite(z_y):
+                tau_x = min(max(tau_x, -(hi_y - z_y) * mg), -(lo_y - z_y) * mg)
+        cap = p.cam_cap_nms
+        out.dp_z_m[:] = (p_x, p_y)
+        out.saturated[:] = (excess_x != 0.0, excess_y != 0.0)
+        out.dtau_nm[:] = (tau_x, tau_y)
+        out.h_des_nms[:] = (
+            min(max(h_x + tau_x * self.dt_s, -cap), cap),
+            min(max(h_y + tau_y * self.dt_s, -cap), cap),
+        )
         return out

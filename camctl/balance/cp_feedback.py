@@ -22,7 +22,7 @@ class CpFeedback:
     ) -> None:
         self.gain = np.asarray(gain, dtype=float)
         self.omega_rad_s = omega_rad_s
-        self._velocity = LowPass(velocity_cutoff_hz, dt_s, 2)
+        self._velocity = LowPass(velocity_cutoff_hz, dt_s, np.zeros(2))
         self.cp_m = np.zeros(2)
         self.cp_error_m = np.zeros(2)
         self.dp_c_m = np.zeros(2)

@@ -72,9 +72,9 @@ class ZmpController:
         self.p = params
         self.mg = mass_kg * gravity_mps2
         self.dt = dt_s
-        self._moment = LowPass(params.moment_cutoff_hz, dt_s, 4)
-        self._shift_x = LowPass(params.com_shift_cutoff_hz[0], dt_s, 1)
-        self._shift_y = LowPass(params.com_shift_cutoff_hz[1], dt_s, 1)
+        self._moment = LowPass(params.moment_cutoff_hz, dt_s, np.zeros(4))
+        self._shift_x = LowPass(params.com_shift_cutoff_hz[0], dt_s)
+        self._shift_y = LowPass(params.com_shift_cutoff_hz[1], dt_s)
         self.height_offset_m = 0.0
         self.foot_roll_rad = np.zeros(2)
         self.foot_pitch_rad = np.zeros(2)
@@ -84,8 +84,8 @@ class ZmpController:
     def reset(self) -> None:
         """Zero every state."""
         self._moment.reset(np.zeros(4))
-        self._shift_x.reset(np.zeros(1))
-        self._shift_y.reset(np.zeros(1))
+        self._shift_x.reset(0.0)
+        self._shift_y.reset(0.0)
         self.height_offset_m = 0.0
         self.foot_roll_rad[:] = 0.0
         self.foot_pitch_rad[:] = 0.0
@@ -120,55 +120,59 @@ class ZmpController:
             com_y_m: Measured CoM y, world (for the feed-forward split).
         """
         p, dt, mg = self.p, self.dt, self.mg
-        share = np.array([alpha, 1.0 - alpha])
-        f_des = share * mg
+        share = (alpha, 1.0 - alpha)
+        f_des = (alpha * mg, (1.0 - alpha) * mg)
+        (x_l, y_l), (x_r, y_r) = feet_xy_m.tolist()
+        fz_l, fz_r = fz_n.tolist()
+        p_x, p_y = p_des_m.tolist()
+        dp_x, dp_y = dp_z_m.tolist()
 
         # (b) Foot force-difference control: lower the leg that carries too little.
-        err = (fz_n[0] - fz_n[1]) - (f_des[0] - f_des[1])
+        err = (fz_l - fz_r) - (f_des[0] - f_des[1])
         z = self.height_offset_m
         z += dt * (-p.force_gain_m_per_ns * err - p.force_leak_per_s * z)
         self.height_offset_m = min(max(z, -p.force_limit_m), p.force_limit_m)
 
         # (c) Ankle-torque admittance around the desired ZMP.
-        m_x_all = -float(np.dot(feet_xy_m[:, 1] - p_des_m[1], f_des))
-        m_y_all = float(np.dot(feet_xy_m[:, 0] - p_des_m[0], f_des))
+        m_x_all = -((y_l - p_y) * f_des[0] + (y_r - p_y) * f_des[1])
+        m_y_all = (x_l - p_x) * f_des[0] + (x_r - p_x) * f_des[1]
         m_x_all = min(max(m_x_all, -p.moment_limit_nm), p.moment_limit_nm)
         m_y_all = min(max(m_y_all, -p.moment_limit_nm), p.moment_limit_nm)
-        measured = self._moment.update(moment_at_ankle_nm.ravel()).reshape(2, 2)
+        measured = self._moment.update(moment_at_ankle_nm.ravel()).tolist()
+        lim, gain = p.admittance_limit_rad, p.admittance_gain
+        rolls, pitches = self.foot_roll_rad.tolist(), self.foot_pitch_rad.tolist()
         for foot in range(2):
             leak = p.admittance_leak_swing_per_s if support == 1 - foot else p.admittance_leak_per_s
-            roll, pitch = self.foot_roll_rad[foot], self.foot_pitch_rad[foot]
-            roll += dt * (
-                -p.admittance_gain * (share[foot] * m_x_all - measured[foot, 0]) - leak * roll
-            )
-            pitch += dt * (
-                -p.admittance_gain * (share[foot] * m_y_all - measured[foot, 1]) - leak * pitch
-            )
-            lim = p.admittance_limit_rad
-            self.foot_roll_rad[foot] = min(max(roll, -lim), lim)
-            self.foot_pitch_rad[foot] = min(max(pitch, -lim), lim)
+            roll, pitch = rolls[foot], pitches[foot]
+            roll += dt * (-gain * (share[foot] * m_x_all - measured[2 * foot]) - leak * roll)
+            pitch += dt * (-gain * (share[foot] * m_y_all - measured[2 * foot + 1]) - leak * pitch)
+            rolls[foot] = min(max(roll, -lim), lim)
+            pitches[foot] = min(max(pitch, -lim), lim)
+        self.foot_roll_rad[:] = rolls
+        self.foot_pitch_rad[:] = pitches
 
         # (d) Direct ankle feed-forward torque, split by the CoM's lateral position.
         if p.ankle_feedforward:
-            y_l, y_r = feet_xy_m[0, 1], feet_xy_m[1, 1]
             alpha_c = min(max((com_y_m - y_r) / (y_l - y_r), 0.0), 1.0)
-            force = np.array([alpha_c, 1.0 - alpha_c]) * mg
-            self.ankle_torque_nm[:, 0] = force * dp_z_m[0]
-            self.ankle_torque_nm[:, 1] = -force * dp_z_m[1]
+            force_l, force_r = alpha_c * mg, (1.0 - alpha_c) * mg
+            self.ankle_torque_nm[:] = (
+                (force_l * dp_x, -force_l * dp_y),
+                (force_r * dp_x, -force_r * dp_y),
+            )
         else:
             self.ankle_torque_nm[:] = 0.0
 
         # (a) Small CoM-reference shift from a CoM-servo model.
         if p.com_shift:
             gx, gy = p.com_shift_gain_x, p.com_shift_gain_y
-            u_x = (
-                -(gx[0] * com_rel_m[0] + gx[1] * com_vel_ref_m_s[0]) + p.com_shift_ff[0] * dp_z_m[0]
-            )
-            u_y = (
-                -(gy[0] * com_rel_m[1] + gy[1] * com_vel_ref_m_s[1]) + p.com_shift_ff[1] * dp_z_m[1]
-            )
-            sx = float(self._shift_x.update(np.array([u_x]))[0])
-            sy = float(self._shift_y.update(np.array([u_y]))[0])
+            rel_x, rel_y = com_rel_m.tolist()
+            vel_x, vel_y = com_vel_ref_m_s.tolist()
+            u_x = -(gx[0] * rel_x + gx[1] * vel_x) + p.com_shift_ff[0] * dp_x
+            u_y = -(gy[0] * rel_y + gy[1] * vel_y) + p.com_shift_ff[1] * dp_y
+            sx = self._shift_x.update(u_x)
+            sy = self._shift_y.update(u_y)
             lx, ly = p.com_shift_limit_m
-            self.com_shift_m[0] = p.com_shift_scale[0] * min(max(sx, -lx), lx)
-            self.com_shift_m[1] = p.com_shift_scale[1] * min(max(sy, -ly), ly)
+            self.com_shift_m[:] = (
+                p.com_shift_scale[0] * min(max(sx, -lx), lx),
+                p.com_shift_scale[1] * min(max(sy, -ly), ly),
+            )

@@ -92,42 +92,53 @@ class CamUpperBody:
             hi.append(math.radians(rng[1]))
         self.q_min = np.array(lo)
         self.q_max = np.array(hi)
+        n = len(self.idx)
         self.q_init = q_init_rad[self.idx].copy()
         self.q_cmd = self.q_init.copy()
-        self.qd_cmd = np.zeros(len(self.idx))
+        self.qd_cmd = np.zeros(n)
         self.cam_cmd = np.zeros(2)
         self.h_des = np.zeros(2)
         self.tolerance = 0.0
-        self._zeros = np.zeros(len(self.idx))
+        # The QP data, rewritten in place every tick; the tasks below hold these arrays.
+        self._A = np.zeros((2, n))
+        self._qd_init = np.zeros(n)
+        self._lb = np.zeros(n)
+        self._ub = np.zeros(n)
+        self._posture = Task(None, np.zeros(n), params.w_q, None)
+        self._return = Task(None, self._qd_init, params.w_init)
         self.failures = 0
         self.solve_times_s: list[float] = []
         self.update_time_s = 0.0
         self.recorder: Callable[[list[list[Task]], np.ndarray, np.ndarray], None] | None = None
-        """Called with (levels, lb, ub) before each solve when set (benchmarks record the QPs)."""
+        """Called with (levels, lb, ub) before each solve when set (benchmarks record the QPs).
+        The arrays are rewritten in place every tick: a recorder that keeps them copies them."""
 
     def update(self, state: RobotState, h_des_nms: np.ndarray, command: JointCommand) -> None:
         """Solve this tick's QP or HQP and write q_cmd, q_dot* into the command."""
         start = time.perf_counter()
         p = self.params
-        A = self.sensors.pin_data.Ag[3:5, self.pin_v]
-        h = np.array(h_des_nms, dtype=float)
-        qd_init = p.k_init_per_s * (self.q_init - self.q_cmd)
+        A, h, q_cmd = self._A, self.h_des, self.q_cmd
+        np.take(self.sensors.pin_data.Ag[3:5], self.pin_v, axis=1, out=A)
+        h[:] = h_des_nms
+        qd_init = self._qd_init
+        np.subtract(self.q_init, q_cmd, out=qd_init)
+        qd_init *= p.k_init_per_s
         v = p.velocity_limit_rad_s
-        # np.minimum / np.maximum give np.clip's result at a fraction of its cost on 8 values.
-        lb = np.minimum(np.maximum(p.k_q_per_s * (self.q_min - self.q_cmd), -v), v)
-        ub = np.minimum(np.maximum(p.k_q_per_s * (self.q_max - self.q_cmd), -v), v)
+        lb, ub = self._lb, self._ub
+        for bound, q_lim in ((lb, self.q_min), (ub, self.q_max)):
+            np.subtract(q_lim, q_cmd, out=bound)
+            bound *= p.k_q_per_s
+            # minimum/maximum: np.clip's result at a fraction of its cost on 8 values
+            np.minimum(np.maximum(bound, -v, out=bound), v, out=bound)
         if self.hierarchical:
             self.tolerance = cam_tolerance(
                 math.hypot(h[0], h[1]), p.eps_max_nms, p.eps_h_min_nms, p.eps_h_max_nms
             )
-            levels = [
-                [Task(A, h, p.w_cam, self.tolerance), Task(None, self._zeros, p.w_q, None)],
-                [Task(None, qd_init, p.w_init)],
-            ]
+            levels = [[Task(A, h, p.w_cam, self.tolerance), self._posture], [self._return]]
         else:
-            tasks = [Task(A, h, p.w_cam), Task(None, qd_init, p.w_init)]
+            tasks = [Task(A, h, p.w_cam), self._return]
             if p.w_q > 0.0:
-                tasks.append(Task(None, self._zeros, p.w_q))
+                tasks.append(self._posture)
             levels = [tasks]
         if self.recorder is not None:
             self.recorder(levels, lb, ub)
@@ -141,7 +152,6 @@ class CamUpperBody:
             self.qd_cmd[:] = 0.0
         self.q_cmd += self.qd_cmd * self.dt
         self.cam_cmd[:] = A @ self.qd_cmd
-        self.h_des[:] = h
         command.q_des_rad[self.idx] = self.q_cmd
         command.qd_des_rad_s[self.idx] = self.qd_cmd
         self.update_time_s += time.perf_counter() - start

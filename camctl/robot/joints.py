@@ -44,6 +44,18 @@ CAM_JOINTS: tuple[str, ...] = (
 """The 8 upper-body joints the CAM controllers drive (authors' fact sheet 7.1)."""
 
 
+def as_index(idx: np.ndarray) -> slice | np.ndarray:
+    """A slice equal to the index array when it is a contiguous increasing range, else the array.
+
+    Indexing with a slice is a view and several times cheaper than fancy indexing; the joint maps
+    of this model are such ranges, but nothing may assume it.
+    """
+    idx = np.asarray(idx)
+    if len(idx) and np.array_equal(idx, np.arange(idx[0], idx[0] + len(idx))):
+        return slice(int(idx[0]), int(idx[0]) + len(idx))
+    return idx
+
+
 @dataclass(frozen=True, slots=True)
 class JointGroups:
     """Index arrays of each joint group into the actuated-joint vector (MuJoCo actuator order).

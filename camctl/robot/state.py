@@ -12,7 +12,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from camctl.robot.joints import JointMap
+from camctl.robot.joints import JointMap, as_index
 
 
 class StateConverter:
@@ -31,19 +31,22 @@ class StateConverter:
         self.q_pin = np.zeros(nq_mj)
         self.v_pin = np.zeros(nv_mj)
         self._rotation = np.zeros(9)
+        self.base_rot_in_world = self._rotation.reshape(3, 3)
+        """Base orientation of the last ``to_pinocchio`` call (a view, 3x3)."""
+        self._pin_q, self._mj_qpos = as_index(joints.pin_q), as_index(joints.mj_qpos)
+        self._pin_v, self._mj_dof = as_index(joints.pin_v), as_index(joints.mj_dof)
 
     def to_pinocchio(self, qpos: np.ndarray, qvel: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Pinocchio (q, v) of a MuJoCo (qpos, qvel); the returned arrays are reused per call."""
-        q, v, jm = self.q_pin, self.v_pin, self._joints
+        q, v = self.q_pin, self.v_pin
         q[0:3] = qpos[0:3]
         q[3:6] = qpos[4:7]
         q[6] = qpos[3]
-        q[jm.pin_q] = qpos[jm.mj_qpos]
+        q[self._pin_q] = qpos[self._mj_qpos]
         mujoco.mju_quat2Mat(self._rotation, qpos[3:7])
-        rotation_base_in_world = self._rotation.reshape(3, 3)
-        v[0:3] = rotation_base_in_world.T @ qvel[0:3]
+        v[0:3] = self.base_rot_in_world.T @ qvel[0:3]
         v[3:6] = qvel[3:6]
-        v[jm.pin_v] = qvel[jm.mj_dof]
+        v[self._pin_v] = qvel[self._mj_dof]
         return q, v
 
     def to_mujoco(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

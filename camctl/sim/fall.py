@@ -31,11 +31,13 @@ class FallDetector:
         max_trunk_tilt_deg: float,
         non_sole_contact: bool,
     ) -> None:
-        self._floor = floor_geom
         allowed = np.zeros(model.ngeom, dtype=bool)
         allowed[list(sole_geoms)] = True
-        allowed[floor_geom] = True
-        self._allowed = allowed
+        on_floor = np.zeros((model.ngeom, model.ngeom), dtype=bool)
+        on_floor[floor_geom, :] = on_floor[:, floor_geom] = True
+        # forbidden[g1, g2]: a contact between g1 and g2 is a non-sole geom on the floor.
+        self._forbidden = on_floor & ~(allowed[:, None] | allowed[None, :])
+        self._forbidden[floor_geom, floor_geom] = False
         self._pelvis = pelvis_body
         self._min_height = min_pelvis_height_m
         self._min_cos_tilt = math.cos(math.radians(max_trunk_tilt_deg))
@@ -52,8 +54,7 @@ class FallDetector:
             return True
         if self._check_contacts and data.ncon:
             geoms = data.contact.geom
-            on_floor = (geoms[:, 0] == self._floor) | (geoms[:, 1] == self._floor)
-            if np.any(on_floor & ~(self._allowed[geoms[:, 0]] & self._allowed[geoms[:, 1]])):
+            if self._forbidden[geoms[:, 0], geoms[:, 1]].any():
                 self.reason = "non_sole_contact"
                 return True
         return False

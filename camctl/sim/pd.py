@@ -46,7 +46,9 @@ class JointPD:
         self.kp = np.asarray(kp_nm_per_rad, dtype=float).copy()
         self.kd = np.asarray(kd_nms_per_rad, dtype=float).copy()
         self.limit = np.asarray(torque_limit_nm, dtype=float).copy()
+        self._neg_limit = -self.limit
         self.tau_nm = np.zeros_like(self.kp)
+        self._damping = np.zeros_like(self.kp)
 
     def compute(
         self,
@@ -57,10 +59,13 @@ class JointPD:
         tau_ff_nm: np.ndarray,
     ) -> np.ndarray:
         """Clipped joint torques (N m); the returned array is reused per call."""
-        tau = self.tau_nm
+        tau, damping = self.tau_nm, self._damping
         np.subtract(q_des, q, out=tau)
         tau *= self.kp
-        tau += self.kd * (qd_des - qd)
+        np.subtract(qd_des, qd, out=damping)
+        damping *= self.kd
+        tau += damping
         tau += tau_ff_nm
-        np.clip(tau, -self.limit, self.limit, out=tau)
+        # minimum/maximum: np.clip's result at a fraction of its cost
+        np.minimum(np.maximum(tau, self._neg_limit, out=tau), self.limit, out=tau)
         return tau

@@ -37,10 +37,6 @@ class Push:
             np.asarray(force_in_world_n, dtype=float), start, start + round(duration_s / dt_s), body
         )
 
-    def active(self, tick: int) -> bool:
-        """Whether the push acts at this tick."""
-        return self.start_tick <= tick < self.end_tick and bool(np.any(self.force_in_world_n))
-
     def apply(self, xfrc_applied: np.ndarray, tick: int) -> float:
         """Write the push into MuJoCo's ``xfrc_applied`` for this tick.
 
@@ -48,7 +44,7 @@ class Push:
             The x component of the applied force (N), for logging.
         """
         row = xfrc_applied[self.body]
-        if self.active(tick):
+        if self.start_tick <= tick < self.end_tick:
             row[0:3] = self.force_in_world_n
             return float(self.force_in_world_n[0])
         row[0:3] = 0.0

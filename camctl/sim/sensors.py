@@ -13,6 +13,7 @@ import mujoco
 import numpy as np
 import pinocchio as pin
 
+from camctl.robot.joints import as_index
 from camctl.robot.model import Robot
 from camctl.robot.state import StateConverter
 
@@ -41,13 +42,12 @@ class RobotState:
         com_vel_in_world_m_s: Centre-of-mass velocity (true floating-base velocity).
         cp_in_world_m: Capture point xi = c + c_dot / omega (x, y).
         cam_in_world_nms: Centroidal angular momentum about the CoM, world axes.
-        grf_at_ft_n: Ground reaction force seen at each F/T sensor, sensor frame (2x3).
-        grm_at_ft_nm: Ground reaction moment about each F/T sensor, sensor frame (2x3).
+        moment_at_sole_nm: Ground-reaction moment about each foot's sole point (the F/T site
+            projected on the sole), F/T-sensor axes, [m_x, m_y] per foot (2x2).
         fz_n: Vertical ground reaction per foot, world z, positive up.
         cop_in_world_m: Centre of pressure per foot on its sole plane (2x3).
         zmp_in_world_m: Measured ZMP, the fz-weighted mean of the feet's CoPs (NaN in flight).
         sole_pos_in_world_m: Sole frame origin (ankle projected on the sole) per foot (2x3).
-        sole_rot_in_world: Sole frame orientation per foot (2x3x3).
     """
 
     t_s: float = 0.0
@@ -59,20 +59,20 @@ class RobotState:
     com_vel_in_world_m_s: np.ndarray = field(default_factory=lambda: _zeros(3))
     cp_in_world_m: np.ndarray = field(default_factory=lambda: _zeros(2))
     cam_in_world_nms: np.ndarray = field(default_factory=lambda: _zeros(3))
-    grf_at_ft_n: np.ndarray = field(default_factory=lambda: _zeros(2, 3))
-    grm_at_ft_nm: np.ndarray = field(default_factory=lambda: _zeros(2, 3))
+    moment_at_sole_nm: np.ndarray = field(default_factory=lambda: _zeros(2, 2))
     fz_n: np.ndarray = field(default_factory=lambda: _zeros(2))
     cop_in_world_m: np.ndarray = field(default_factory=lambda: _zeros(2, 3))
     zmp_in_world_m: np.ndarray = field(default_factory=lambda: _zeros(3))
     sole_pos_in_world_m: np.ndarray = field(default_factory=lambda: _zeros(2, 3))
-    sole_rot_in_world: np.ndarray = field(default_factory=lambda: np.tile(np.eye(3), (2, 1, 1)))
 
 
 class Sensors:
     """Fill a ``RobotState`` from MuJoCo data with one Pinocchio pass per tick.
 
     The Pinocchio pass (``ccrba`` plus frame placements) leaves the centroidal momentum matrix in
-    ``pin_data.Ag`` for the CAM controllers.
+    ``pin_data.Ag`` for the CAM controllers and the gravity compensation. The few-element
+    quantities (feet, CoP, ZMP, CP) are computed on Python floats: on 2- and 3-vectors that is
+    several times cheaper than a NumPy call per operation.
 
     Args:
         robot: The loaded robot.
@@ -84,68 +84,86 @@ class Sensors:
         self.omega_rad_s = omega_rad_s
         self.pin_data = robot.pin_model.createData()
         self.converter = StateConverter(robot.joints, robot.mj_model.nq, robot.mj_model.nv)
-        n = robot.joints.n
-        self.state = RobotState(q_rad=np.zeros(n), qd_rad_s=np.zeros(n))
+        jm = robot.joints
+        self._mj_qpos, self._mj_dof = as_index(jm.mj_qpos), as_index(jm.mj_dof)
+        self.state = RobotState(q_rad=np.zeros(jm.n), qd_rad_s=np.zeros(jm.n))
         m = robot.mj_model
         # Height of each F/T site above its sole plane, in the foot frame (m).
-        self._cop_in_site = np.zeros(3)
         self.ft_height_m = np.array(
             [
                 m.site_pos[ft][2] - m.site_pos[sole][2]
                 for ft, sole in zip(robot.ft_sites, robot.sole_sites, strict=True)
             ]
         )
+        self._feet = [
+            (foot, robot.ft_sites[foot], robot.ft_force_adr[foot], robot.ft_torque_adr[foot], d)
+            for foot, d in enumerate(self.ft_height_m.tolist())
+        ]
 
     def read(self, data: mujoco.MjData) -> RobotState:
         """Update and return the state (the same object every call)."""
         robot, s = self.robot, self.state
-        jm = robot.joints
-        s.t_s = float(data.time)
-        s.q_rad[:] = data.qpos[jm.mj_qpos]
-        s.qd_rad_s[:] = data.qvel[jm.mj_dof]
-        s.base_pos_in_world_m[:] = data.qpos[0:3]
+        s.t_s = data.time
+        qpos = data.qpos
+        s.q_rad[:] = qpos[self._mj_qpos]
+        s.qd_rad_s[:] = data.qvel[self._mj_dof]
+        s.base_pos_in_world_m[:] = qpos[0:3]
 
-        q, v = self.converter.to_pinocchio(data.qpos, data.qvel)
+        converter = self.converter
+        q, v = converter.to_pinocchio(qpos, data.qvel)
         pm, pd = robot.pin_model, self.pin_data
         pin.ccrba(pm, pd, q, v)
         pin.updateFramePlacements(pm, pd)
-        s.base_rot_in_world[:] = pd.oMi[1].rotation
-        s.com_in_world_m[:] = pd.com[0]
-        s.com_vel_in_world_m_s[:] = pd.hg.linear / robot.mass_kg
-        s.cam_in_world_nms[:] = pd.hg.angular
-        s.cp_in_world_m[:] = s.com_in_world_m[:2] + s.com_vel_in_world_m_s[:2] / self.omega_rad_s
+        s.base_rot_in_world[:] = converter.base_rot_in_world
+        com = pd.com[0]
+        s.com_in_world_m[:] = com
+        hg = pd.hg
+        vel = s.com_vel_in_world_m_s
+        np.multiply(hg.linear, 1.0 / robot.mass_kg, out=vel)
+        s.cam_in_world_nms[:] = hg.angular
+        s.cp_in_world_m[:] = com[:2] + vel[:2] / self.omega_rad_s
+        oMf = pd.oMf
         for foot, frame in enumerate(robot.sole_frames):
-            placement = pd.oMf[frame]
-            s.sole_pos_in_world_m[foot] = placement.translation
-            s.sole_rot_in_world[foot] = placement.rotation
+            s.sole_pos_in_world_m[foot] = oMf[frame].translation
         self._read_feet(data)
         return s
 
     def _read_feet(self, data: mujoco.MjData) -> None:
-        """Foot wrenches, per-foot CoP and measured ZMP from the F/T sensors."""
-        robot, s = self.robot, self.state
-        sd = data.sensordata
-        for foot in range(2):
-            fa, ta = robot.ft_force_adr[foot], robot.ft_torque_adr[foot]
-            f = s.grf_at_ft_n[foot]
-            mo = s.grm_at_ft_nm[foot]
-            np.negative(sd[fa : fa + 3], out=f)
-            np.negative(sd[ta : ta + 3], out=mo)
-            site = robot.ft_sites[foot]
-            rot = data.site_xmat[site].reshape(3, 3)
-            s.fz_n[foot] = rot[2] @ f
-            d = self.ft_height_m[foot]
-            cop = self._cop_in_site
-            if f[2] > CONTACT_FORCE_MIN_N:
-                cop[0] = -(mo[1] + d * f[0]) / f[2]
-                cop[1] = (mo[0] - d * f[1]) / f[2]
+        """Foot moments, vertical forces, per-foot CoP and the measured ZMP from the F/T sensors.
+
+        The sensors report the wrench the foot receives from the leg; the ground reaction at
+        the sensor is its negative. With f, m that reaction in the site frame and d the site's
+        height above the sole, the moment about the sole point is (m_x - d f_y, m_y + d f_x) and
+        the CoP in the site frame is (-(m_y + d f_x) / f_z, (m_x - d f_y) / f_z, -d).
+        """
+        s = self.state
+        sd = data.sensordata.tolist()
+        xmat, xpos = data.site_xmat, data.site_xpos
+        moment, fz_w, cop_w = s.moment_at_sole_nm, s.fz_n, s.cop_in_world_m
+        total = zx = zy = zz = 0.0
+        for foot, site, fa, ta, d in self._feet:
+            fx, fy, fz = -sd[fa], -sd[fa + 1], -sd[fa + 2]
+            m_x = -sd[ta] - d * fy
+            m_y = -sd[ta + 1] + d * fx
+            moment[foot] = (m_x, m_y)
+            r = xmat[site].tolist()
+            fz_world = r[6] * fx + r[7] * fy + r[8] * fz
+            fz_w[foot] = fz_world
+            if fz > CONTACT_FORCE_MIN_N:
+                cx, cy = -m_y / fz, m_x / fz
             else:
-                cop[0:2] = 0.0
-            cop[2] = -d
-            s.cop_in_world_m[foot] = data.site_xpos[site] + rot @ cop
-        weights = np.where(s.fz_n > CONTACT_FORCE_MIN_N, s.fz_n, 0.0)
-        total = weights.sum()
+                cx = cy = 0.0
+            px, py, pz = xpos[site].tolist()
+            x = px + (r[0] * cx + r[1] * cy - r[2] * d)
+            y = py + (r[3] * cx + r[4] * cy - r[5] * d)
+            z = pz + (r[6] * cx + r[7] * cy - r[8] * d)
+            cop_w[foot] = (x, y, z)
+            if fz_world > CONTACT_FORCE_MIN_N:
+                total += fz_world
+                zx += fz_world * x
+                zy += fz_world * y
+                zz += fz_world * z
         if total > 0.0:
-            s.zmp_in_world_m[:] = weights @ s.cop_in_world_m / total
+            s.zmp_in_world_m[:] = (zx / total, zy / total, zz / total)
         else:
             s.zmp_in_world_m[:] = np.nan

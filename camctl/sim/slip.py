@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 LOADED_N = 100.0
@@ -15,21 +17,20 @@ class FootSlip:
     """
 
     def __init__(self) -> None:
-        self._anchor = np.zeros((2, 2))
-        self._loaded = np.zeros(2, dtype=bool)
+        self._anchor: list[tuple[float, float] | None] = [None, None]
         self.max_slip_m = 0.0
 
     def update(self, fz_n: np.ndarray, sole_pos_in_world_m: np.ndarray) -> None:
         """Track one tick of both feet."""
-        for foot in range(2):
-            if fz_n[foot] > LOADED_N:
-                xy = sole_pos_in_world_m[foot, :2]
-                if not self._loaded[foot]:
-                    self._loaded[foot] = True
-                    self._anchor[foot] = xy
-                else:
-                    d = float(np.hypot(*(xy - self._anchor[foot])))
-                    if d > self.max_slip_m:
-                        self.max_slip_m = d
+        for foot, fz in enumerate(fz_n.tolist()):
+            if fz <= LOADED_N:
+                self._anchor[foot] = None
+                continue
+            x, y = sole_pos_in_world_m[foot, :2].tolist()
+            anchor = self._anchor[foot]
+            if anchor is None:
+                self._anchor[foot] = (x, y)
             else:
-                self._loaded[foot] = False
+                d = math.hypot(x - anchor[0], y - anchor[1])
+                if d > self.max_slip_m:
+                    self.max_slip_m = d

@@ -54,6 +54,6 @@ class SupportFrame:
             np.subtract(measured_ankle_xy, planned_ankle_xy, out=self._to)
             self._since = 0
         self._since += 1
-        blend = float(smoothstep(np.asarray(self._since / self.blend_ticks)))
+        blend = smoothstep(self._since / self.blend_ticks)
         np.add(self._from, blend * (self._to - self._from), out=self.offset_m)
         return self.offset_m

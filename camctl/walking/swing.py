@@ -2,12 +2,17 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 
-def smoothstep(tau: np.ndarray) -> np.ndarray:
-    """The cubic 3 tau^2 - 2 tau^3 on [0, 1] (clipped outside): 0 -> 1 with zero end slopes."""
-    tau = np.clip(tau, 0.0, 1.0)
+def smoothstep(tau: Any) -> Any:
+    """The cubic 3 tau^2 - 2 tau^3 on [0, 1] (clipped outside): 0 -> 1 with zero end slopes.
+
+    ``tau`` is an array or a float (a float is clipped without a NumPy call).
+    """
+    tau = min(max(tau, 0.0), 1.0) if isinstance(tau, float) else np.clip(tau, 0.0, 1.0)
     return tau * tau * (3.0 - 2.0 * tau)
 
 
