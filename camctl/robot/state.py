@@ -30,9 +30,8 @@ class StateConverter:
         self._nv_mj = nv_mj
         self.q_pin = np.zeros(nq_mj)
         self.v_pin = np.zeros(nv_mj)
-        self._rotation = np.zeros(9)
-        self.base_rot_in_world = self._rotation.reshape(3, 3)
-        """Base orientation of the last ``to_pinocchio`` call (a view, 3x3)."""
+        self.base_rot_in_world = np.zeros((3, 3))
+        """Base orientation of the last ``to_pinocchio`` call (3x3)."""
         self._pin_q, self._mj_qpos = as_index(joints.pin_q), as_index(joints.mj_qpos)
         self._pin_v, self._mj_dof = as_index(joints.pin_v), as_index(joints.mj_dof)
 
@@ -43,7 +42,8 @@ class StateConverter:
         q[3:6] = qpos[4:7]
         q[6] = qpos[3]
         q[self._pin_q] = qpos[self._mj_qpos]
-        mujoco.mju_quat2Mat(self._rotation, qpos[3:7])
+        # A view made per call: a view kept as an attribute would not survive copy.deepcopy.
+        mujoco.mju_quat2Mat(self.base_rot_in_world.reshape(9), qpos[3:7])
         v[0:3] = self.base_rot_in_world.T @ qvel[0:3]
         v[3:6] = qvel[3:6]
         v[self._pin_v] = qvel[self._mj_dof]
