@@ -166,20 +166,26 @@ def _bands(
     tasks: Sequence[Task], x: np.ndarray, G: np.ndarray | None, h: np.ndarray | None
 ) -> tuple[np.ndarray | None, np.ndarray | None]:
     """G x <= h extended by  value - band <= A x <= value + band  for each preserved task."""
-    n = len(x)
-    rows_G = [] if G is None else [G]
-    rows_h = [] if h is None else [h]
-    for t in tasks:
-        if t.tolerance is None:
-            continue
-        band = max(t.tolerance, STRICT_BAND)
-        A = t.matrix(n)
-        value = t.values(x)
-        rows_G += [A, -A]
-        rows_h += [value + band, band - value]
-    if len(rows_G) == (0 if G is None else 1):
+    preserved = [t for t in tasks if t.tolerance is not None]
+    if not preserved:
         return G, h
-    return np.vstack(rows_G), np.concatenate(rows_h)
+    n = len(x)
+    start = 0 if G is None else len(G)
+    rows = start + 2 * sum(n if t.A is None else len(t.A) for t in preserved)
+    G_out, h_out = np.empty((rows, n)), np.empty(rows)
+    if G is not None and h is not None:
+        G_out[:start], h_out[:start] = G, h
+    for t in preserved:
+        band = max(float(t.tolerance), STRICT_BAND)  # type: ignore[arg-type]
+        value = t.values(x)
+        m = len(value)
+        upper, lower = slice(start, start + m), slice(start + m, start + 2 * m)
+        G_out[upper] = t.matrix(n)
+        np.negative(G_out[upper], out=G_out[lower])
+        np.add(value, band, out=h_out[upper])
+        np.subtract(band, value, out=h_out[lower])
+        start += 2 * m
+    return G_out, h_out
 
 
 def solve_stack(

@@ -11,7 +11,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg
-import scipy.signal
 
 
 @dataclass(frozen=True, slots=True)
@@ -94,7 +93,7 @@ def preview_trajectory(gains: PreviewGains, p_ref: np.ndarray, x0: np.ndarray) -
     n = len(p_ref) - horizon
     dp = np.diff(p_ref)  # dp[k] = p_ref[k + 1] - p_ref[k]
     # preview[k] = sum_{j=1..NL} Gd[j-1] * dp[k + j - 1 + 1 - 1]: the future increments after k.
-    preview = scipy.signal.correlate(dp, gains.Gd, mode="valid")[:n]
+    preview = np.correlate(dp, gains.Gd, mode="valid")[:n]
     A, B, C = gains.A, gains.B, gains.C
     xs = np.zeros((n, 3))
     x = np.asarray(x0, dtype=float).copy()
