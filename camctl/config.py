@@ -271,6 +271,7 @@ def validate(cfg: CamctlConfig) -> CamctlConfig:
         f"must satisfy 0 <= lo_n < hi_n, got {sw.lo_n}, {sw.hi_n}",
     )
     _require(sw.resolution_n > 0.0, "sweep.resolution_n", f"must be > 0, got {sw.resolution_n}")
+    _require(0.0 < sw.split < 1.0, "sweep.split", f"must be in (0, 1), got {sw.split}")
     _require(sw.jobs >= 0, "sweep.jobs", f"must be >= 0 (0 = one per core), got {sw.jobs}")
     _require(
         sw.executor in ("local", "dask"),

@@ -132,9 +132,11 @@ class SweepConfig:
 
     Attributes:
         axes: Config key -> the values it takes; the grid is their product.
-        lo_n: A force every cell should survive (N); checked first.
-        hi_n: A force every cell should fall under (N); checked first.
+        lo_n: A force every cell should survive (N); evaluated if the answer reaches it.
+        hi_n: A force every cell should fall under (N); evaluated if the answer reaches it.
         resolution_n: Resolution of the max force (N).
+        split: Where each probe sits in the bracket, in (0, 1): 0.5 is bisection; above it
+            more probes fall, and a fall ends a trial early (same answer, less simulation).
         neighbourhood_n: Offsets (N) re-checked below and above the threshold.
         branch: Simulate each cell's walk up to the push once and branch every force from it.
         jobs: Local worker processes (0: one per core).
@@ -147,6 +149,7 @@ class SweepConfig:
     lo_n: float = 150.0
     hi_n: float = 600.0
     resolution_n: float = 1.0
+    split: float = 0.7
     neighbourhood_n: list[float] = field(default_factory=lambda: [5.0, 10.0])
     branch: bool = True
     jobs: int = 0

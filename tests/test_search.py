@@ -5,10 +5,12 @@ import pytest
 from camctl.sweep.search import max_force
 
 
-@pytest.mark.parametrize("probes", [1, 2, 3, 8])
+@pytest.mark.parametrize(
+    ("probes", "split"), [(1, 0.5), (1, 0.7), (1, 0.9), (2, 0.5), (3, 0.5), (8, 0.5)]
+)
 @pytest.mark.parametrize("threshold", [0.0, 1.0, 316.0, 316.5, 599.0])
-def test_finds_the_threshold_to_1_n(threshold, probes):
-    result = max_force(lambda f: f <= threshold, 0.0, 600.0, 1.0, probes=probes)
+def test_finds_the_threshold_to_1_n(threshold, probes, split):
+    result = max_force(lambda f: f <= threshold, 0.0, 600.0, 1.0, probes=probes, split=split)
     assert result.min_fallen_n - result.max_survived_n <= 1.0
     assert result.max_survived_n <= threshold < result.min_fallen_n
     assert result.monotone
@@ -43,3 +45,21 @@ def test_a_monotone_outcome_passes_the_neighbourhood_check():
     forces = [f for f, _ in result.trials]
     assert 316 - 5 in forces and 317 + 10 in forces
     assert result.monotone
+
+
+def test_a_bracket_that_holds_the_threshold_never_evaluates_its_bounds():
+    result = max_force(lambda f: f <= 316, 150.0, 600.0)
+    forces = [f for f, _ in result.trials]
+    assert 150.0 not in forces and 600.0 not in forces
+    assert (result.max_survived_n, result.min_fallen_n) == (316.0, 317.0)
+
+
+def test_probing_above_the_middle_runs_fewer_survived_trials_for_the_same_answers():
+    """A survived trial runs to the end, a fall stops early: split 0.7 trades one for the other."""
+    survived = dict.fromkeys((0.5, 0.7), 0)
+    for threshold in range(160, 590, 7):
+        for split in survived:
+            result = max_force(lambda f, t=threshold: f <= t, 150.0, 600.0, split=split)
+            assert result.max_survived_n == threshold
+            survived[split] += sum(ok for _, ok in result.trials)
+    assert survived[0.7] < 0.85 * survived[0.5]

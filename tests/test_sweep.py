@@ -9,7 +9,7 @@ import time
 import pandas as pd
 import pytest
 
-from camctl.sweep.executors import DaskExecutor, LocalExecutor
+from camctl.sweep.executors import DaskExecutor, LocalExecutor, run_all
 from camctl.sweep.runner import run_sweep
 from camctl.sweep.table import write_tables
 
@@ -57,10 +57,10 @@ def test_a_rerun_into_a_finished_folder_runs_nothing(reference, tmp_path):
     class NoWork:
         workers = 2
 
-        def call(self, *args):
+        def submit(self, *args):
             raise AssertionError("a finished sweep must not run trials again")
 
-        run = call
+        wait = close = submit
 
     rerun = write_tables(run_sweep(QUICK, tmp_path, executor=NoWork(), axes=AXES), tmp_path)
     pd.testing.assert_frame_equal(rerun, table)
@@ -91,7 +91,7 @@ def test_a_local_worker_that_dies_costs_a_retried_call_not_the_sweep(tmp_path):
     pool = LocalExecutor(2, retries=1)
     try:
         marker = str(tmp_path / "died")
-        results = dict(pool.run(_die_once, [(marker, 1), (marker, 2), (marker, 3)]))
+        results = dict(run_all(pool, _die_once, [(marker, 1), (marker, 2), (marker, 3)]))
     finally:
         pool.close()
     assert results == {0: 1, 1: 2, 2: 3}

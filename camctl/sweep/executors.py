@@ -1,12 +1,13 @@
 """Where a sweep's trials run: local processes, or a Dask cluster.
 
-Both expose ``call(fn, *args)`` and ``run(fn, calls)`` (results as they finish); a worker that
-dies costs a retried call, not the sweep.
+Both expose ``submit(fn, *args)`` and ``wait()`` (the calls that finished), so the rounds of
+many searches share the workers; a worker that dies costs a retried call, not the sweep.
 """
 
 from __future__ import annotations
 
 import concurrent.futures as cf
+import itertools
 import multiprocessing
 import os
 from collections.abc import Callable, Iterator, Sequence
@@ -21,7 +22,7 @@ class ExecutorError(CamctlError):
 
 
 class Executor(Protocol):
-    """The operations a sweep needs.
+    """The operations a sweep needs: submit calls, collect them as they finish.
 
     Attributes:
         workers: How many calls run at once.
@@ -29,16 +30,27 @@ class Executor(Protocol):
 
     workers: int
 
-    def call(self, fn: Callable[..., Any], *args: Any) -> Any:
-        """fn(*args) on a worker, waited for."""
+    def submit(self, fn: Callable[..., Any], *args: Any) -> int:
+        """Start fn(*args) on a worker; returns a key for ``wait``."""
 
-    def run(
-        self, fn: Callable[..., Any], calls: Sequence[tuple[Any, ...]]
-    ) -> Iterator[tuple[int, Any]]:
-        """fn(*args) for every args in calls, yielded as (index, result) as each finishes."""
+    def wait(self) -> list[tuple[int, Any]]:
+        """Block until at least one submitted call finishes; (key, result) of those finished."""
 
     def close(self) -> None:
         """Stop the workers (cancelling what has not started)."""
+
+
+def run_all(
+    executor: Executor, fn: Callable[..., Any], calls: Sequence[tuple[Any, ...]]
+) -> Iterator[tuple[int, Any]]:
+    """fn(*args) for every args in calls, yielded as (index, result) as each finishes.
+
+    The executor must have nothing else in flight (``wait`` would hand over those results).
+    """
+    index = {executor.submit(fn, *args): i for i, args in enumerate(calls)}
+    while index:
+        for key, result in executor.wait():
+            yield index.pop(key), result
 
 
 class LocalExecutor:
@@ -57,37 +69,55 @@ class LocalExecutor:
         self.workers = jobs if jobs > 0 else (os.cpu_count() or 1)
         self.retries = retries
         self._pool = self._new_pool()
+        self._keys = itertools.count()
+        self._calls: dict[int, tuple[Callable[..., Any], tuple[Any, ...]]] = {}
+        self._attempts: dict[int, int] = {}
+        self._futures: dict[cf.Future[Any], int] = {}
 
     def _new_pool(self) -> cf.ProcessPoolExecutor:
         return cf.ProcessPoolExecutor(self.workers, mp_context=multiprocessing.get_context("spawn"))
 
-    def call(self, fn: Callable[..., Any], *args: Any) -> Any:
-        """fn(*args) in a worker process."""
-        return next(self.run(fn, [args]))[1]
+    def submit(self, fn: Callable[..., Any], *args: Any) -> int:
+        """Queue fn(*args) on the pool."""
+        key = next(self._keys)
+        self._calls[key] = (fn, args)
+        self._attempts[key] = 0
+        self._futures[self._pool.submit(fn, *args)] = key
+        return key
 
-    def run(
-        self, fn: Callable[..., Any], calls: Sequence[tuple[Any, ...]]
-    ) -> Iterator[tuple[int, Any]]:
-        """Every call, in completion order, resubmitting those whose worker died."""
-        pending = dict(enumerate(calls))
-        attempts = dict.fromkeys(pending, 0)
-        while pending:
-            futures = {self._pool.submit(fn, *args): i for i, args in pending.items()}
+    def wait(self) -> list[tuple[int, Any]]:
+        """Finished calls; after a worker died, the pool is rebuilt and lost calls resubmitted.
+
+        Raises:
+            ExecutorError: A call's worker died more than ``retries`` times.
+        """
+        done, _ = cf.wait(self._futures, return_when=cf.FIRST_COMPLETED)
+        finished, broken = [], False
+        for future in done:
+            key = self._futures.pop(future)
             try:
-                for future in cf.as_completed(futures):
-                    i = futures[future]
-                    result = future.result()
-                    del pending[i]
-                    yield i, result
+                result = future.result()
             except BrokenProcessPool:
-                self._pool.shutdown(wait=False, cancel_futures=True)
-                self._pool = self._new_pool()
-                for i in pending:
-                    attempts[i] += 1
-                    if attempts[i] > self.retries:
-                        raise ExecutorError(
-                            f"a worker died {attempts[i]} times running the same trial; giving up"
-                        ) from None
+                broken = True
+                self._futures[future] = key  # lost with the pool; resubmitted below
+                continue
+            del self._calls[key], self._attempts[key]
+            finished.append((key, result))
+        if broken:
+            lost = list(self._futures.values())
+            self._futures.clear()
+            self._pool.shutdown(wait=False, cancel_futures=True)
+            self._pool = self._new_pool()
+            for key in lost:
+                self._attempts[key] += 1
+                if self._attempts[key] > self.retries:
+                    raise ExecutorError(
+                        f"a worker died {self._attempts[key]} times running the same trial; "
+                        "giving up"
+                    )
+                fn, args = self._calls[key]
+                self._futures[self._pool.submit(fn, *args)] = key
+        return finished
 
     def close(self) -> None:
         """Cancel pending work and stop the workers."""
@@ -122,23 +152,22 @@ class DaskExecutor:
             raise ExecutorError(f"sweep.scheduler: cannot reach '{scheduler}' ({exc})") from exc
         self.workers = max(1, len(self._client.scheduler_info().get("workers", {})))
         self._retries = retries
+        self._keys = itertools.count()
+        self._futures: dict[Any, int] = {}
 
-    def call(self, fn: Callable[..., Any], *args: Any) -> Any:
-        """fn(*args) on the cluster."""
-        return self._client.submit(fn, *args, retries=self._retries, pure=False).result()
+    def submit(self, fn: Callable[..., Any], *args: Any) -> int:
+        """Submit fn(*args) to the cluster, retried by Dask if its worker dies."""
+        key = next(self._keys)
+        future = self._client.submit(fn, *args, retries=self._retries, pure=False)
+        self._futures[future] = key
+        return key
 
-    def run(
-        self, fn: Callable[..., Any], calls: Sequence[tuple[Any, ...]]
-    ) -> Iterator[tuple[int, Any]]:
-        """Every call on the cluster, retried by Dask if its worker dies; in completion order."""
-        from dask.distributed import as_completed
+    def wait(self) -> list[tuple[int, Any]]:
+        """Finished calls."""
+        from dask.distributed import wait
 
-        futures = {
-            self._client.submit(fn, *args, retries=self._retries, pure=False): i
-            for i, args in enumerate(calls)
-        }
-        for future in as_completed(list(futures)):
-            yield futures[future], future.result()
+        done, _ = wait(list(self._futures), return_when="FIRST_COMPLETED")
+        return [(self._futures.pop(future), future.result()) for future in done]
 
     def close(self) -> None:
         """Close the client and the LocalCluster it started."""

@@ -1,9 +1,10 @@
 """camctl sweep: the max survived push force of every cell of a config grid.
 
-For each cell (one value per axis) the k-section search of ``search.py`` runs one probe per
-worker per round. Every finished trial is appended to ``trials.csv`` at once; a rerun into the
-same folder reads it back and asks only for trials it does not hold, so an interrupted sweep
-resumes without repeating or duplicating any and ends with the same table.
+For each cell (one value per axis) the threshold search of ``search.py`` runs one probe per
+round; the cells' searches run side by side on the shared workers. Every finished trial is
+appended to ``trials.csv`` at once; a rerun into the same folder reads it back and asks only for
+trials it does not hold, so an interrupted sweep resumes without repeating or duplicating any
+and ends with the same table.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ import yaml
 from camctl.config import CamctlConfig, load_config, to_yaml
 from camctl.errors import OutputError
 from camctl.sweep.executors import Executor, make_executor
-from camctl.sweep.search import SearchResult, max_force
+from camctl.sweep.search import SearchResult, ThresholdSearch
 from camctl.sweep.trial_log import TrialLog
 from camctl.sweep.work import checkpoint, run_force
 
@@ -81,6 +82,19 @@ Progress = Callable[[str, int, int], None]
 """progress(event, cells_done, trials_done), event one of "trial", "cell"."""
 
 
+class _CellRun:
+    """One cell's search in progress: its round, its checkpoint, its trials in flight."""
+
+    def __init__(self, cell: Cell, overrides: tuple[str, ...], search: ThresholdSearch) -> None:
+        self.cell = cell
+        self.overrides = overrides
+        self.search = search
+        self.round: list[float] = []
+        self.waiting: set[float] = set()
+        self.start: bytes | None = None
+        self.queued: list[float] = []  # trials waiting for the checkpoint
+
+
 def run_sweep(
     overrides: Sequence[str],
     folder: Path,
@@ -90,12 +104,18 @@ def run_sweep(
 ) -> list[CellResult]:
     """Run (or resume) a sweep into ``folder``.
 
+    Every cell's search runs at once: each round's trials go to the shared workers as soon as
+    the previous round of that cell is known, so no worker waits for another cell's trial.
+
     Args:
         overrides: Hydra overrides of the base configuration and of ``sweep.*``.
         folder: Sweep folder; ``trials.csv`` in it is read and appended to.
         executor: Where trials run (default: from ``sweep.executor``).
         progress: Called after every finished trial and cell.
         axes: Grid axes replacing ``sweep.axes``.
+
+    Returns:
+        One result per cell, in grid order.
 
     Raises:
         ConfigError: A bad base configuration or a cell whose overrides do not compose.
@@ -114,45 +134,62 @@ def run_sweep(
         if executor is not None
         else make_executor(sw.executor, sw.jobs, sw.scheduler, sw.retries)
     )
-    results: list[CellResult] = []
+    runs = [
+        _CellRun(
+            cell,
+            (*overrides, *cell.overrides),
+            ThresholdSearch(
+                sw.lo_n, sw.hi_n, sw.resolution_n, 1, sw.split, True, sw.neighbourhood_n
+            ),
+        )
+        for cell in cells
+    ]
     counters = {"cells": 0, "trials": len(log.rows)}
+    in_flight: dict[int, tuple[_CellRun, float | None]] = {}  # key -> (cell, force or checkpoint)
+
+    def submit(run: _CellRun, forces: list[float]) -> None:
+        for force in forces:
+            in_flight[pool.submit(run_force, run.overrides, force, run.start)] = (run, force)
+
+    def advance(run: _CellRun) -> None:
+        """Ask the cell's search for rounds until one needs trials that are not in the log."""
+        while forces := run.search.next_round():
+            todo = [f for f in forces if log.outcome(run.cell.name, f) is None]
+            if todo:
+                run.round, run.waiting = forces, set(todo)
+                if sw.branch and run.start is None:
+                    if not run.queued:
+                        in_flight[pool.submit(checkpoint, run.overrides)] = (run, None)
+                    run.queued = todo
+                else:
+                    submit(run, todo)
+                return
+            run.search.tell(forces, [bool(log.outcome(run.cell.name, f)) for f in forces])
+        counters["cells"] += 1
+        if progress is not None:
+            progress("cell", counters["cells"], counters["trials"])
+
     try:
-        for cell in cells:
-            cell_overrides = (*overrides, *cell.overrides)
-            start: list[bytes | None] = []
-
-            def evaluate(
-                _: object,
-                forces: list[float],
-                cell: Cell = cell,
-                cell_overrides: tuple[str, ...] = cell_overrides,
-                start: list[bytes | None] = start,
-            ) -> list[bool]:
-                todo = [f for f in forces if log.outcome(cell.name, f) is None]
-                if todo and not start:
-                    start.append(pool.call(checkpoint, cell_overrides) if sw.branch else None)
-                calls = [(cell_overrides, f, start[0]) for f in todo]
-                for i, metrics in pool.run(run_force, calls) if calls else ():
-                    log.append(cell.name, todo[i], metrics)
-                    counters["trials"] += 1
-                    if progress is not None:
-                        progress("trial", counters["cells"], counters["trials"])
-                return [bool(log.outcome(cell.name, f)) for f in forces]
-
-            search = max_force(
-                lambda force: False,
-                sw.lo_n,
-                sw.hi_n,
-                sw.resolution_n,
-                probes=pool.workers,
-                map_fn=evaluate,
-                neighbourhood_n=tuple(sw.neighbourhood_n),
-            )
-            results.append(CellResult(cell, search))
-            counters["cells"] += 1
-            if progress is not None:
-                progress("cell", counters["cells"], counters["trials"])
+        for run in runs:
+            advance(run)
+        while in_flight:
+            for key, value in pool.wait():
+                run, force = in_flight.pop(key)
+                if force is None:  # the checkpoint
+                    run.start = value
+                    submit(run, run.queued)
+                    run.queued = []
+                    continue
+                log.append(run.cell.name, force, value)
+                counters["trials"] += 1
+                if progress is not None:
+                    progress("trial", counters["cells"], counters["trials"])
+                run.waiting.discard(force)
+                if not run.waiting:
+                    outcomes = [bool(log.outcome(run.cell.name, f)) for f in run.round]
+                    run.search.tell(run.round, outcomes)
+                    advance(run)
     finally:
         if own:
             pool.close()
-    return results
+    return [CellResult(run.cell, run.search.result) for run in runs]

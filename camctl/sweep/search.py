@@ -1,15 +1,22 @@
-"""The largest push a controller survives, by k-section search between configured bounds.
+"""The largest push a controller survives, by bracketing search between configured bounds.
 
-Every round evaluates ``probes`` forces spread evenly inside the open bracket (lo survives,
-hi falls), in parallel through a caller-given ``map`` function, and keeps the sub-bracket where
-the outcome changes. Every trial is recorded, so a non-monotone outcome (a survived force above
-a fall) is detected and reported, never hidden.
+A ``ThresholdSearch`` is a sequence of rounds: each round asks for a few forces, to be
+evaluated in parallel, and is told their outcomes; the bracket (lo survives, hi falls) shrinks
+to the resolution. One probe per round sits at ``split`` of the bracket: a survived trial runs
+to the end of the trial while a fall ends it early, so probing above the middle (more falls)
+costs less simulated time for the same answer. The configured bounds are evaluated only when
+the answer reaches one of them. After convergence, forces a few newtons either side are
+evaluated so that an outcome that is not monotone near the threshold shows up; every trial is
+recorded, so such an outcome is reported, never hidden.
+
+Rounds of independent searches (one per sweep cell) interleave on the same workers; ``max_force``
+drives one search with a plain map.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 
 Outcome = Callable[[float], bool]
@@ -21,10 +28,9 @@ class SearchResult:
     """The outcome of one max-force search.
 
     Attributes:
-        max_survived_n: Largest force found to be survived (N); lo if none above it was.
-        min_fallen_n: Smallest force found to fall (N).
+        max_survived_n: Largest force found to be survived (N); NaN if the lower bound fell.
+        min_fallen_n: Smallest force found to fall (N); NaN if the upper bound survived.
         trials: Every (force, survived) evaluated, in order.
-        monotone: False if some survived force lies above some fallen force.
     """
 
     max_survived_n: float
@@ -39,13 +45,106 @@ class SearchResult:
         return not survived or not fallen or max(survived) < min(fallen)
 
 
-def _probes(lo: float, hi: float, n: int, resolution: float) -> list[float]:
-    """Up to n distinct forces on the resolution grid strictly inside (lo, hi)."""
+def _probes(lo: float, hi: float, n: int, resolution: float, split: float) -> list[float]:
+    """Up to n distinct forces on the resolution grid strictly inside (lo, hi).
+
+    One probe sits at lo + split (hi - lo); several are spread evenly.
+    """
     inner = math.floor((hi - lo) / resolution) - 1
     n = max(1, min(n, inner))
-    step = (hi - lo) / (n + 1)
-    forces = sorted({round((lo + step * (i + 1)) / resolution) * resolution for i in range(n)})
-    return [f for f in forces if lo < f < hi]
+    fractions = [split] if n == 1 else [(i + 1) / (n + 1) for i in range(n)]
+    forces = sorted({round((lo + (hi - lo) * s) / resolution) * resolution for s in fractions})
+    inside = [f for f in forces if lo < f < hi]
+    if not inside and inner >= 1:  # rounding put the probe on a bound: take the nearest inside
+        nearest = round((lo + (hi - lo) * split) / resolution) * resolution
+        inside = [min(max(nearest, lo + resolution), hi - resolution)]
+    return inside
+
+
+class ThresholdSearch:
+    """The survival threshold of one configuration, round by round.
+
+    Args:
+        lo_n: A force expected to be survived.
+        hi_n: A force expected to fall.
+        resolution_n: Resolution of the answer.
+        probes: Forces per bracketing round.
+        split: Where a single probe sits in the bracket, in (0, 1); 0.5 is bisection.
+        check_bounds: Evaluate a bound when the answer reaches it: if lo falls the answer is
+            below the bracket (NaN), if hi survives it is above.
+        neighbourhood_n: After convergence, also evaluate max_survived - d and min_fallen + d
+            for each d.
+    """
+
+    def __init__(
+        self,
+        lo_n: float,
+        hi_n: float,
+        resolution_n: float = 1.0,
+        probes: int = 1,
+        split: float = 0.5,
+        check_bounds: bool = True,
+        neighbourhood_n: Sequence[float] = (5.0, 10.0),
+    ) -> None:
+        if not 0.0 < split < 1.0:
+            raise ValueError(f"split must be in (0, 1), got {split}")
+        self.lo_n, self.hi_n = lo_n, hi_n
+        self.resolution_n = resolution_n
+        self.probes = probes
+        self.split = split
+        self.neighbourhood_n = tuple(neighbourhood_n)
+        self.lo, self.hi = lo_n, hi_n
+        self._check_bounds = check_bounds
+        self._phase = "bracket"  # then "bounds", "neighbourhood", "done"
+        self.result = SearchResult(max_survived_n=lo_n, min_fallen_n=hi_n)
+
+    @property
+    def done(self) -> bool:
+        """Whether the search has its answer in ``result``."""
+        return self._phase == "done"
+
+    def next_round(self) -> list[float]:
+        """Forces to evaluate next, all at once; empty once the search is done."""
+        if self._phase == "bracket" and self.hi - self.lo > self.resolution_n:
+            forces = _probes(self.lo, self.hi, self.probes, self.resolution_n, self.split)
+            if forces:
+                return forces
+        tried = {f for f, _ in self.result.trials}
+        if self._phase == "bracket":
+            self._phase = "bounds"
+            reached = [f for f in (self.lo_n, self.hi_n) if f in (self.lo, self.hi)]
+            if self._check_bounds and (todo := [f for f in reached if f not in tried]):
+                return todo
+        if self._phase == "bounds":
+            self._phase = "neighbourhood"
+            lo, hi = self.lo, self.hi
+            checks = {f for d in self.neighbourhood_n for f in (lo - d, hi + d)}
+            if todo := sorted(f for f in checks if self.lo_n <= f <= self.hi_n and f not in tried):
+                return todo
+        if self._phase == "neighbourhood":
+            self._phase = "done"
+            self.result.max_survived_n, self.result.min_fallen_n = self.lo, self.hi
+        return []
+
+    def tell(self, forces: Sequence[float], outcomes: Sequence[bool]) -> None:
+        """The outcomes of the forces of the last round."""
+        pairs = list(zip(forces, outcomes, strict=True))
+        self.result.trials += pairs
+        if self._phase == "bracket":
+            for force, ok in pairs:
+                if ok:
+                    self.lo = max(self.lo, force)
+            self.hi = min([self.hi, *(f for f, ok in pairs if not ok and f > self.lo)])
+        elif self._phase == "bounds":
+            for force, ok in pairs:
+                if force == self.lo_n and not ok:  # the lower bound falls: below the bracket
+                    self._answer(math.nan, self.lo_n)
+                elif force == self.hi_n and ok:  # the upper bound survives: above the bracket
+                    self._answer(self.hi_n, math.nan)
+
+    def _answer(self, max_survived_n: float, min_fallen_n: float) -> None:
+        self.result.max_survived_n, self.result.min_fallen_n = max_survived_n, min_fallen_n
+        self._phase = "done"
 
 
 def max_force(
@@ -57,51 +156,23 @@ def max_force(
     map_fn: MapFn | None = None,
     check_bounds: bool = True,
     neighbourhood_n: tuple[float, ...] = (5.0, 10.0),
+    split: float = 0.5,
 ) -> SearchResult:
-    """Search the survival threshold of ``outcome`` to ``resolution_n``.
+    """Search the survival threshold of ``outcome`` to ``resolution_n``, one round at a time.
 
     Args:
         outcome: force (N) -> survived.
         lo_n: A force expected to be survived.
         hi_n: A force expected to fall.
         resolution_n: Resolution of the answer.
-        probes: Forces evaluated per round (use the number of parallel workers).
+        probes: Forces per bracketing round.
         map_fn: Parallel map (outcome, forces) -> outcomes; the builtin map by default.
-        check_bounds: Evaluate lo and hi first; if lo falls the answer is below the bracket,
-            if hi survives it is above.
-        neighbourhood_n: After convergence, also evaluate max_survived - d and min_fallen + d
-            for each d, so that an outcome that is not monotone near the threshold shows up
-            in ``monotone``.
+        check_bounds: Evaluate a bound when the answer reaches it.
+        neighbourhood_n: Offsets evaluated either side of the threshold after convergence.
+        split: Where a single probe sits in the bracket (see ``ThresholdSearch``).
     """
     run = map_fn if map_fn is not None else (lambda fn, xs: map(fn, xs))
-    result = SearchResult(max_survived_n=lo_n, min_fallen_n=hi_n)
-    lo, hi = lo_n, hi_n
-    if check_bounds:
-        ok_lo, ok_hi = run(outcome, [lo_n, hi_n])
-        result.trials += [(lo_n, ok_lo), (hi_n, ok_hi)]
-        if not ok_lo:
-            result.max_survived_n = math.nan
-            result.min_fallen_n = lo_n
-            return result
-        if ok_hi:
-            result.max_survived_n = hi_n
-            result.min_fallen_n = math.nan
-            return result
-    while hi - lo > resolution_n:
-        forces = _probes(lo, hi, probes, resolution_n)
-        if not forces:
-            break
-        outcomes = list(run(outcome, forces))
-        result.trials += list(zip(forces, outcomes, strict=True))
-        for force, ok in zip(forces, outcomes, strict=True):
-            if ok:
-                lo = max(lo, force)
-        above = [f for f, ok in zip(forces, outcomes, strict=True) if not ok and f > lo]
-        hi = min([hi, *above])
-    result.max_survived_n = lo
-    result.min_fallen_n = hi
-    checks = [f for d in neighbourhood_n for f in (lo - d, hi + d) if lo_n <= f <= hi_n]
-    checks = [f for f in checks if f not in {t for t, _ in result.trials}]
-    if checks:
-        result.trials += list(zip(checks, run(outcome, checks), strict=True))
-    return result
+    search = ThresholdSearch(lo_n, hi_n, resolution_n, probes, split, check_bounds, neighbourhood_n)
+    while forces := search.next_round():
+        search.tell(forces, list(run(outcome, forces)))
+    return search.result
