@@ -24,7 +24,7 @@ from camctl.config import CamctlConfig, load_config
 from camctl.controllers import Controller
 from camctl.hqp import Task, solve_stack
 from camctl.robot.model import load_robot
-from camctl.trial import _gains, run_trial
+from camctl.trial import _gains, frozen_heap, run_trial
 
 BACKENDS = ("daqp", "quadprog", "piqp", "proxqp", "osqp")
 Problem = tuple[list[list[Task]], np.ndarray, np.ndarray]
@@ -132,9 +132,11 @@ def bench(
             break
         if progress is not None:
             progress(f"QP latency, {backend}, {len(problems)} problems")
-        times = []
-        for levels, lb, ub in problems:
-            times.append(solve_stack(levels, lb, ub, solver=backend).solve_time_s)
+        with frozen_heap():  # as in the trial loop
+            times = [
+                solve_stack(levels, lb, ub, solver=backend).solve_time_s
+                for levels, lb, ub in problems
+            ]
         t = 1e6 * np.array(times)
         backends.append(
             {

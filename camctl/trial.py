@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import dataclasses
+import gc
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
 import mujoco
@@ -98,6 +100,23 @@ def _push(cfg: CamctlConfig, robot: Robot) -> Push:
     direction = np.asarray(p.direction, dtype=float)
     force = p.force_n * direction / np.linalg.norm(direction)
     return Push.from_seconds(force, p.start_s, p.duration_s, cfg.sim.dt_s, body)
+
+
+@contextlib.contextmanager
+def frozen_heap() -> Iterator[None]:
+    """Exempt every object that exists now from garbage collection for the duration.
+
+    The loop allocates small objects every tick, so the collector runs every few ticks; with
+    the setup's heap (MuJoCo, Pinocchio, pandas, Hydra: hundreds of thousands of objects) frozen,
+    those collections scan only what the loop made. Garbage is collected first, so nothing that
+    is already unreachable is frozen.
+    """
+    gc.collect()
+    gc.freeze()
+    try:
+        yield
+    finally:
+        gc.unfreeze()
 
 
 class Trial:
@@ -206,6 +225,14 @@ class Trial:
             self, for chaining.
         """
         end = self.n_ticks if until_tick is None else min(until_tick, self.n_ticks)
+        with frozen_heap():
+            self._advance(end, progress)
+        if progress is not None and self.done:
+            progress(1.0)
+        return self
+
+    def _advance(self, end: int, progress: Callable[[float], None] | None) -> None:
+        """The loop of ``run``: one iteration per tick."""
         cfg, data, sensors, controller = self.cfg, self.data, self.sensors, self.controller
         model = self.robot.mj_model
         log, log_every, dt = self.log, cfg.sim.log_every, cfg.sim.dt_s
@@ -273,9 +300,6 @@ class Trial:
             ("physics", t_physics),
         ):
             self.stage_s[key] += value
-        if progress is not None and self.done:
-            progress(1.0)
-        return self
 
     def result(self) -> TrialResult:
         """The time series and metrics of the trial so far."""

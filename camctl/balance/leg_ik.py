@@ -53,13 +53,12 @@ def leg_ik(
     The knee is clamped to the reachable range, so an unreachable ankle gives the nearest
     straight or folded leg rather than NaN. Computed on Python floats (about 100 operations):
     the controller calls it twice per tick, where NumPy's per-call cost on 3x3 matrices would
-    dominate. Inputs may be NumPy arrays or nested sequences.
+    dominate. Inputs may be NumPy arrays (slower) or nested tuples of floats.
     """
-    f = [[float(x) for x in row] for row in rot_foot_in_world]
-    p = [[float(x) for x in row] for row in rot_pelvis_in_world]
-    dx = float(hip_in_world_m[0]) - float(ankle_in_world_m[0])
-    dy = float(hip_in_world_m[1]) - float(ankle_in_world_m[1])
-    dz = float(hip_in_world_m[2]) - float(ankle_in_world_m[2])
+    f, p = rot_foot_in_world, rot_pelvis_in_world
+    dx = hip_in_world_m[0] - ankle_in_world_m[0]
+    dy = hip_in_world_m[1] - ankle_in_world_m[1]
+    dz = hip_in_world_m[2] - ankle_in_world_m[2]
     # r = R_foot' (hip - ankle): the ankle-to-hip vector in the foot frame.
     r0 = f[0][0] * dx + f[1][0] * dy + f[2][0] * dz
     r1 = f[0][1] * dx + f[1][1] * dy + f[2][1] * dz
