@@ -2,7 +2,8 @@
 
 Each controller's trial is timed against the same number of MuJoCo steps under a PD hold, its
 loop split by stage, and the QPs recorded from the hqp_cam trial are replayed on every installed
-backend.
+backend: the first pass gives the latency a loop sees on this machine (its jitter included),
+the best of three passes per problem the solver's own.
 
 All numbers of one report come from one run on one machine, so their ratios are meaningful;
 absolute times are not comparable across machines.
@@ -27,6 +28,8 @@ from camctl.robot.model import load_robot
 from camctl.trial import _gains, frozen_heap, run_trial
 
 BACKENDS = ("daqp", "quadprog", "piqp", "proxqp", "osqp")
+REPLAY_PASSES = 3
+"""Passes over the recorded QPs per backend; p50/p99 of the first, and of each problem's best."""
 Problem = tuple[list[list[Task]], np.ndarray, np.ndarray]
 
 
@@ -132,19 +135,28 @@ def bench(
             break
         if progress is not None:
             progress(f"QP latency, {backend}, {len(problems)} problems")
+        # Several passes over the problems: the first as a loop would see it, machine jitter
+        # included; the per-problem minimum over the passes is the solver's own latency.
         with frozen_heap():  # as in the trial loop
-            times = [
-                solve_stack(levels, lb, ub, solver=backend).solve_time_s
-                for levels, lb, ub in problems
-            ]
-        t = 1e6 * np.array(times)
+            passes = 1e6 * np.array(
+                [
+                    [
+                        solve_stack(levels, lb, ub, solver=backend).solve_time_s
+                        for levels, lb, ub in problems
+                    ]
+                    for _ in range(REPLAY_PASSES)
+                ]
+            )
+        first, best = passes[0], passes.min(axis=0)
         backends.append(
             {
                 "backend": backend,
-                "problems": len(t),
-                "mean_us": float(t.mean()),
-                "p50_us": float(np.percentile(t, 50)),
-                "p99_us": float(np.percentile(t, 99)),
+                "problems": len(first),
+                "mean_us": float(first.mean()),
+                "p50_us": float(np.percentile(first, 50)),
+                "p99_us": float(np.percentile(first, 99)),
+                f"p50_best_of_{REPLAY_PASSES}_us": float(np.percentile(best, 50)),
+                f"p99_best_of_{REPLAY_PASSES}_us": float(np.percentile(best, 99)),
             }
         )
     return pd.DataFrame(rows), pd.DataFrame(backends)

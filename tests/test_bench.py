@@ -34,6 +34,7 @@ def test_bench_splits_the_loop_by_stage_and_replays_recorded_qps_on_every_backen
     assert list(backends["backend"]) == expected
     assert (backends["problems"] == 20).all()
     assert (backends["p99_us"] >= backends["p50_us"]).all()
+    assert (backends["p50_best_of_3_us"] <= backends["p50_us"]).all()  # a minimum over passes
 
 
 def test_bench_cli_writes_both_csvs(tmp_path):

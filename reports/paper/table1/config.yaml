@@ -256,6 +256,7 @@ sweep:
   lo_n: 150.0
   hi_n: 600.0
   resolution_n: 1.0
+  split: 0.7
   neighbourhood_n:
   - 5.0
   - 10.0
