@@ -1,5 +1,6 @@
 """camctl sweep: tables, resumption after SIGINT / SIGKILL, the Dask executor."""
 
+import itertools
 import os
 import signal
 import subprocess
@@ -141,3 +142,48 @@ def test_a_folder_of_another_sweep_is_refused(tmp_path):
     (tmp_path / "config.yaml").write_text("robot: {}\n")
     with pytest.raises(OutputError, match="holds a sweep of a different configuration or grid"):
         run_sweep(QUICK, tmp_path, axes=AXES)
+
+
+class _ThresholdExecutor:
+    """Runs nothing: a trial survives iff its force is at most the cell's threshold.
+
+    Finishes one call per ``wait``, oldest first, and records how many were in flight.
+    """
+
+    workers = 2
+
+    def __init__(self, thresholds):
+        self.thresholds = thresholds
+        self.queue = []
+        self.keys = itertools.count()
+        self.max_in_flight = 0
+
+    def submit(self, fn, *args):
+        self.queue.append((next(self.keys), fn, args))
+        self.max_in_flight = max(self.max_in_flight, len(self.queue))
+        return self.queue[-1][0]
+
+    def wait(self):
+        key, fn, args = self.queue.pop(0)
+        if fn.__name__ == "checkpoint":
+            return [(key, b"state")]
+        overrides, force, start = args
+        assert start == b"state"  # every trial branches from its cell's checkpoint
+        scale = next(o for o in overrides if o.startswith("robot.foot_scale="))
+        return [(key, {"survived": force <= self.thresholds[scale]})]
+
+    def close(self):
+        pass
+
+
+def test_every_cell_searches_at_once_and_finds_its_threshold(tmp_path):
+    thresholds = {"1.0": 1234.0, "0.85": 880.0, "0.7": 517.0}
+    pool = _ThresholdExecutor({f"robot.foot_scale={k}": v for k, v in thresholds.items()})
+    axes = {"robot.foot_scale": [float(k) for k in thresholds]}
+    results = run_sweep([*QUICK, "sweep.resolution_n=1"], tmp_path, executor=pool, axes=axes)
+    assert [r.search.max_survived_n for r in results] == list(thresholds.values())
+    assert all(r.search.monotone for r in results)
+    # One probe per cell per round, every cell at once: more trials in flight than workers.
+    assert pool.max_in_flight >= len(thresholds) > pool.workers
+    trials = pd.read_csv(tmp_path / "trials.csv")
+    assert not trials.duplicated(["cell", "force_n"]).any()
