@@ -14,6 +14,7 @@ a backend by hand.
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 import warnings
@@ -61,8 +62,7 @@ class LevelResult:
 
     Attributes:
         x: The level's solution (NaN if it failed).
-        residual: sum_i w_i |A_i x - b_i|^2 of the level's tasks at x.
-        tolerances: Tolerance this level's preserved tasks handed down (one per task).
+        tasks: The level's tasks.
         found: Whether the backend found a solution.
         solve_time_s: Wall time of the backend call.
         lb: The lower bounds the level was solved under (None if unbounded).
@@ -70,12 +70,25 @@ class LevelResult:
     """
 
     x: np.ndarray
-    residual: float
-    tolerances: tuple[float, ...]
+    tasks: tuple[Task, ...]
     found: bool
     solve_time_s: float
     lb: np.ndarray | None = None
     ub: np.ndarray | None = None
+
+    @property
+    def residual(self) -> float:
+        """sum_i w_i |A_i x - b_i|^2 of the level's tasks at x (NaN if the level failed)."""
+        if not self.found:
+            return math.nan
+        return float(
+            sum(t.weight * float(np.sum((t.values(self.x) - t.b) ** 2)) for t in self.tasks)
+        )
+
+    @property
+    def tolerances(self) -> tuple[float, ...]:
+        """Tolerance this level's preserved tasks handed down (one per task)."""
+        return tuple(float(t.tolerance) for t in self.tasks if t.tolerance is not None)
 
     @property
     def active_bounds(self) -> np.ndarray:
@@ -145,8 +158,28 @@ def check_solver(solver: str) -> None:
         raise SolverError(f"solver '{solver}' is not installed; available: {available}")
 
 
+@functools.cache
+def _scaled_identity(n: int, diagonal: float) -> np.ndarray:
+    """A read-only n x n diagonal matrix (the Hessian of a level of identity tasks); copy it."""
+    P = np.diag(np.full(n, diagonal))
+    P.flags.writeable = False
+    return P
+
+
 def _cost(tasks: Sequence[Task], n: int, regularization: float) -> tuple[np.ndarray, np.ndarray]:
-    """P and q of 1/2 x'Px + q'x = sum w |A x - b|^2 (+ regularization |x|^2), constant dropped."""
+    """P and q of 1/2 x'Px + q'x = sum w |A x - b|^2 (+ regularization |x|^2), constant dropped.
+
+    A level of identity tasks only has a constant P, built once.
+    """
+    if all(t.A is None for t in tasks):
+        q = np.zeros(n)
+        weights = 0.0
+        for t in tasks:
+            w2 = 2.0 * t.weight
+            weights += w2
+            q -= w2 * t.b
+        # A copy: some backends (quadprog) take the Hessian as a writable buffer.
+        return _scaled_identity(n, weights + 2.0 * regularization).copy(), q
     P = np.zeros((n, n))
     q = np.zeros(n)
     diagonal = P.reshape(-1)[:: n + 1]  # a view on the diagonal
@@ -230,15 +263,10 @@ def solve_stack(
         x = solution.x
         # A sum is finite only if every term is: one reduction instead of isfinite + all.
         if not solution.found or x is None or not math.isfinite(x.sum()):
-            results.append(LevelResult(np.full(n, np.nan), np.nan, (), False, elapsed))
+            results.append(LevelResult(np.full(n, np.nan), tuple(tasks), False, elapsed))
             break
         x = np.asarray(x, dtype=float)
-        residual = 0.0
-        for t in tasks:
-            r = t.values(x) - t.b
-            residual += t.weight * float(r @ r)
-        tolerances = tuple(float(t.tolerance) for t in tasks if t.tolerance is not None)
-        results.append(LevelResult(x, residual, tolerances, True, elapsed, lb, ub))
+        results.append(LevelResult(x, tuple(tasks), True, elapsed, lb, ub))
         if k < last:
             G, h = _bands(tasks, x, G, h)
         x_last = warm = x

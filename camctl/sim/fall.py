@@ -5,7 +5,6 @@ from __future__ import annotations
 import math
 
 import mujoco
-import numpy as np
 
 
 class FallDetector:
@@ -31,13 +30,13 @@ class FallDetector:
         max_trunk_tilt_deg: float,
         non_sole_contact: bool,
     ) -> None:
-        allowed = np.zeros(model.ngeom, dtype=bool)
-        allowed[list(sole_geoms)] = True
-        on_floor = np.zeros((model.ngeom, model.ngeom), dtype=bool)
-        on_floor[floor_geom, :] = on_floor[:, floor_geom] = True
-        # forbidden[g1, g2]: a contact between g1 and g2 is a non-sole geom on the floor.
-        self._forbidden = on_floor & ~(allowed[:, None] | allowed[None, :])
-        self._forbidden[floor_geom, floor_geom] = False
+        allowed = {floor_geom, *sole_geoms}
+        # Geom pairs whose contact is a non-sole geom on the floor (a few contacts per tick: a
+        # set lookup per contact is cheaper than any array operation).
+        others = [g for g in range(model.ngeom) if g not in allowed]
+        self._forbidden = frozenset(
+            pair for g in others for pair in ((floor_geom, g), (g, floor_geom))
+        )
         self._pelvis = pelvis_body
         self._min_height = min_pelvis_height_m
         self._min_cos_tilt = math.cos(math.radians(max_trunk_tilt_deg))
@@ -53,8 +52,8 @@ class FallDetector:
             self.reason = "trunk_tilt"
             return True
         if self._check_contacts and data.ncon:
-            geoms = data.contact.geom
-            if self._forbidden[geoms[:, 0], geoms[:, 1]].any():
+            forbidden = self._forbidden
+            if any(tuple(pair) in forbidden for pair in data.contact.geom.tolist()):
                 self.reason = "non_sole_contact"
                 return True
         return False

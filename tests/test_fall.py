@@ -1,0 +1,48 @@
+"""Fall detection: standing on the soles is not a fall; low, tilted or lying on the floor is."""
+
+import math
+
+import mujoco
+import numpy as np
+
+from camctl.sim.fall import FallDetector
+
+
+def _detector(robot, min_height_m=0.5, max_tilt_deg=45.0):
+    return FallDetector(
+        robot.mj_model,
+        robot.floor_geom,
+        robot.sole_geoms,
+        robot.pelvis_body,
+        min_height_m,
+        max_tilt_deg,
+        non_sole_contact=True,
+    )
+
+
+def _placed(robot, z_m, pitch_rad):
+    """MuJoCo data with the keyframe pose, the base at height z and pitched, after forward."""
+    m = robot.mj_model
+    d = mujoco.MjData(m)
+    d.qpos[:] = robot.q_keyframe
+    d.qpos[2] = z_m
+    d.qpos[3:7] = [math.cos(pitch_rad / 2), 0.0, math.sin(pitch_rad / 2), 0.0]
+    mujoco.mj_forward(m, d)
+    return d
+
+
+def test_standing_on_the_soles_is_not_a_fall(robot):
+    d = _placed(robot, robot.q_keyframe[2] - 0.002, 0.0)  # soles 2 mm into the floor
+    assert d.ncon > 0  # the soles touch the floor
+    assert not _detector(robot).fallen(d)
+
+
+def test_a_low_pelvis_a_tilted_trunk_and_a_body_on_the_floor_are_falls(robot):
+    low = _detector(robot)
+    assert low.fallen(_placed(robot, 0.3, 0.0)) and low.reason == "pelvis_low"
+    tilted = _detector(robot, min_height_m=-np.inf)
+    assert tilted.fallen(_placed(robot, 1.5, math.radians(60))) and tilted.reason == "trunk_tilt"
+    # Lying face down on the floor, with the height and tilt checks off: the contacts decide.
+    lying = _detector(robot, min_height_m=-np.inf, max_tilt_deg=180.0)
+    assert lying.fallen(_placed(robot, 0.12, math.radians(90)))
+    assert lying.reason == "non_sole_contact"
