@@ -85,9 +85,12 @@ def run(
                 console=err_console,
                 disable=quiet,
                 transient=True,
+                auto_refresh=False,  # redrawn between ticks, never from a thread inside one
             ) as bar:
                 task = bar.add_task(cfg.controller.name, total=1.0)
-                result = run_trial(cfg, progress=lambda f: bar.update(task, completed=f))
+                result = run_trial(
+                    cfg, progress=lambda f: bar.update(task, completed=f, refresh=True)
+                )
             (staging / "config.yaml").write_text(to_yaml(cfg))
             result.timeseries.to_csv(staging / "timeseries.csv", index=False, float_format="%.6g")
             pd.DataFrame([result.metrics]).to_csv(staging / "metrics.csv", index=False)
@@ -174,11 +177,13 @@ def sweep(
             TimeRemainingColumn(),
             console=err_console,
             transient=True,
+            auto_refresh=False,  # redrawn when a trial finishes; no thread beside the workers
         ) as bar:
             task = bar.add_task("starting", total=n_cells)
+            bar.refresh()
 
             def progress(event: str, cells: int, trials: int) -> None:
-                bar.update(task, completed=cells, description=f"{trials} trials")
+                bar.update(task, completed=cells, description=f"{trials} trials", refresh=True)
 
             results = run_sweep(args, folder, progress=progress, axes=axes)
         _write_sweep_meta(folder / "meta.json", time.perf_counter() - started, resumed)
@@ -283,10 +288,13 @@ def bench(
             if out is not None
             else Path("outputs") / f"bench-{time.strftime('%Y%m%d-%H%M%S')}.csv"
         )
-        with err_console.status("bench") as status:
-            table, backends = run_bench(
-                overrides or [], names, progress=lambda msg: status.update(f"bench: {msg}")
-            )
+        # Plain lines, not a live spinner: a spinner redraws from a thread that takes the GIL
+        # every 80 ms, which lands inside about 1 % of the timed QP solves (their p99).
+        table, backends = run_bench(
+            overrides or [],
+            names,
+            progress=lambda msg: err_console.print(f"bench: {msg}", highlight=False),
+        )
         target.parent.mkdir(parents=True, exist_ok=True)
         table.to_csv(target, index=False)
         backends.to_csv(target.with_name(target.stem + "-backends.csv"), index=False)
