@@ -62,7 +62,8 @@ class LevelResult:
 
     Attributes:
         x: The level's solution (NaN if it failed).
-        tasks: The level's tasks.
+        tasks: The level's tasks (by reference: a caller that rewrites their arrays in place,
+            as the CAM controller does every tick, changes what ``residual`` reports).
         found: Whether the backend found a solution.
         solve_time_s: Wall time of the backend call.
         lb: The lower bounds the level was solved under (None if unbounded).
@@ -158,7 +159,7 @@ def check_solver(solver: str) -> None:
         raise SolverError(f"solver '{solver}' is not installed; available: {available}")
 
 
-@functools.cache
+@functools.lru_cache(maxsize=64)
 def _scaled_identity(n: int, diagonal: float) -> np.ndarray:
     """A read-only n x n diagonal matrix (the Hessian of a level of identity tasks); copy it."""
     P = np.diag(np.full(n, diagonal))
