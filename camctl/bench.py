@@ -111,7 +111,10 @@ def bench(
         physics = physics_only_s(dataclasses.replace(cfg), n)
         wall = float(result.metrics["wall_time_s"])
         us = {k: 1e6 * v / n for k, v in result.stage_s.items()}
-        cam_us = 1e6 * float(result.metrics.get("cam_update_s", 0.0)) / n
+        per_tick = {  # us per tick spent in each part of the controller
+            key: 1e6 * float(result.metrics.get(f"{key}_s", 0.0)) / n
+            for key in ("walking", "balance", "cam_update")
+        }
         rows.append(
             {
                 "controller": name,
@@ -121,11 +124,13 @@ def bench(
                 "physics_only_s": physics,
                 "wall_over_physics": wall / physics,
                 "state_us": us["state"],
-                "walking_balance_us": us["controller"] - cam_us,
-                "cam_qp_us": cam_us,
+                "walking_us": per_tick["walking"],
+                "balance_us": per_tick["balance"],
+                "cam_qp_us": per_tick["cam_update"],
                 "pd_log_us": us["pd"],
                 "physics_us": us["physics"],
                 "total_us": 1e6 * wall / n,
+                "physics_in_loop_over_physics_only": us["physics"] * n / (1e6 * physics),
                 "survived": bool(result.metrics["survived"]),
             }
         )

@@ -8,6 +8,7 @@ contact-consistent gravity compensation. The upper body (the CAM variant) is giv
 from __future__ import annotations
 
 import math
+import time
 from typing import Protocol
 
 import numpy as np
@@ -176,6 +177,10 @@ class WalkingController:
         self._share = np.zeros(2)
         self._com_plan = np.zeros(2)
         self.support_frame = SupportFrame(round(support_switch_blend_s / dt_s))
+        self.walking_s = 0.0
+        """Wall time in the pattern, support frame, pelvis target and leg IK (s)."""
+        self.balance_s = 0.0
+        """Wall time in CP feedback, Algorithm 1, the ZMP controller, gravity compensation (s)."""
 
     def reset(self, state: RobotState) -> None:
         """Build the walking pattern from the first measured state."""
@@ -196,6 +201,8 @@ class WalkingController:
 
     def update(self, state: RobotState) -> JointCommand:
         """One control tick."""
+        clock = time.perf_counter
+        t0 = clock()
         pat = self.pattern
         assert pat is not None, "reset() builds the pattern before the first update"
         k = min(self.tick, len(pat.support) - 1)
@@ -211,6 +218,7 @@ class WalkingController:
         np.subtract(state.com_in_world_m[:2], offset, out=com)
         cmd.cp_ref_in_world_m[:] = pat.cp_ref_m[k] + offset
 
+        t1 = clock()
         # CP feedback and Algorithm 1 (relative to the stance ankle for the damping limit).
         dp_c = self.cp.update(com, state.com_vel_in_world_m_s[:2], pat.cp_ref_m[k])
         zmp_rel = state.zmp_in_world_m[:2] - offset - feet[stance, :2]
@@ -234,6 +242,7 @@ class WalkingController:
             float(com[1]),
         )
 
+        t2 = clock()
         # Pelvis target: per-tick kinematic CoM feedback, constant height, IMU pitch feedback.
         rot_base = state.base_rot_in_world
         pitch_meas = math.atan2(-rot_base[2, 0], rot_base[2, 2])
@@ -278,7 +287,9 @@ class WalkingController:
         cmd.tau_ff_nm[:] = 0.0
         cmd.tau_ff_nm[self.ankle_joints] = zmp.ankle_torque_nm.ravel()
 
+        t3 = clock()
         self.upper_body.update(state, out.h_des_nms, cmd)
+        t4 = clock()
         if self.gravity is not None:
             share = self._share
             share[0], share[1] = pat.alpha[k], 1.0 - pat.alpha[k]
@@ -286,6 +297,8 @@ class WalkingController:
                 share[:] = 0.0
                 share[support] = 1.0
             cmd.tau_ff_nm += self.gravity.compute(self.sensors.pin_data, share)
+        self.walking_s += (t1 - t0) + (t3 - t2)
+        self.balance_s += (t2 - t1) + (clock() - t4)
         self.tick += 1
         return cmd
 
@@ -310,8 +323,12 @@ class WalkingController:
         self.upper_body.log_values(out[len(self.walker_columns) :])
 
     def metrics(self) -> dict[str, float]:
-        """The upper body's metrics."""
-        return self.upper_body.metrics()
+        """Wall time spent in walking and in balance over the trial (s), and the upper body's."""
+        return {
+            "walking_s": self.walking_s,
+            "balance_s": self.balance_s,
+            **self.upper_body.metrics(),
+        }
 
 
 def make_walking_controller(

@@ -16,7 +16,8 @@ def test_bench_splits_the_loop_by_stage_and_replays_recorded_qps_on_every_backen
         assert row["ticks"] == 200
         stages = (
             row["state_us"]
-            + row["walking_balance_us"]
+            + row["walking_us"]
+            + row["balance_us"]
             + row["cam_qp_us"]
             + row["pd_log_us"]
             + row["physics_us"]
@@ -24,6 +25,7 @@ def test_bench_splits_the_loop_by_stage_and_replays_recorded_qps_on_every_backen
         assert stages <= row["total_us"] * 1.001  # the stages are inside the loop's wall time
         assert stages >= 0.8 * row["total_us"]  # and they cover most of it
         assert row["wall_over_physics"] > 0
+        assert row["walking_us"] > 0 and row["balance_us"] > 0
     assert table.loc[0, "cam_qp_us"] == 0.0  # zmp_only solves no QP
     assert table.loc[1, "cam_qp_us"] > 0.0
     expected = [
