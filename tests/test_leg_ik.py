@@ -4,7 +4,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from camctl.balance.leg_ik import leg_ik, rot_x, rot_y, rot_z
+from camctl.balance.leg_ik import leg_ik
 
 
 @pytest.mark.parametrize("side", ["L", "R"])
@@ -31,10 +31,9 @@ def test_leg_ik_round_trips_through_forward_kinematics(robot, rng, side):
             ]
         )
         q[idx] = angles
-        base = (
-            rot_z(rng.uniform(-0.5, 0.5))
-            @ rot_y(rng.uniform(-0.3, 0.3))
-            @ rot_x(rng.uniform(-0.3, 0.3))
+        # Rz(yaw) Ry(pitch) Rx(roll)
+        base = pin.rpy.rpyToMatrix(
+            rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-0.5, 0.5)
         )
         q[3:7] = pin.Quaternion(base).coeffs()
         q[0:3] = rng.uniform(-1, 1, 3)
