@@ -32,8 +32,11 @@ class StateConverter:
         self.v_pin = np.zeros(nv_mj)
         self.base_rot_in_world = np.zeros((3, 3))
         """Base orientation of the last ``to_pinocchio`` call (3x3)."""
-        self._pin_q, self._mj_qpos = as_index(joints.pin_q), as_index(joints.mj_qpos)
-        self._pin_v, self._mj_dof = as_index(joints.pin_v), as_index(joints.mj_dof)
+        self.mj_qpos = as_index(joints.mj_qpos)
+        """Index of the actuated joints in MuJoCo's qpos (actuator order; a slice if a range)."""
+        self.mj_dof = as_index(joints.mj_dof)
+        """Index of the actuated joints in MuJoCo's qvel (actuator order; a slice if a range)."""
+        self._pin_q, self._pin_v = as_index(joints.pin_q), as_index(joints.pin_v)
 
     def to_pinocchio(self, qpos: np.ndarray, qvel: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Pinocchio (q, v) of a MuJoCo (qpos, qvel); the returned arrays are reused per call."""
@@ -41,12 +44,12 @@ class StateConverter:
         q[0:3] = qpos[0:3]
         q[3:6] = qpos[4:7]
         q[6] = qpos[3]
-        q[self._pin_q] = qpos[self._mj_qpos]
+        q[self._pin_q] = qpos[self.mj_qpos]
         # A view made per call: a view kept as an attribute would not survive copy.deepcopy.
         mujoco.mju_quat2Mat(self.base_rot_in_world.reshape(9), qpos[3:7])
         v[0:3] = self.base_rot_in_world.T @ qvel[0:3]
         v[3:6] = qvel[3:6]
-        v[self._pin_v] = qvel[self._mj_dof]
+        v[self._pin_v] = qvel[self.mj_dof]
         return q, v
 
     def to_mujoco(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -13,7 +13,6 @@ import mujoco
 import numpy as np
 import pinocchio as pin
 
-from camctl.robot.joints import as_index
 from camctl.robot.model import Robot
 from camctl.robot.state import StateConverter
 
@@ -69,8 +68,9 @@ class RobotState:
 class Sensors:
     """Fill a ``RobotState`` from MuJoCo data with one Pinocchio pass per tick.
 
-    The Pinocchio pass (``ccrba`` plus frame placements) leaves the centroidal momentum matrix in
-    ``pin_data.Ag`` for the CAM controllers and the gravity compensation. The few-element
+    The Pinocchio pass (``ccrba`` plus the two sole frames' placements) leaves the centroidal
+    momentum matrix in ``pin_data.Ag`` for the CAM controllers and the gravity compensation, and
+    the joint placements for the gravity compensation's sole Jacobians. The few-element
     quantities (feet, CoP, ZMP, CP) are computed on Python floats: on 2- and 3-vectors that is
     several times cheaper than a NumPy call per operation.
 
@@ -85,7 +85,6 @@ class Sensors:
         self.pin_data = robot.pin_model.createData()
         self.converter = StateConverter(robot.joints, robot.mj_model.nq, robot.mj_model.nv)
         jm = robot.joints
-        self._mj_qpos, self._mj_dof = as_index(jm.mj_qpos), as_index(jm.mj_dof)
         self.state = RobotState(q_rad=np.zeros(jm.n), qd_rad_s=np.zeros(jm.n))
         m = robot.mj_model
         # Height of each F/T site above its sole plane, in the foot frame (m).
@@ -105,15 +104,14 @@ class Sensors:
         robot, s = self.robot, self.state
         s.t_s = data.time
         qpos = data.qpos
-        s.q_rad[:] = qpos[self._mj_qpos]
-        s.qd_rad_s[:] = data.qvel[self._mj_dof]
+        converter = self.converter
+        s.q_rad[:] = qpos[converter.mj_qpos]
+        s.qd_rad_s[:] = data.qvel[converter.mj_dof]
         s.base_pos_in_world_m[:] = qpos[0:3]
 
-        converter = self.converter
         q, v = converter.to_pinocchio(qpos, data.qvel)
         pm, pd = robot.pin_model, self.pin_data
         pin.ccrba(pm, pd, q, v)
-        pin.updateFramePlacements(pm, pd)
         s.base_rot_in_world[:] = converter.base_rot_in_world
         com = pd.com[0]
         s.com_in_world_m[:] = com
@@ -122,9 +120,8 @@ class Sensors:
         np.multiply(hg.linear, 1.0 / robot.mass_kg, out=vel)
         s.cam_in_world_nms[:] = hg.angular
         s.cp_in_world_m[:] = com[:2] + vel[:2] / self.omega_rad_s
-        oMf = pd.oMf
-        for foot, frame in enumerate(robot.sole_frames):
-            s.sole_pos_in_world_m[foot] = oMf[frame].translation
+        for foot, frame in enumerate(robot.sole_frames):  # only the two frames read, not all
+            s.sole_pos_in_world_m[foot] = pin.updateFramePlacement(pm, pd, frame).translation
         self._read_feet(data)
         return s
 
