@@ -21,6 +21,7 @@ from hydra.errors import ConfigCompositionException, MissingConfigException, Ove
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
+from camctl.balance.cmp import DAMPING_LIMITS, DAMPING_LIMITS_Y
 from camctl.errors import ConfigError
 from camctl.robot.model import ACTUATOR_SETS
 from camctl.schema import (
@@ -258,6 +259,15 @@ def validate(cfg: CamctlConfig) -> CamctlConfig:
     for name in ("torque_cap_nm", "cam_cap_nms", "damping_gain_per_s"):
         _require(
             getattr(c, name) >= 0.0, f"balance.cmp.{name}", f"must be >= 0, got {getattr(c, name)}"
+        )
+    for key, form, allowed in (
+        ("damping_limit", c.damping_limit, DAMPING_LIMITS),
+        ("damping_limit_y", c.damping_limit_y, DAMPING_LIMITS_Y),
+    ):
+        _require(
+            form in allowed,
+            f"balance.cmp.{key}",
+            f"unknown form '{form}'; choose one of: {', '.join(allowed)}",
         )
     _require(
         cfg.balance.cp_velocity_cutoff_hz > 0.0,

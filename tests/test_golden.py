@@ -1,8 +1,10 @@
 """The 2 kHz loop reproduces a stored trace: any change of results is a deliberate one.
 
-tests/data/golden_hqp_cam.csv was written by the loop before its speed work (hqp_cam, a 350 N
-push at 1.0 s of a 1.6 s trial, 0.5 s stand). Regenerate it only when a change of results is
-intended, and say so in the commit.
+tests/data/golden_hqp_cam.csv (hqp_cam, a 350 N push at 1.0 s of a 1.6 s trial, 0.5 s stand) was
+first written before the loop's speed work and re-recorded once since, when Algorithm 1's damping
+limit took the authors' form (``balance.cmp.damping_limit=mirrored`` still gives the first
+trace to 2e-10). Regenerate it only when a change of results is intended, and say so in the
+commit.
 """
 
 from pathlib import Path

@@ -90,10 +90,56 @@ def test_algorithm_1_damping_inside_the_margin_and_its_limit():
     cmp.out.h_des_nms[:] = [1.0, -2.0]
     out = cmp.update(np.zeros(2), np.array([0.0, 0.0]))
     np.testing.assert_allclose(out.dtau_nm, [-7.0 * 1.0, 7.0 * 2.0])
-    # With the measured ZMP 1 mm inside the front edge, +x damping is limited to 1 mm of m g.
+    # Physical form: with the measured ZMP 1 mm inside the back edge, the +tau_y damping (which
+    # moves the ZMP backward) is limited to 1 mm of m g.
+    cmp = make_cmp(damping_limit="physical")
     cmp.out.h_des_nms[:] = [0.0, -2.0]
-    out = cmp.update(np.zeros(2), np.array([0.143, 0.0]))
+    out = cmp.update(np.zeros(2), np.array([-0.095, 0.0]))
     assert out.dtau_nm[1] == pytest.approx(0.001 * MASS * G)
+
+
+MARGIN_X = (-0.096, 0.144)
+MARGIN_Y = (-0.052, 0.052)
+
+
+def _damped_zmp(form: str, axis: int, zmp_m: float, h_nms: float) -> float:
+    """Where one tick's limited damping torque moves the measured ZMP on one axis (m)."""
+    cmp = make_cmp(damping_limit=form, damping_limit_y=form if form != "authors" else "off")
+    cmp.out.h_des_nms[:] = [h_nms, 0.0] if axis == 1 else [0.0, h_nms]
+    zmp = np.zeros(2)
+    zmp[axis] = zmp_m
+    out = cmp.update(np.zeros(2), zmp)
+    # p_c = p_z + tau_y/(m g) in x and p_c = p_z - tau_x/(m g) in y: p_z = z - u/(m g).
+    u = out.dtau_nm[1] if axis == 0 else -out.dtau_nm[0]
+    return zmp_m - u / (MASS * G)
+
+
+@pytest.mark.parametrize("axis, margin", [(0, MARGIN_X), (1, MARGIN_Y)])
+def test_the_physical_damping_limit_never_moves_the_zmp_out_of_the_margin(axis, margin):
+    lo, hi = margin
+    for zmp_m in (lo - 0.03, lo - 0.002, lo + 0.001, 0.0, hi - 0.001, hi + 0.002, hi + 0.03):
+        for h_nms in (-15.0, -3.0, -0.2, 0.2, 3.0, 15.0):  # |k_d h| up to 105 N m
+            p_z = _damped_zmp("physical", axis, zmp_m, h_nms)
+            assert lo - 1e-12 <= p_z <= hi + 1e-12, (zmp_m, h_nms, p_z)
+
+
+@pytest.mark.parametrize("axis, margin", [(0, MARGIN_X), (1, MARGIN_Y)])
+def test_the_mirrored_damping_limit_pushes_a_zmp_behind_the_margin_further_out(axis, margin):
+    lo, _ = margin
+    # h = 0: no damping wanted, yet the mirrored bounds force a torque that moves p_z outward.
+    p_z = _damped_zmp("mirrored", axis, lo - 0.01, 0.0)
+    assert p_z < lo - 0.01 - 0.005
+
+
+def test_the_authors_damping_limit_is_their_formula_with_the_x_zmp_sign_flipped():
+    from camctl.balance.cmp import damping_limit_bounds
+
+    mg, z = MASS * G, -0.03
+    authors = damping_limit_bounds("authors", *MARGIN_X, z, mg)
+    mirrored_of_flipped = damping_limit_bounds("mirrored", *MARGIN_X, -z, mg)
+    assert authors == pytest.approx(mirrored_of_flipped)
+    assert authors == pytest.approx(((-0.096 + z) * mg, (0.144 + z) * mg))  # fact sheet 4.3
+    assert damping_limit_bounds("off", *MARGIN_X, z, mg) == (-np.inf, np.inf)
 
 
 def test_h_des_is_capped():

@@ -2,10 +2,10 @@
 
 The support margin is a box around the reference ZMP (x forward ``margin_front_m``, backward
 ``margin_back_m``, lateral ``+-margin_side_m``), tested per axis on dp_c itself. Inside, the ZMP
-takes the whole correction and a damping torque -k_d h_des brings the CAM back to zero (in x
-limited so that it cannot push the measured ZMP out of the margin). Outside, the ZMP saturates at
-the margin and the rest becomes a centroidal moment dtau = m g (dp_c - dp_z). Sign: the paper's
-p_c = p_z + tau_y / (m g), so tau_y goes with x and tau_x with -y.
+takes the whole correction and a damping torque -k_d h_des brings the CAM back to zero, limited
+by the measured ZMP's distance to the margin (``damping_limit_bounds``). Outside, the ZMP
+saturates at the margin and the rest becomes a centroidal moment dtau = m g (dp_c - dp_z). Sign:
+the paper's p_c = p_z + tau_y / (m g), so tau_y goes with x and tau_x with -y.
 """
 
 from __future__ import annotations
@@ -14,6 +14,42 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+
+DAMPING_LIMITS = ("physical", "authors", "mirrored", "off")
+"""Forms of the damping-torque limit (``balance.cmp.damping_limit``), see ``damping_limit_bounds``."""
+DAMPING_LIMITS_Y = ("physical", "mirrored", "off")
+"""Forms allowed in y (``balance.cmp.damping_limit_y``): the authors' y limit is commented out."""
+
+
+def damping_limit_bounds(
+    form: str, lo_m: float, hi_m: float, zmp_m: float, mg_n: float
+) -> tuple[float, float]:
+    """Bounds on the ZMP-shifting damping torque u = m g (p_c - p_z) of one axis (N m).
+
+    A torque u moves the ZMP from the measured ``zmp_m`` to p_z = zmp_m - u / (m g). In x,
+    u = tau_y; in y, u = -tau_x. ``lo_m``, ``hi_m`` are the margin's edges and ``zmp_m`` the
+    measured ZMP, both relative to the support ankle (m).
+
+    Forms:
+        physical: p_z stays in [lo, hi]: u in [(z - hi) m g, (z - lo) m g] (the paper's
+            intent, "limited in consideration of the distance from the current ZMP to the
+            support margin").
+        authors: the authors' formula u in [(lo - p) m g, (hi - p) m g] with their simulated
+            measured ZMP p = -z, whose x sign is flipped (fact sheet sections 4 and 5.4).
+        mirrored: the same formula with p = z: the mirror image of the physical form, which
+            pushes a ZMP behind the margin further out (camctl before the fix).
+        off: no limit.
+
+    Returns:
+        (lower, upper) in N m; (-inf, inf) for ``off``.
+    """
+    if form == "physical":
+        return (zmp_m - hi_m) * mg_n, (zmp_m - lo_m) * mg_n
+    if form == "authors":
+        return (lo_m + zmp_m) * mg_n, (hi_m + zmp_m) * mg_n
+    if form == "mirrored":
+        return (lo_m - zmp_m) * mg_n, (hi_m - zmp_m) * mg_n
+    return -math.inf, math.inf
 
 
 @dataclass(frozen=True, slots=True)
@@ -30,8 +66,10 @@ class CmpParams:
         torque_cap_nm: Cap on |dtau| (through a pre-clip of dp_c; 20 N m).
         cam_cap_nms: Cap on each component of h_des (15 N m s).
         damping_gain_per_s: k_d of the CAM damping inside the margin (7 s^-1).
-        limit_damping_x: Limit the x damping torque by the measured ZMP's distance to the margin.
-        limit_damping_y: The same in y (the authors' code has it commented out).
+        damping_limit: Form of the x damping-torque limit by the measured ZMP's distance to the
+            margin, one of ``DAMPING_LIMITS`` (``damping_limit_bounds``).
+        damping_limit_y: The same in y, one of ``DAMPING_LIMITS_Y`` (the authors' code has it
+            commented out: ``off``).
     """
 
     foot_toe_m: float = 0.18
@@ -42,8 +80,8 @@ class CmpParams:
     torque_cap_nm: float = 20.0
     cam_cap_nms: float = 15.0
     damping_gain_per_s: float = 7.0
-    limit_damping_x: bool = True
-    limit_damping_y: bool = False
+    damping_limit: str = "authors"
+    damping_limit_y: str = "off"
 
 
 @dataclass(slots=True)
@@ -117,14 +155,16 @@ class CmpDecomposer:
             tau_y = excess_x * mg
         else:
             tau_y = -p.damping_gain_per_s * h_y
-            if p.limit_damping_x and math.isfinite(z_x):
-                tau_y = min(max(tau_y, (lo_x - z_x) * mg), (hi_x - z_x) * mg)
+            if math.isfinite(z_x):
+                low, high = damping_limit_bounds(p.damping_limit, lo_x, hi_x, z_x, mg)
+                tau_y = min(max(tau_y, low), high)
         if excess_y != 0.0:
             tau_x = -excess_y * mg
         else:
             tau_x = -p.damping_gain_per_s * h_x
-            if p.limit_damping_y and math.isfinite(z_y):
-                tau_x = min(max(tau_x, -(hi_y - z_y) * mg), -(lo_y - z_y) * mg)
+            if math.isfinite(z_y):
+                low, high = damping_limit_bounds(p.damping_limit_y, lo_y, hi_y, z_y, mg)
+                tau_x = -min(max(-tau_x, low), high)
         cap = p.cam_cap_nms
         out.dp_z_m[:] = (p_x, p_y)
         out.saturated[:] = (excess_x != 0.0, excess_y != 0.0)

@@ -18,8 +18,8 @@ cmp:                            # Algorithm 1
   torque_cap_nm: 20.0           # |dtau| cap through the dp_c pre-clip
   cam_cap_nms: 15.0             # |h_des| cap per component
   damping_gain_per_s: 7.0       # k_d
-  limit_damping_x: true
-  limit_damping_y: false
+  damping_limit: authors        # x damping-torque limit: physical | authors | mirrored | off
+  damping_limit_y: "off"        # y: physical | mirrored | off (the authors' code has it commented out)
 zmp:
   force_gain_m_per_ns: 0.0005
   force_leak_per_s: 3.0
