@@ -35,9 +35,7 @@ Problem = tuple[list[list[Task]], np.ndarray, np.ndarray]
 
 def physics_only_s(cfg: CamctlConfig, n_ticks: int) -> float:
     """Wall time of n_ticks MuJoCo steps of the same model under a joint PD hold (s)."""
-    robot = load_robot(
-        cfg.robot.model, cfg.robot.foot_scale, cfg.robot.actuators, cfg.robot.keyframe
-    )
+    robot = load_robot(**dataclasses.asdict(cfg.robot))
     model = robot.mj_model
     model.opt.timestep = cfg.sim.dt_s
     data = mujoco.MjData(model)

@@ -313,12 +313,83 @@ def bench(
     console.print(f"-> {target}", highlight=False)
 
 
-def _rich_table(title: str, df: pd.DataFrame) -> Table:
+BUDGET_HEADERS = {
+    "joint": "joint",
+    "a_x_nms_per_rad_s": "A_x",
+    "a_y_nms_per_rad_s": "A_y",
+    "q_init_deg": "q_init",
+    "soft_min_deg": "q_min",
+    "soft_max_deg": "q_max",
+    "hx_to_min_nms2": "H_x to min",
+    "hx_to_max_nms2": "H_x to max",
+    "hy_to_min_nms2": "H_y to min",
+    "hy_to_max_nms2": "H_y to max",
+}
+"""The per-joint columns ``camctl budget`` prints, with their short headers."""
+BUDGET_TOTAL_HEADERS = {
+    "h_integral_nms2": "H",
+    "j_eq_instant_ns": "J_eq instant",
+    "j_eq_velocity_ns": "J_eq velocity",
+    "j_eq_torque_cap_ns": "J_eq torque cap",
+    "force_equivalent_n": "force",
+}
+"""Short headers of the totals ``camctl budget`` prints."""
+
+
+@app.command()
+def budget(
+    overrides: OverridesArg = None,
+    out: Annotated[
+        Path | None,
+        typer.Option(
+            "--out",
+            help="CSV of the per-joint table to write; the totals go beside it "
+            "(NAME-totals.csv). Default: print only.",
+        ),
+    ] = None,
+) -> None:
+    """The upper body's CAM budget: what the CAM joints can deliver before a soft range binds.
+
+    Per CAM joint at the initial pose: its A_cam column, soft range and the integral of h it
+    makes driven alone to either end of its range; per push direction: the upper body's
+    largest countering integral and its LIPM-equivalent impulse J_eq and force over the push.
+
+    Example: camctl budget controller.cam.soft_ranges_deg.Waist2_Joint=[-40,40]
+    """
+    from camctl.budget import cam_budget
+
+    try:
+        result = cam_budget(load_config(overrides or []))
+    except CamctlError as exc:
+        raise _fail(exc) from None
+    joints = result.joints.rename(columns=BUDGET_HEADERS)[list(BUDGET_HEADERS.values())]
+    joints["joint"] = joints["joint"].str.removesuffix("_Joint")
+    title = "CAM joints at the initial pose (A: N m s per rad/s, q: deg, H: N m s^2)"
+    console.print(_rich_table(title, joints, "{:.3f}"))
+    totals = result.totals.rename(columns=BUDGET_TOTAL_HEADERS)
+    title = (
+        f"Upper body against a {result.push_duration_s:g} s push (H: N m s^2, J_eq: N s, "
+        f"force: N; omega {result.omega_rad_s:.3f} rad/s, c_z {result.com_height_m:.3f} m)"
+    )
+    console.print(_rich_table(title, totals, "{:.2f}"))
+    if out is not None:
+        try:
+            out.parent.mkdir(parents=True, exist_ok=True)
+            result.joints.to_csv(out, index=False)
+            result.totals.to_csv(out.with_name(out.stem + "-totals.csv"), index=False)
+        except OSError as exc:
+            raise _fail(ConfigError("--out", f"cannot write {out}: {exc.strerror}")) from None
+        console.print(f"-> {out}", highlight=False)
+
+
+def _rich_table(title: str, df: pd.DataFrame, float_format: str = "{:.3g}") -> Table:
     table = Table(title=title)
     for column in df.columns:
-        table.add_column(str(column), justify="right")
+        table.add_column(
+            str(column), justify="right", no_wrap=not pd.api.types.is_numeric_dtype(df[column])
+        )
     for _, row in df.iterrows():
-        table.add_row(*(f"{v:.3g}" if isinstance(v, float) else str(v) for v in row))
+        table.add_row(*(float_format.format(v) if isinstance(v, float) else str(v) for v in row))
     return table
 
 

@@ -22,8 +22,11 @@ from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
 from camctl.balance.cmp import DAMPING_LIMITS, DAMPING_LIMITS_Y
+from camctl.balance.zmp_control import MOMENT_POINTS
+from camctl.cam.a_cam import A_CAM_FORMS
+from camctl.cam.params import soft_limits_rad
 from camctl.errors import ConfigError
-from camctl.robot.model import ACTUATOR_SETS
+from camctl.robot.model import ACTUATOR_SETS, INERTIAL_SETS
 from camctl.schema import (
     CONTROLLERS,
     CamctlConfig,
@@ -191,6 +194,11 @@ def validate(cfg: CamctlConfig) -> CamctlConfig:
         "robot.actuators",
         f"unknown actuator set '{r.actuators}'; choose one of: {', '.join(ACTUATOR_SETS)}",
     )
+    _require(
+        r.inertials in INERTIAL_SETS,
+        "robot.inertials",
+        f"unknown inertial set '{r.inertials}'; choose one of: {', '.join(INERTIAL_SETS)}",
+    )
     _require(s.dt_s > 0.0, "sim.dt_s", f"must be > 0, got {s.dt_s}")
     _require(s.duration_s > 0.0, "sim.duration_s", f"must be > 0, got {s.duration_s}")
     _require(s.log_every >= 1, "sim.log_every", f"must be an integer >= 1, got {s.log_every}")
@@ -229,6 +237,12 @@ def validate(cfg: CamctlConfig) -> CamctlConfig:
         "controller.name",
         f"unknown controller '{cfg.controller.name}'; choose one of: {', '.join(CONTROLLERS)}",
     )
+    soft_limits_rad(cfg.controller.cam)
+    _require(
+        cfg.controller.cam.a_cam in A_CAM_FORMS,
+        "controller.cam.a_cam",
+        f"unknown form '{cfg.controller.cam.a_cam}'; choose one of: {', '.join(A_CAM_FORMS)}",
+    )
     import qpsolvers
 
     installed = sorted(qpsolvers.available_solvers)
@@ -261,12 +275,17 @@ def validate(cfg: CamctlConfig) -> CamctlConfig:
             getattr(c, name) >= 0.0, f"balance.cmp.{name}", f"must be >= 0, got {getattr(c, name)}"
         )
     for key, form, allowed in (
-        ("damping_limit", c.damping_limit, DAMPING_LIMITS),
-        ("damping_limit_y", c.damping_limit_y, DAMPING_LIMITS_Y),
+        ("balance.cmp.damping_limit", c.damping_limit, DAMPING_LIMITS),
+        ("balance.cmp.damping_limit_y", c.damping_limit_y, DAMPING_LIMITS_Y),
+        (
+            "balance.zmp.admittance_moment_point",
+            cfg.balance.zmp.admittance_moment_point,
+            MOMENT_POINTS,
+        ),
     ):
         _require(
             form in allowed,
-            f"balance.cmp.{key}",
+            key,
             f"unknown form '{form}'; choose one of: {', '.join(allowed)}",
         )
     _require(

@@ -41,21 +41,25 @@ class StandController:
 
     Args:
         robot: The loaded robot.
+        q_init_rad: Initial joint targets (actuator order).
+
+    Attributes:
+        command: The command returned every tick; a script may move its targets between ticks.
     """
 
     log_columns: tuple[str, ...] = ()
 
     def __init__(self, robot: Robot, q_init_rad: np.ndarray) -> None:
-        self._command = JointCommand.zeros(robot.joints.n)
-        self._command.q_des_rad[:] = q_init_rad
+        self.command = JointCommand.zeros(robot.joints.n)
+        self.command.q_des_rad[:] = q_init_rad
 
     def reset(self, state: RobotState) -> None:
         """Take the initial CoM position as the capture-point reference."""
-        self._command.cp_ref_in_world_m[:] = state.com_in_world_m[:2]
+        self.command.cp_ref_in_world_m[:] = state.com_in_world_m[:2]
 
     def update(self, state: RobotState) -> JointCommand:
         """The constant initial-pose command."""
-        return self._command
+        return self.command
 
     def log_values(self, out: np.ndarray) -> None:
         """No controller columns."""

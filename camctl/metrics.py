@@ -56,14 +56,77 @@ def _peak(values: pd.Series) -> float:
     return float(values.iloc[int(values.abs().to_numpy().argmax())]) if len(values) else math.nan
 
 
+SOFT_LIMIT_REACHED_RAD = math.radians(0.5)
+"""A CAM joint command within this of a soft-range end counts as at its soft limit."""
+
+
+def cam_integral_metrics(
+    ts: pd.DataFrame, push_start_s: float, omega_rad_s: float, gravity_mps2: float
+) -> dict[str, float]:
+    """What the commanded CAM from the push on bought, in the LIPM (see ``camctl.budget``).
+
+    Returns:
+        cam_cmd_y_integral_nms2 (integral of A q_dot* in y from the push start, N m s^2) and
+        j_eq_x_ns = -(omega / c_z) * integral of h_y exp(-omega (t - t_push)) dt (N s): the
+        x impulse at the CoM with the same effect on the capture point (positive forward, so
+        positive against the paper's backward push); the same for x: cam_cmd_x_integral_nms2 and
+        j_eq_y_ns = +(omega / c_z) * integral of h_x exp(...) dt.
+    """
+    after = ts[ts["t_s"] >= push_start_s]
+    t = after["t_s"].to_numpy()
+    if len(t) < 2:
+        return {
+            k: math.nan
+            for k in (
+                "cam_cmd_y_integral_nms2",
+                "j_eq_x_ns",
+                "cam_cmd_x_integral_nms2",
+                "j_eq_y_ns",
+            )
+        }
+    decay = np.exp(-omega_rad_s * (t - push_start_s))
+    gain = omega_rad_s**3 / gravity_mps2  # omega / c_z with c_z = g / omega^2
+    h_x, h_y = after["cam_cmd_x_nms"].to_numpy(), after["cam_cmd_y_nms"].to_numpy()
+    return {
+        "cam_cmd_y_integral_nms2": float(np.trapezoid(h_y, t)),
+        "j_eq_x_ns": float(-gain * np.trapezoid(h_y * decay, t)),
+        "cam_cmd_x_integral_nms2": float(np.trapezoid(h_x, t)),
+        "j_eq_y_ns": float(gain * np.trapezoid(h_x * decay, t)),
+    }
+
+
+def soft_limit_times(
+    ts: pd.DataFrame, push_start_s: float, soft_limits_rad: dict[str, tuple[float, float]]
+) -> dict[str, float]:
+    """Each CAM joint's first time (s, trial time) at or past a soft-range end from the push on.
+
+    Args:
+        ts: Time series with ``q_cmd_<joint>_rad`` columns.
+        push_start_s: Push start (s).
+        soft_limits_rad: Joint name (``..._Joint``) -> (min, max) in rad.
+
+    Returns:
+        soft_limit_time_<joint>_s (joint without ``_Joint``), NaN if never reached.
+    """
+    after = ts[ts["t_s"] >= push_start_s]
+    out = {}
+    for name, (lo, hi) in soft_limits_rad.items():
+        short = name.removesuffix("_Joint")
+        q = after[f"q_cmd_{short}_rad"].to_numpy()
+        at = np.nonzero((q <= lo + SOFT_LIMIT_REACHED_RAD) | (q >= hi - SOFT_LIMIT_REACHED_RAD))[0]
+        out[f"soft_limit_time_{short}_s"] = float(after["t_s"].iloc[at[0]]) if len(at) else math.nan
+    return out
+
+
 def cam_metrics(ts: pd.DataFrame, push_start_s: float, window_s: float = 0.5) -> dict[str, float]:
     """Metrics of a CAM controller (needs the CAM columns).
 
     Returns:
         peak_cam_cmd_y_nms and peak_cam_des_y_nms (signed values of largest magnitude of the
-        commanded CAM A q_dot* and of h_des, y), rms_cam_error_nms (RMS of h_des - A q_dot* in y
-        over ``window_s`` from the push start), pose_return_time_s (from the push start until
-        every CAM joint command is back within 1 deg of its initial value for good; NaN if not).
+        commanded CAM A q_dot* and of h_des, y), peak_cam_y_nms (the same of the robot's
+        measured CAM), rms_cam_error_nms (RMS of h_des - A q_dot* in y over ``window_s`` from
+        the push start), pose_return_time_s (from the push start until every CAM joint
+        command is back within 1 deg of its initial value for good; NaN if not).
     """
     window = ts[(ts["t_s"] >= push_start_s) & (ts["t_s"] < push_start_s + window_s)]
     err = window["cam_des_y_nms"] - window["cam_cmd_y_nms"]
@@ -81,6 +144,7 @@ def cam_metrics(ts: pd.DataFrame, push_start_s: float, window_s: float = 0.5) ->
     return {
         "peak_cam_cmd_y_nms": _peak(ts["cam_cmd_y_nms"]),
         "peak_cam_des_y_nms": _peak(ts["cam_des_y_nms"]),
+        "peak_cam_y_nms": _peak(ts.loc[ts["t_s"] >= push_start_s, "cam_y_nms"]),
         "rms_cam_error_nms": float(np.sqrt(np.mean(err**2))) if len(err) else math.nan,
         "pose_return_time_s": pose_return,
     }

@@ -19,6 +19,7 @@ class RobotConfig:
     foot_scale: float = 1.0
     actuators: str = "paper_era"
     keyframe: str = "front"
+    inertials: str = "paper_era"
 
 
 @dataclass(frozen=True, slots=True)

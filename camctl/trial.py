@@ -15,15 +15,23 @@ import mujoco
 import numpy as np
 import pandas as pd
 
+from camctl.cam.params import soft_limits_rad
 from camctl.config import CamctlConfig
 from camctl.controllers import Controller, make_controller
 from camctl.errors import ConfigError
-from camctl.metrics import cam_metrics, trial_metrics, walking_metrics
+from camctl.metrics import (
+    cam_integral_metrics,
+    cam_metrics,
+    soft_limit_times,
+    trial_metrics,
+    walking_metrics,
+)
+from camctl.robot.joints import CAM_JOINTS
 from camctl.robot.model import Robot, load_robot
 from camctl.sim.fall import FallDetector
 from camctl.sim.pd import JointPD
 from camctl.sim.push import Push
-from camctl.sim.sensors import GRAVITY_MPS2, Sensors
+from camctl.sim.sensors import GRAVITY_MPS2, RobotState, Sensors
 from camctl.sim.slip import FootSlip
 
 BASE_COLUMNS = (
@@ -102,6 +110,36 @@ def _push(cfg: CamctlConfig, robot: Robot) -> Push:
     return Push.from_seconds(force, p.start_s, p.duration_s, cfg.sim.dt_s, body)
 
 
+def initial_data(cfg: CamctlConfig, robot: Robot) -> mujoco.MjData:
+    """MuJoCo data at a trial's start: the keyframe with the upper-body initial pose, forwarded.
+
+    Also sets the model's timestep to ``sim.dt_s``.
+
+    Raises:
+        ConfigError: ``controller.upper_body_init_deg`` names a joint the model does not have.
+    """
+    model = robot.mj_model
+    model.opt.timestep = cfg.sim.dt_s
+    data = mujoco.MjData(model)
+    data.qpos[:] = robot.q_keyframe
+    init = cfg.controller.upper_body_init_deg
+    unknown = sorted(set(init) - set(robot.joints.names))
+    if unknown:
+        raise ConfigError(
+            f"controller.upper_body_init_deg.{unknown[0]}", "not a joint of the model"
+        )
+    for name, deg in init.items():
+        data.qpos[robot.joints.mj_qpos[robot.joints.index([name])[0]]] = math.radians(deg)
+    mujoco.mj_forward(model, data)
+    return data
+
+
+def lipm_omega_rad_s(robot: Robot, state: RobotState) -> float:
+    """LIPM natural frequency sqrt(g / z) of the CoM height z above the ankles (rad/s)."""
+    ankle_z_m = float(np.mean(state.sole_pos_in_world_m[:, 2])) + robot.ankle_height_m
+    return math.sqrt(GRAVITY_MPS2 / (state.com_in_world_m[2] - ankle_z_m))
+
+
 @contextlib.contextmanager
 def frozen_heap() -> Iterator[None]:
     """Exempt every object that exists now from garbage collection for the duration.
@@ -139,23 +177,10 @@ class Trial:
         self, cfg: CamctlConfig, inspect: Callable[[Controller], None] | None = None
     ) -> None:
         self.cfg = cfg
-        robot = load_robot(
-            cfg.robot.model, cfg.robot.foot_scale, cfg.robot.actuators, cfg.robot.keyframe
-        )
+        robot = load_robot(**dataclasses.asdict(cfg.robot))
         self.robot = robot
         model = robot.mj_model
-        model.opt.timestep = cfg.sim.dt_s
-        data = mujoco.MjData(model)
-        data.qpos[:] = robot.q_keyframe
-        init = cfg.controller.upper_body_init_deg
-        unknown = sorted(set(init) - set(robot.joints.names))
-        if unknown:
-            raise ConfigError(
-                f"controller.upper_body_init_deg.{unknown[0]}", "not a joint of the model"
-            )
-        for name, deg in init.items():
-            data.qpos[robot.joints.mj_qpos[robot.joints.index([name])[0]]] = math.radians(deg)
-        mujoco.mj_forward(model, data)
+        data = initial_data(cfg, robot)
         self.data = data
         q_init = data.qpos[robot.joints.mj_qpos].copy()
 
@@ -172,9 +197,7 @@ class Trial:
             cfg.sim.fall.non_sole_contact,
         )
         self.sensors = Sensors(robot, omega_rad_s=1.0)
-        state = self.sensors.read(data)
-        ankle_z_m = float(np.mean(state.sole_pos_in_world_m[:, 2])) + robot.ankle_height_m
-        self.sensors.omega_rad_s = math.sqrt(GRAVITY_MPS2 / (state.com_in_world_m[2] - ankle_z_m))
+        self.sensors.omega_rad_s = lipm_omega_rad_s(robot, self.sensors.read(data))
         state = self.sensors.read(data)
         self.n_ticks = round(cfg.sim.duration_s / cfg.sim.dt_s)
         self.controller = make_controller(cfg, robot, self.sensors, q_init, self.n_ticks)
@@ -325,6 +348,11 @@ class Trial:
             )
         if "cam_cmd_y_nms" in timeseries:
             metrics.update(cam_metrics(timeseries, cfg.push.start_s))
+            omega = self.sensors.omega_rad_s
+            metrics.update(cam_integral_metrics(timeseries, cfg.push.start_s, omega, GRAVITY_MPS2))
+            lo, hi = soft_limits_rad(cfg.controller.cam)
+            limits = {n: (a, b) for n, a, b in zip(CAM_JOINTS, lo, hi, strict=True)}
+            metrics.update(soft_limit_times(timeseries, cfg.push.start_s, limits))
         metrics["foot_slip_max_m"] = self.slip.max_slip_m
         metrics.update(self.controller.metrics())
         metrics["fall_reason"] = self.fall.reason if math.isfinite(self.fall_time_s) else ""

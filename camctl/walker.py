@@ -154,6 +154,7 @@ class WalkingController:
         self.cp = CpFeedback(np.array(cp_gain), 1.0, cp_velocity_cutoff_hz, dt_s)
         self.cmp = CmpDecomposer(cmp, foot_scale, robot.mass_kg, GRAVITY_MPS2, dt_s)
         self.zmp = ZmpController(zmp, robot.mass_kg, GRAVITY_MPS2, dt_s)
+        self._moment_at_sole = zmp.admittance_moment_point == "sole"
         self.gravity = (
             GravityCompensation(robot.pin_model, robot.sole_frames, jm.pin_v)
             if gravity_compensation
@@ -225,7 +226,8 @@ class WalkingController:
         out = self.cmp.update(dp_c, zmp_rel)
         self.zmp_des_m[:] = pat.zmp_ref_plain_m[k] + out.dp_z_m
 
-        # ZMP controller from the measured ground-reaction moments about each ankle's sole point.
+        # ZMP controller from the measured ground-reaction moments (about each sole point or
+        # F/T site, balance.zmp.admittance_moment_point).
         com_rel = self._com_rel
         com_rel[0] = com[0] - feet[stance, 0]
         com_rel[1] = com[1] - 0.5 * (feet[0, 1] + feet[1, 1])
@@ -236,7 +238,7 @@ class WalkingController:
             support,
             feet[:, :2],
             state.fz_n,
-            state.moment_at_sole_nm,
+            state.moment_at_sole_nm if self._moment_at_sole else state.moment_at_ft_nm,
             com_rel,
             pat.com_vel_ref_m_s[k],
             float(com[1]),

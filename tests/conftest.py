@@ -9,6 +9,12 @@ def robot() -> Robot:
     return load_robot()
 
 
+@pytest.fixture(scope="session", params=["paper_era", "latest"])
+def robot_any_inertials(request: pytest.FixtureRequest, robot: Robot) -> Robot:
+    """The default robot, and the robot with the newest public model's body inertials."""
+    return robot if request.param == "paper_era" else load_robot(inertials=request.param)
+
+
 @pytest.fixture()
 def rng() -> np.random.Generator:
     return np.random.default_rng(20221023)

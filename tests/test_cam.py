@@ -10,6 +10,7 @@ from conftest import random_qpos
 from camctl.cam.controller import CamUpperBody
 from camctl.cam.params import CamParams
 from camctl.cam.tolerance import cam_tolerance
+from camctl.robot.joints import CAM_JOINTS
 from camctl.sim.pd import JointCommand
 from camctl.sim.sensors import Sensors
 
@@ -131,3 +132,43 @@ def test_with_small_h_des_the_hqp_returns_to_the_initial_pose(robot):
     for _ in range(8000):  # 4 s
         upper.update(state, np.zeros(2), cmd)
     np.testing.assert_allclose(upper.q_cmd, upper.q_init, atol=math.radians(1.0))
+
+
+def test_the_authors_a_cam_is_their_mass_matrix_formula_on_pinocchios_centroidal_terms(robot, rng):
+    """M_r I_loc^-1 A_G (fact sheet 7.1) from CRBA blocks equals the same product built from
+    Pinocchio's centroidal quantities: A_G its CMM, I_loc its centroidal inertia, M_r that
+    inertia moved to the pelvis origin (parallel axes)."""
+    import pinocchio as pin
+
+    from camctl.cam.a_cam import AuthorsCmm
+
+    jm = robot.joints
+    cols = jm.pin_v[jm.groups.cam]
+    authors = AuthorsCmm(robot.pin_model, jm.pin_q, cols)
+    data = robot.pin_model.createData()
+    for _ in range(5):
+        q_rad = random_qpos(robot, rng)[jm.mj_qpos]
+        q = pin.neutral(robot.pin_model)
+        q[jm.pin_q] = q_rad
+        pin.ccrba(robot.pin_model, data, q, np.zeros(robot.pin_model.nv))
+        m, c = robot.mass_kg, data.com[0]
+        inertia_at_com = data.Ig.inertia
+        inertia_at_base = inertia_at_com + m * (c @ c * np.eye(3) - np.outer(c, c))
+        expected = inertia_at_base @ np.linalg.solve(inertia_at_com, data.Ag[3:6, cols])
+        rotation = pin.rpy.rpyToMatrix(*rng.uniform(-0.3, 0.3, 3))
+        np.testing.assert_allclose(
+            authors.rows_xy(q_rad, rotation), (rotation @ expected)[:2], atol=1e-9
+        )
+
+
+def test_the_authors_a_cam_is_larger_in_the_waist_pitch_column_as_the_fact_sheet_says(robot):
+    upper, state = make_upper(robot, True)
+    authors, _ = make_upper(robot, True, a_cam="authors")
+    h_des, command = np.zeros(2), JointCommand.zeros(robot.joints.n)
+    upper.update(state, h_des, command)
+    authors.update(state, h_des, command)
+    waist = list(CAM_JOINTS).index("Waist2_Joint")
+    assert upper._A[1, waist] == pytest.approx(4.31, abs=0.01)  # exact CMM
+    assert authors._A[1, waist] == pytest.approx(4.50, abs=0.01)  # fact sheet: 4.50 vs 4.31
+    carries = np.abs(upper._A[1]) > 1e-3  # every column but waist roll's, which is ~0 in y
+    np.testing.assert_allclose(authors._A[1, carries] / upper._A[1, carries], 1.045, atol=0.002)

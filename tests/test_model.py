@@ -26,7 +26,8 @@ def test_total_mass_agrees(robot):
     assert mj_mass == pytest.approx(94.21124, abs=1e-4)
 
 
-def test_com_and_sole_frames_agree_at_random_configurations(robot, rng):
+def test_com_and_sole_frames_agree_at_random_configurations(robot_any_inertials, rng):
+    robot = robot_any_inertials
     m = robot.mj_model
     d = mujoco.MjData(m)
     conv = StateConverter(robot.joints, m.nq, m.nv)
@@ -45,7 +46,8 @@ def test_com_and_sole_frames_agree_at_random_configurations(robot, rng):
             )
 
 
-def test_cmm_times_velocity_equals_mujoco_centroidal_angular_momentum(robot, rng):
+def test_cmm_times_velocity_equals_mujoco_centroidal_angular_momentum(robot_any_inertials, rng):
+    robot = robot_any_inertials
     m = robot.mj_model
     d = mujoco.MjData(m)
     conv = StateConverter(robot.joints, m.nq, m.nv)
@@ -129,15 +131,32 @@ def test_catalog_actuators_change_limits_and_friction(robot):
     np.testing.assert_array_equal(catalog.mj_model.body_mass, robot.mj_model.body_mass)
 
 
+def test_latest_inertials_replace_the_head_and_nothing_else(robot):
+    latest = load_robot(inertials="latest")
+    head = robot.mj_model.body("Head_Link").id
+    assert latest.mj_model.body_mass[head] == pytest.approx(1.417)
+    assert latest.mass_kg == pytest.approx(94.21124 - 0.006332 + 1.417, abs=1e-4)
+    assert latest.mass_kg == pytest.approx(float(np.sum(latest.mj_model.body_mass)), abs=1e-9)
+    others = np.setdiff1d(np.arange(robot.mj_model.nbody), [head])
+    for name in ("body_mass", "body_inertia", "body_ipos", "body_iquat"):
+        a, b = getattr(robot.mj_model, name), getattr(latest.mj_model, name)
+        np.testing.assert_array_equal(b[others], a[others], err_msg=name)
+    np.testing.assert_allclose(latest.mj_model.body_ipos[head], [0.037, 0.0, 0.071])
+    # The full inertia's trace is kept by MuJoCo's diagonalisation.
+    assert latest.mj_model.body_inertia[head].sum() == pytest.approx(0.0079 + 0.012 + 0.01)
+
+
 def test_load_time_errors_name_the_key():
     with pytest.raises(ConfigError, match=r"robot.foot_scale: must be > 0"):
         load_robot(foot_scale=0.0)
     with pytest.raises(ConfigError, match=r"robot.actuators: unknown actuator set 'x'"):
         load_robot(actuators="x")
+    with pytest.raises(ConfigError, match=r"robot.inertials: unknown inertial set 'x'"):
+        load_robot(inertials="x")
     with pytest.raises(
         ConfigError, match=r"robot.model: unknown model 'atlas'; choose one of: tocabi"
     ):
-        load_robot(name="atlas")
+        load_robot(model="atlas")
 
 
 def test_solver_options_are_the_papers(robot):

@@ -57,3 +57,22 @@ def test_sensor_zmp_matches_contact_cop_while_standing(robot):
     # A forward push moves the ZMP forward, a backward one backward: the sign convention holds.
     assert zmp_x[0] < zmp_x[1] - 0.02
     assert zmp_x[2] > zmp_x[1] + 0.02
+
+
+def test_the_moment_at_the_sensor_is_the_raw_moment_and_differs_from_the_sole_by_the_lever(robot):
+    """Under a push, the feet carry a horizontal force, so the moment about the F/T site (the
+    authors' admittance input) and about the sole point differ by the site's height times it."""
+    state, d = stand(robot, push_x_n=-60.0)
+    m = robot.mj_model
+    for foot, adr in enumerate(robot.ft_torque_adr):
+        np.testing.assert_allclose(state.moment_at_ft_nm[foot], -d.sensordata[adr : adr + 2])
+        f_x, f_y = -d.sensordata[robot.ft_force_adr[foot] : robot.ft_force_adr[foot] + 2]
+        # The F/T site sits 6.85 cm above the sole point, along the foot's z axis.
+        lever_m = m.site_pos[robot.ft_sites[foot]][2] - m.site_pos[robot.sole_sites[foot]][2]
+        assert lever_m == pytest.approx(0.0685)
+        np.testing.assert_allclose(
+            state.moment_at_sole_nm[foot] - state.moment_at_ft_nm[foot],
+            [-lever_m * f_y, lever_m * f_x],
+            atol=1e-6,
+        )
+        assert abs(lever_m * f_x) > 0.5  # the two points do differ here

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 DAMPING_LIMITS = ("physical", "authors", "mirrored", "off")
-"""Forms of the damping-torque limit (``balance.cmp.damping_limit``), see ``damping_limit_bounds``."""
+"""Forms of the damping-torque limit (``balance.cmp.damping_limit``): ``damping_limit_bounds``."""
 DAMPING_LIMITS_Y = ("physical", "mirrored", "off")
 """Forms allowed in y (``balance.cmp.damping_limit_y``): the authors' y limit is commented out."""
 

@@ -14,6 +14,9 @@ import numpy as np
 
 from camctl.balance.filters import LowPass
 
+MOMENT_POINTS = ("sole", "sensor")
+"""Points about which the admittance may take the measured foot moment."""
+
 
 @dataclass(frozen=True, slots=True)
 class ZmpParams:
@@ -29,6 +32,10 @@ class ZmpParams:
         admittance_limit_rad: Clip of each foot angle.
         moment_limit_nm: Clip of the desired total ankle moments.
         moment_cutoff_hz: Low-pass of the measured ankle moments.
+        admittance_moment_point: Where the measured moment of the admittance is taken, one of
+            ``MOMENT_POINTS``: "sole" (each ankle's sole point, consistent with the desired
+            moments about the ZMP on the floor) or "sensor" (the raw F/T moment 6.85 cm above
+            the sole, as the authors' code).
         ankle_feedforward: Add the direct ankle torque F * dp_z.
         com_shift: Apply the small CoM-reference shift.
         com_shift_gain_x: State gain [position, velocity] of the x CoM servo.
@@ -48,6 +55,7 @@ class ZmpParams:
     admittance_limit_rad: float = 0.15
     moment_limit_nm: float = 100.0
     moment_cutoff_hz: float = 6.0
+    admittance_moment_point: str = "sole"
     ankle_feedforward: bool = True
     com_shift: bool = True
     com_shift_gain_x: list[float] = field(default_factory=lambda: [0.0083, 0.19])
@@ -113,8 +121,8 @@ class ZmpController:
             support: 0 or 1 in single support, -1 in double support.
             feet_xy_m: Ankle positions (2 feet, x y), world.
             fz_n: Measured vertical ground reaction per foot.
-            moment_at_ankle_nm: Measured ground-reaction moment about each ankle's sole point,
-                (2 feet, [m_x, m_y]).
+            moment_at_ankle_nm: Measured ground-reaction moment per foot, [m_x, m_y] in the
+                F/T-sensor axes, about the point ``admittance_moment_point`` names (2x2).
             com_rel_m: CoM x relative to the support ankle, CoM y relative to the feet midpoint.
             com_vel_ref_m_s: Preview CoM velocity (x, y).
             com_y_m: Measured CoM y, world (for the feed-forward split).

@@ -1,7 +1,8 @@
 """QP-CAM (paper eq. 12) and HQP-CAM (eqs. 13-14) over the 8 CAM joints.
 
 Each tick: A_cam = the x, y angular rows of Pinocchio's centroidal momentum matrix (the
-sensors' one pass) at the CAM joints' columns; q_dot_init = K_init (q_init - q_cmd); bounds
+sensors' one pass) at the CAM joints' columns, or the authors' mass-matrix formula
+(``controller.cam.a_cam``, see ``camctl.cam.a_cam``); q_dot_init = K_init (q_init - q_cmd); bounds
 clamp(K_q (q_lim - q_cmd), -v, v); one stack solved with the configured backend;
 q_cmd += q_dot* dt; q_cmd and q_dot* go to the upper-body PD.
 """
@@ -14,7 +15,8 @@ from collections.abc import Callable
 
 import numpy as np
 
-from camctl.cam.params import CamParams
+from camctl.cam.a_cam import A_CAM_FORMS, AuthorsCmm
+from camctl.cam.params import CamParams, soft_limits_rad
 from camctl.cam.tolerance import cam_tolerance
 from camctl.errors import ConfigError
 from camctl.hqp import Task, solve_stack
@@ -69,6 +71,11 @@ class CamUpperBody:
                 "controller.cam.on_failure",
                 f"unknown policy '{params.on_failure}'; choose one of: {', '.join(ON_FAILURE)}",
             )
+        if params.a_cam not in A_CAM_FORMS:
+            raise ConfigError(
+                "controller.cam.a_cam",
+                f"unknown form '{params.a_cam}'; choose one of: {', '.join(A_CAM_FORMS)}",
+            )
         try:
             check_solver(solver)
         except Exception as exc:
@@ -81,17 +88,10 @@ class CamUpperBody:
         jm = robot.joints
         self.idx = jm.groups.cam
         self.pin_v = jm.pin_v[self.idx]
-        lo, hi = [], []
-        for name in CAM_JOINTS:
-            rng = params.soft_ranges_deg.get(name)
-            if rng is None or len(rng) != 2 or rng[0] >= rng[1]:
-                raise ConfigError(
-                    f"controller.cam.soft_ranges_deg.{name}", "must be [min, max] with min < max"
-                )
-            lo.append(math.radians(rng[0]))
-            hi.append(math.radians(rng[1]))
-        self.q_min = np.array(lo)
-        self.q_max = np.array(hi)
+        self._authors_cmm = (
+            AuthorsCmm(robot.pin_model, jm.pin_q, self.pin_v) if params.a_cam == "authors" else None
+        )
+        self.q_min, self.q_max = soft_limits_rad(params)
         n = len(self.idx)
         self.q_init = q_init_rad[self.idx].copy()
         self.q_cmd = self.q_init.copy()
@@ -118,7 +118,10 @@ class CamUpperBody:
         start = time.perf_counter()
         p = self.params
         A, h, q_cmd = self._A, self.h_des, self.q_cmd
-        np.take(self.sensors.pin_data.Ag[3:5], self.pin_v, axis=1, out=A)
+        if self._authors_cmm is None:
+            np.take(self.sensors.pin_data.Ag[3:5], self.pin_v, axis=1, out=A)
+        else:
+            A[:] = self._authors_cmm.rows_xy(state.q_rad, state.base_rot_in_world)
         h[:] = h_des_nms
         qd_init = self._qd_init
         np.subtract(self.q_init, q_cmd, out=qd_init)

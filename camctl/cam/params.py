@@ -5,6 +5,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+import numpy as np
+
+from camctl.errors import ConfigError
+from camctl.robot.joints import CAM_JOINTS
+
 CAM_SOFT_RANGES_DEG: dict[str, list[float]] = {
     "Waist2_Joint": [-20.0, 20.0],
     "Upperbody_Joint": [-20.0, 20.0],
@@ -34,6 +39,8 @@ class CamParams:
         eps_h_min_nms: |h_des| up to which the tolerance is eps_max.
         eps_h_max_nms: |h_des| from which the tolerance is 0.
         on_failure: "hold" (keep the last q_dot*) or "zero" when the first level fails.
+        a_cam: "cmm" (Pinocchio's centroidal momentum matrix, the paper) or "authors" (the
+            authors' mass-matrix formula), see ``camctl.cam.a_cam``.
     """
 
     w_cam: float = 2500.0
@@ -49,3 +56,23 @@ class CamParams:
     eps_h_min_nms: float = 1.0
     eps_h_max_nms: float = 3.0
     on_failure: str = "hold"
+    a_cam: str = "cmm"
+
+
+def soft_limits_rad(params: CamParams) -> tuple[np.ndarray, np.ndarray]:
+    """The CAM joints' soft position limits (rad), in ``CAM_JOINTS`` order.
+
+    Raises:
+        ConfigError: A CAM joint without a range, or one that is not [min, max] with min < max.
+    """
+    lo, hi = [], []
+    for name in CAM_JOINTS:
+        rng = params.soft_ranges_deg.get(name)
+        if rng is None or len(rng) != 2 or not rng[0] < rng[1]:
+            raise ConfigError(
+                f"controller.cam.soft_ranges_deg.{name}",
+                f"must be [min, max] in deg with min < max, got {rng}",
+            )
+        lo.append(math.radians(rng[0]))
+        hi.append(math.radians(rng[1]))
+    return np.array(lo), np.array(hi)

@@ -27,9 +27,7 @@ def render_poses(
         RuntimeError: No OpenGL context can be made (MUJOCO_GL unset or unsupported).
     """
     robot_cfg = run.config["robot"]
-    robot = load_robot(
-        robot_cfg["model"], robot_cfg["foot_scale"], robot_cfg["actuators"], robot_cfg["keyframe"]
-    )
+    robot = load_robot(**robot_cfg)
     model = robot.mj_model
     data = mujoco.MjData(model)
     camera = mujoco.MjvCamera()

@@ -1,8 +1,9 @@
 """Load the TOCABI model into MuJoCo and Pinocchio from one MJCF file.
 
-Load-time edits (foot scale, actuator set) go through ``mujoco.MjSpec``, so the file on disk is
-never rewritten. They change collision geometry and actuation only, never the rigid bodies, so the
-Pinocchio model is always the file as written.
+Load-time edits (foot scale, actuator set, inertial set) go through ``mujoco.MjSpec``, so the
+file on disk is never rewritten. Foot scale and actuators change collision geometry and actuation
+only; an inertial set replaces whole body inertials, and the same replacement is made in the
+Pinocchio model, so both always describe the same rigid bodies.
 """
 
 from __future__ import annotations
@@ -25,6 +26,9 @@ SIDES = ("L", "R")
 ACTUATOR_SETS = ("paper_era", "catalog")
 """``paper_era``: every motor at +-300 N m, damping and friction loss as the paper's model.
 ``catalog``: per-joint torque limits and friction classes of the newest public model."""
+INERTIAL_SETS = ("paper_era", "latest")
+"""``paper_era``: the bodies as the paper's model. ``latest``: the newest public model's body
+inertials where they differ (``models/<model>/inertials_latest.yaml``: a heavier head)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -121,35 +125,98 @@ def _apply_actuator_set(spec: mujoco.MjSpec, path: Path, actuator_set: str) -> N
         joint.frictionloss = float(classes[entry["class"]]["frictionloss"])
 
 
+def _inertial_table(path: Path, inertial_set: str) -> dict[str, dict[str, list[float] | float]]:
+    """The bodies an inertial set replaces: name -> mass, pos, fullinertia (empty for paper_era)."""
+    if inertial_set == "paper_era":
+        return {}
+    table_path = path.parent / f"inertials_{inertial_set}.yaml"
+    if inertial_set not in INERTIAL_SETS or not table_path.is_file():
+        raise ConfigError(
+            "robot.inertials",
+            f"unknown inertial set '{inertial_set}'; choose one of: {', '.join(INERTIAL_SETS)}",
+        )
+    bodies: dict[str, dict[str, list[float] | float]] = yaml.safe_load(table_path.read_text())[
+        "bodies"
+    ]
+    return bodies
+
+
+def _pin_inertia(entry: dict[str, list[float] | float]) -> pin.Inertia:
+    """A Pinocchio inertia from mass (kg), pos (m) and fullinertia about the CoM (kg m^2)."""
+    xx, yy, zz, xy, xz, yz = entry["fullinertia"]  # type: ignore[misc]
+    about_com = np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
+    return pin.Inertia(float(entry["mass"]), np.array(entry["pos"], dtype=float), about_com)  # type: ignore[arg-type]
+
+
+def _replace_inertials(
+    spec: mujoco.MjSpec, pin_model: pin.Model, bodies: dict[str, dict[str, list[float] | float]]
+) -> None:
+    """Replace body inertials in the MuJoCo spec and, identically, in the Pinocchio model.
+
+    Pinocchio keeps one inertia per joint, the sum of the bodies it moves: the old body's
+    inertia is taken out and the new one added, both moved into the joint frame.
+    """
+    for name, entry in bodies.items():
+        body = spec.body(name)
+        if body is None or not pin_model.existBodyName(name):
+            raise ModelError(f"inertials: the model has no body '{name}'")
+        frame = pin_model.frames[pin_model.getBodyId(name)]
+        principal = np.zeros(9)
+        mujoco.mju_quat2Mat(principal, np.array(body.iquat))
+        rot = principal.reshape(3, 3)
+        old = pin.Inertia(body.mass, np.array(body.ipos), rot @ np.diag(body.inertia) @ rot.T)
+        new = _pin_inertia(entry)
+        joint_inertia = pin_model.inertias[frame.parentJoint]
+        params = (
+            joint_inertia.toDynamicParameters()
+            - frame.placement.act(old).toDynamicParameters()
+            + frame.placement.act(new).toDynamicParameters()
+        )
+        pin_model.inertias[frame.parentJoint] = pin.Inertia.FromDynamicParameters(params)
+        # MuJoCo takes the principal moments and axes (a right-handed eigenbasis).
+        moments, axes = np.linalg.eigh(new.inertia)
+        axes[:, 2] *= np.sign(np.linalg.det(axes))
+        quat = np.zeros(4)
+        mujoco.mju_mat2Quat(quat, axes.ravel())
+        body.mass = new.mass
+        body.ipos = new.lever.copy()
+        body.inertia = moments
+        body.iquat = quat
+
+
 def load_robot(
-    name: str = "tocabi",
+    model: str = "tocabi",
     foot_scale: float = 1.0,
     actuators: str = "paper_era",
     keyframe: str = "front",
+    inertials: str = "paper_era",
 ) -> Robot:
-    """Load a robot model into MuJoCo and Pinocchio.
+    """Load a robot model into MuJoCo and Pinocchio; the arguments are ``robot.*``'s keys.
 
     Args:
-        name: Model folder under ``models/``.
+        model: Model folder under ``models/``.
         foot_scale: Scale of the sole boxes (length, width and forward offset), > 0.
         actuators: Actuator set, one of ``ACTUATOR_SETS``.
         keyframe: Name of the MuJoCo keyframe that gives the initial state.
+        inertials: Inertial set, one of ``INERTIAL_SETS``.
 
     Returns:
         The loaded robot.
 
     Raises:
-        ConfigError: Unknown model, actuator set or keyframe, or a non-positive foot scale.
+        ConfigError: Unknown model, actuator set, inertial set or keyframe, or a non-positive
+            foot scale.
         ModelError: The model lacks a required element.
     """
     if not foot_scale > 0.0:
         raise ConfigError("robot.foot_scale", f"must be > 0, got {foot_scale}")
-    path = model_path(name)
+    path = model_path(model)
     spec = mujoco.MjSpec.from_file(str(path))
     _scale_soles(spec, foot_scale)
     _apply_actuator_set(spec, path, actuators)
-    mj_model = spec.compile()
     pin_model = pin.buildModelFromMJCF(str(path))
+    _replace_inertials(spec, pin_model, _inertial_table(path, inertials))
+    mj_model = spec.compile()
     joints = build_joint_map(mj_model, pin_model)
 
     key_id = mujoco.mj_name2id(mj_model, mujoco.mjtObj.mjOBJ_KEY, keyframe)

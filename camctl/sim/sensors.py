@@ -43,6 +43,8 @@ class RobotState:
         cam_in_world_nms: Centroidal angular momentum about the CoM, world axes.
         moment_at_sole_nm: Ground-reaction moment about each foot's sole point (the F/T site
             projected on the sole), F/T-sensor axes, [m_x, m_y] per foot (2x2).
+        moment_at_ft_nm: Ground-reaction moment about each F/T site (the raw sensor moment,
+            negated), F/T-sensor axes, [m_x, m_y] per foot (2x2).
         fz_n: Vertical ground reaction per foot, world z, positive up.
         cop_in_world_m: Centre of pressure per foot on its sole plane (2x3).
         zmp_in_world_m: Measured ZMP, the fz-weighted mean of the feet's CoPs (NaN in flight).
@@ -59,6 +61,7 @@ class RobotState:
     cp_in_world_m: np.ndarray = field(default_factory=lambda: _zeros(2))
     cam_in_world_nms: np.ndarray = field(default_factory=lambda: _zeros(3))
     moment_at_sole_nm: np.ndarray = field(default_factory=lambda: _zeros(2, 2))
+    moment_at_ft_nm: np.ndarray = field(default_factory=lambda: _zeros(2, 2))
     fz_n: np.ndarray = field(default_factory=lambda: _zeros(2))
     cop_in_world_m: np.ndarray = field(default_factory=lambda: _zeros(2, 3))
     zmp_in_world_m: np.ndarray = field(default_factory=lambda: _zeros(3))
@@ -136,13 +139,16 @@ class Sensors:
         s = self.state
         sd = data.sensordata.tolist()
         xmat, xpos = data.site_xmat, data.site_xpos
-        moment, fz_w, cop_w = s.moment_at_sole_nm, s.fz_n, s.cop_in_world_m
+        moment, moment_ft = s.moment_at_sole_nm, s.moment_at_ft_nm
+        fz_w, cop_w = s.fz_n, s.cop_in_world_m
         total = zx = zy = zz = 0.0
         for foot, site, fa, ta, d in self._feet:
             fx, fy, fz = -sd[fa], -sd[fa + 1], -sd[fa + 2]
-            m_x = -sd[ta] - d * fy
-            m_y = -sd[ta + 1] + d * fx
+            m_x_ft, m_y_ft = -sd[ta], -sd[ta + 1]
+            m_x = m_x_ft - d * fy
+            m_y = m_y_ft + d * fx
             moment[foot] = (m_x, m_y)
+            moment_ft[foot] = (m_x_ft, m_y_ft)
             r = xmat[site].tolist()
             fz_world = r[6] * fx + r[7] * fy + r[8] * fz
             fz_w[foot] = fz_world

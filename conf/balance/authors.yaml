@@ -30,6 +30,7 @@ zmp:
   admittance_limit_rad: 0.15
   moment_limit_nm: 100.0
   moment_cutoff_hz: 6.0
+  admittance_moment_point: sole # sole | sensor (the authors: the raw F/T moment, 6.85 cm above the sole)
   ankle_feedforward: true       # F dp_z added to the ankle PD torque
   com_shift: true
   com_shift_gain_x: [0.0083, 0.19]

@@ -15,3 +15,4 @@ cam:
   eps_h_min_nms: 1.0
   eps_h_max_nms: 3.0
   on_failure: hold
+  a_cam: cmm        # cmm: Pinocchio's centroidal momentum matrix (paper) | authors: their mass-matrix formula
