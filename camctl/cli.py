@@ -186,7 +186,12 @@ def sweep(
                 bar.update(task, completed=cells, description=f"{trials} trials", refresh=True)
 
             results = run_sweep(args, folder, progress=progress, axes=axes)
-        _write_sweep_meta(folder / "meta.json", time.perf_counter() - started, resumed)
+        _write_sweep_meta(
+            folder / "meta.json",
+            time.perf_counter() - started,
+            resumed,
+            {"overrides": args, "axes": axes if axes is not None else cfg.sweep.axes},
+        )
         table = write_tables(results, folder)
     except KeyboardInterrupt:
         err_console.print(
@@ -203,9 +208,13 @@ def sweep(
     )
 
 
-def _write_sweep_meta(path: Path, total_s: float, resumed: bool) -> None:
-    """meta.json of a sweep; a resumed sweep keeps the earlier runs' entries and adds its own."""
+def _write_sweep_meta(path: Path, total_s: float, resumed: bool, study: dict[str, object]) -> None:
+    """meta.json of a sweep; a resumed sweep keeps the earlier runs' entries and adds its own.
+
+    ``study`` (the overrides and axes the sweep was run with) is written at the top level.
+    """
     meta = run_meta({"total": total_s})
+    meta.update(study)
     meta["resumed"] = resumed
     earlier: list[object] = []
     if path.is_file():

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from camctl.report.factors import factor_figure, factor_markdown, factor_table
 from camctl.report.figures import ablation_figure, cam_and_cp_figure, save, table_figure
 from camctl.report.folders import Run, find_folders
 
@@ -42,6 +43,28 @@ def _snapshot_section(runs: list[Run], out: Path, force: float, written: list[Pa
         ]
     written += save(fig, out, name)
     return [f"![]({name}.png)", ""]
+
+
+def _studies(sweeps: list[Path]) -> dict[Path, list[Path]]:
+    """Sweep folders that share a parent folder (two or more): the rows of a factor study."""
+    by_parent: dict[Path, list[Path]] = defaultdict(list)
+    for folder in sweeps:
+        by_parent[folder.parent].append(folder)
+    return {parent: sorted(rows) for parent, rows in by_parent.items() if len(rows) >= 2}
+
+
+def _factor_section(
+    parent: Path, rows: list[Path], out: Path, only: bool, written: list[Path]
+) -> list[str]:
+    """A factor study's table (table.md, table.csv) and figure; the report.md lines."""
+    prefix = "" if only else f"{parent.name}_"
+    df = factor_table(rows)
+    df.to_csv(out / f"{prefix}table.csv", index=False)
+    text = factor_markdown(df, f"Factor study `{parent}`: one factor changed per row")
+    (out / f"{prefix}table.md").write_text(text)
+    written += [out / f"{prefix}table.csv", out / f"{prefix}table.md"]
+    written += save(factor_figure(df), out, f"{prefix}factors")
+    return [f"![]({prefix}factors.png)", "", text.replace("# Factor", "## Factor", 1), ""]
 
 
 def build_report(folders: list[Path], out: Path) -> list[Path]:
@@ -127,7 +150,11 @@ def build_report(folders: list[Path], out: Path) -> list[Path]:
                 )
             md.append("")
 
-    for i, folder in enumerate(sweeps):
+    studies = _studies(sweeps)
+    for parent, rows in studies.items():
+        md += _factor_section(parent, rows, out, len(studies) == 1, written)
+    single = [f for f in sweeps if not any(f in rows for rows in studies.values())]
+    for i, folder in enumerate(single):
         table = pd.read_csv(folder / "table.csv")
         md += [f"## Sweep `{folder}`", ""]
         if {"controller", "robot.foot_scale"} <= set(table.columns):

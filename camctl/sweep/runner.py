@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -48,10 +48,17 @@ class Cell:
 
 @dataclass(frozen=True, slots=True)
 class CellResult:
-    """A cell and its search."""
+    """A cell, its search and the metrics of the trials either side of its threshold.
+
+    Attributes:
+        cell: The cell.
+        search: Its search.
+        threshold: ``TrialLog.threshold_metrics`` of the cell (as written in trials.csv).
+    """
 
     cell: Cell
     search: SearchResult
+    threshold: dict[str, str] = field(default_factory=dict)
 
 
 def grid(axes: dict[str, list[Any]]) -> list[Cell]:
@@ -192,4 +199,13 @@ def run_sweep(
     finally:
         if own:
             pool.close()
-    return [CellResult(run.cell, run.search.result) for run in runs]
+    return [
+        CellResult(
+            run.cell,
+            run.search.result,
+            log.threshold_metrics(
+                run.cell.name, run.search.result.max_survived_n, run.search.result.min_fallen_n
+            ),
+        )
+        for run in runs
+    ]

@@ -24,7 +24,11 @@ PAPER_TABLE_I_N: dict[tuple[str, float], float] = {
 
 
 def results_frame(results: list[CellResult]) -> pd.DataFrame:
-    """One row per cell: its axis values, the max survived force, the bracket, monotonicity."""
+    """One row per cell of the sweep.
+
+    Columns: its axis values, the max survived force, the bracket, monotonicity, the number
+    of trials, the CAM metrics at the max survived force and the fall at the min fallen one.
+    """
     rows = []
     for r in results:
         row: dict[str, object] = dict(r.cell.values)
@@ -32,6 +36,7 @@ def results_frame(results: list[CellResult]) -> pd.DataFrame:
         row["min_fallen_n"] = r.search.min_fallen_n
         row["monotone"] = r.search.monotone
         row["trials"] = len(r.search.trials)
+        row.update(r.threshold)
         controller, scale = row.get("controller"), row.get("robot.foot_scale")
         key = (
             (str(controller), float(str(scale)))

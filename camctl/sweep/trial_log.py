@@ -16,14 +16,39 @@ from pathlib import Path
 KEPT_METRICS = (
     "survived",
     "fall_time_s",
+    "fall_reason",
     "peak_cp_error_m",
     "min_cp_x_m",
     "peak_cam_cmd_y_nms",
+    "peak_cam_des_y_nms",
+    "peak_cam_y_nms",
     "rms_cam_error_nms",
+    "cam_cmd_y_integral_nms2",
+    "j_eq_x_ns",
+    "soft_limit_time_Waist2_s",
     "qp_failures",
     "wall_time_s",
 )
 """The metrics of a trial a sweep keeps."""
+AT_MAX_SURVIVED = (
+    "peak_cam_cmd_y_nms",
+    "peak_cam_des_y_nms",
+    "peak_cam_y_nms",
+    "cam_cmd_y_integral_nms2",
+    "j_eq_x_ns",
+    "soft_limit_time_Waist2_s",
+)
+"""Metrics table.csv gives for each cell's largest survived force."""
+
+
+def _number(text: str) -> float:
+    """A logged metric as a float; NaN for an empty field."""
+    try:
+        return float(text)
+    except ValueError:
+        return math.nan
+
+
 COLUMNS = ("cell", "force_n", *KEPT_METRICS)
 
 
@@ -56,6 +81,23 @@ class TrialLog:
         finally:
             os.close(fd)
 
+    def threshold_metrics(
+        self, cell: str, max_survived_n: float, min_fallen_n: float
+    ) -> dict[str, float | str]:
+        """The metrics either side of a cell's threshold.
+
+        Returns:
+            ``AT_MAX_SURVIVED`` of the trial at max_survived_n and ``AT_MIN_FALLEN`` (suffixed
+            ``_at_min_fallen``) of the one at min_fallen_n; NaN (or "") where a trial is not
+            logged or the metric is empty.
+        """
+        survived = self.rows.get((cell, float(max_survived_n)), {})
+        fallen = self.rows.get((cell, float(min_fallen_n)), {})
+        out: dict[str, float | str] = {k: _number(survived.get(k, "")) for k in AT_MAX_SURVIVED}
+        out["fall_reason_at_min_fallen"] = fallen.get("fall_reason", "")
+        out["fall_time_s_at_min_fallen"] = _number(fallen.get("fall_time_s", ""))
+        return out
+
     def outcome(self, cell: str, force_n: float) -> bool | None:
         """Whether this trial survived, or None if it has not been run."""
         row = self.rows.get((cell, float(force_n)))
@@ -71,4 +113,7 @@ class TrialLog:
             value = metrics.get(column, math.nan)
             values.append(value)
         self._write_line(values)
-        self.rows[key] = {c: str(v) for c, v in zip(COLUMNS, values, strict=True)}
+        # As csv writes them (None as an empty field), so a resumed sweep reads the same.
+        self.rows[key] = {
+            c: "" if v is None else str(v) for c, v in zip(COLUMNS, values, strict=True)
+        }
