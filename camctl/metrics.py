@@ -60,13 +60,21 @@ SOFT_LIMIT_REACHED_RAD = math.radians(0.5)
 """A CAM joint command within this of a soft-range end counts as at its soft limit."""
 
 
+def _peak_running_integral(values: np.ndarray, t_s: np.ndarray) -> float:
+    """The running trapezoid integral of values over t_s at its largest magnitude, signed."""
+    running = np.concatenate([[0.0], np.cumsum(0.5 * (values[1:] + values[:-1]) * np.diff(t_s))])
+    return float(running[int(np.abs(running).argmax())])
+
+
 def cam_integral_metrics(
     ts: pd.DataFrame, push_start_s: float, omega_rad_s: float, gravity_mps2: float
 ) -> dict[str, float]:
     """What the commanded CAM from the push on bought, in the LIPM (see ``camctl.budget``).
 
     Returns:
-        cam_cmd_y_integral_nms2 (integral of A q_dot* in y from the push start, N m s^2) and
+        cam_cmd_y_integral_nms2: the running integral of A q_dot* in y from the push start at
+        its largest magnitude, signed (N m s^2): what the upper body delivered before it
+        returned (the return to the initial pose brings the whole integral back near 0); and
         j_eq_x_ns = -(omega / c_z) * integral of h_y exp(-omega (t - t_push)) dt (N s): the
         x impulse at the CoM with the same effect on the capture point (positive forward, so
         positive against the paper's backward push); the same for x: cam_cmd_x_integral_nms2 and
@@ -88,9 +96,9 @@ def cam_integral_metrics(
     gain = omega_rad_s**3 / gravity_mps2  # omega / c_z with c_z = g / omega^2
     h_x, h_y = after["cam_cmd_x_nms"].to_numpy(), after["cam_cmd_y_nms"].to_numpy()
     return {
-        "cam_cmd_y_integral_nms2": float(np.trapezoid(h_y, t)),
+        "cam_cmd_y_integral_nms2": _peak_running_integral(h_y, t),
         "j_eq_x_ns": float(-gain * np.trapezoid(h_y * decay, t)),
-        "cam_cmd_x_integral_nms2": float(np.trapezoid(h_x, t)),
+        "cam_cmd_x_integral_nms2": _peak_running_integral(h_x, t),
         "j_eq_y_ns": float(gain * np.trapezoid(h_x * decay, t)),
     }
 
