@@ -209,8 +209,8 @@ balance:
     torque_cap_nm: 20.0
     cam_cap_nms: 15.0
     damping_gain_per_s: 7.0
-    limit_damping_x: true
-    limit_damping_y: false
+    damping_limit: authors
+    damping_limit_y: 'off'
   zmp:
     force_gain_m_per_ns: 0.0005
     force_leak_per_s: 3.0
@@ -256,6 +256,7 @@ sweep:
   lo_n: 150.0
   hi_n: 600.0
   resolution_n: 1.0
+  split: 0.7
   neighbourhood_n:
   - 5.0
   - 10.0
