@@ -1,6 +1,7 @@
 """camctl report: figures and report.md from run and sweep folders."""
 
 import pandas as pd
+import pytest
 from typer.testing import CliRunner
 
 from camctl.cli import app
@@ -69,3 +70,67 @@ def test_report_on_a_folder_without_runs_is_a_clear_error(tmp_path):
     result = runner.invoke(app, ["report", str(tmp_path), "--out", str(tmp_path / "r")])
     assert result.exit_code == 2
     assert "holds no run folder" in result.stderr
+
+
+def _sweep_folder(path, overrides, cells):
+    """A sweep folder as camctl sweep writes it: table.csv, meta.json and config.yaml."""
+    import json
+
+    path.mkdir(parents=True)
+    rows = [
+        {
+            "controller": c,
+            "robot.foot_scale": s,
+            "max_force_n": f,
+            "min_fallen_n": f + 1,
+            "monotone": True,
+            "trials": 12,
+            "peak_cam_cmd_y_nms": -7.0 if c != "zmp_only" else float("nan"),
+            "peak_cam_y_nms": -8.0 if c != "zmp_only" else float("nan"),
+            "cam_cmd_y_integral_nms2": -2.0 if c != "zmp_only" else float("nan"),
+            "j_eq_x_ns": 2.3 if c != "zmp_only" else float("nan"),
+            "soft_limit_time_Waist2_s": 8.0 if c != "zmp_only" else float("nan"),
+        }
+        for c, s, f in cells
+    ]
+    pd.DataFrame(rows).to_csv(path / "table.csv", index=False)
+    (path / "table.md").write_text("| table |\n")
+    (path / "meta.json").write_text(json.dumps({"overrides": [*overrides, "sweep.jobs=1"]}))
+    (path / "config.yaml").write_text("push:\n  start_s: 7.5\n\n# axes\naxes: {}\n")
+
+
+def test_sweeps_that_share_a_folder_make_a_factor_table(tmp_path):
+    study = tmp_path / "ablation"
+    _sweep_folder(
+        study / "01_defaults",
+        [],
+        [("zmp_only", 1.0, 340.0), ("hqp_cam", 1.0, 357.0), ("zmp_only", 0.7, 240.0)],
+    )
+    # A CAM-only factor: no zmp_only of its own, so its gain is over the defaults' zmp_only.
+    _sweep_folder(
+        study / "02_waist_40",
+        ["controller.cam.soft_ranges_deg.Waist2_Joint=[-40,40]"],
+        [("hqp_cam", 1.0, 374.0), ("hqp_cam", 0.7, 264.0)],
+    )
+    # A factor that changes zmp_only too: its gain is over its own zmp_only.
+    _sweep_folder(
+        study / "03_model",
+        ["robot=tocabi_latest"],
+        [("zmp_only", 1.0, 320.0), ("hqp_cam", 1.0, 336.0)],
+    )
+    out = tmp_path / "report"
+    result = runner.invoke(app, ["report", str(study), "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    table = pd.read_csv(out / "table.csv").set_index(["row", "controller", "robot.foot_scale"])
+    assert table.loc[("01_defaults", "hqp_cam", 1.0), "over_zmp_only_pct"] == pytest.approx(5.0)
+    assert table.loc[("02_waist_40", "hqp_cam", 1.0), "over_zmp_only_pct"] == pytest.approx(10.0)
+    assert table.loc[("02_waist_40", "hqp_cam", 0.7), "over_zmp_only_pct"] == pytest.approx(10.0)
+    assert table.loc[("02_waist_40", "hqp_cam", 1.0), "zmp_only_from"] == "defaults"
+    assert table.loc[("03_model", "hqp_cam", 1.0), "over_zmp_only_pct"] == pytest.approx(5.0)
+    assert table.loc[("03_model", "hqp_cam", 1.0), "zmp_only_from"] == "row"
+    assert table.loc[("02_waist_40", "hqp_cam", 1.0), "waist_limit_after_push_s"] == 0.5
+    md = (out / "table.md").read_text()
+    assert "| 02_waist_40 | `controller.cam.soft_ranges_deg.Waist2_Joint=[-40,40]` |" in md
+    assert "sweep.jobs" not in md and "10.0 *" in md
+    assert (out / "factors.png").stat().st_size > 10_000
+    assert "## Sweep" not in (out / "report.md").read_text()  # one table, not one per row
