@@ -13,7 +13,7 @@ capture point as an impulse at the CoM of
 (x impulse from -h_y, y impulse from +h_x: the paper's p_c = p_z + tau_y / (m g) and
 p_c,y = p_z,y - tau_x / (m g)). Each joint goes to whichever end of its range helps; joints are
 taken one at a time and their H added (A's dependence on the other joints is neglected). Three
-deliveries of that H, each a bound that the next one tightens:
+deliveries of that H, each an upper bound on J_eq under its own limit:
 
 - ``j_eq_instant_ns``: all of H at the onset (the ranges alone);
 - ``j_eq_velocity_ns``: every joint at its velocity limit from the onset;

@@ -15,7 +15,7 @@ from rich.console import Console
 from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 from rich.table import Table
 
-from camctl.config import load_config, to_yaml
+from camctl.config import load_config, reject_repeats, to_yaml
 from camctl.errors import CamctlError, ConfigError
 from camctl.run_folder import default_run_dir, run_meta, staged_dir, write_json
 from camctl.trial import run_trial
@@ -74,6 +74,7 @@ def run(
     """
     started = time.perf_counter()
     try:
+        reject_repeats(overrides or [])
         cfg = load_config(overrides or [])
         folder = out if out is not None else default_run_dir(cfg.controller.name)
         with staged_dir(folder) as staging:
@@ -162,7 +163,8 @@ def sweep(
     ]
     args = [*(overrides or []), *extra]
     try:
-        axes = dict(_parse_axis(a) for a in axis) if axis else None
+        reject_repeats(args)
+        axes = _parse_axes(axis, args) if axis else None
         cfg = load_config(args)
         folder = (
             out if out is not None else Path("outputs") / f"sweep-{time.strftime('%Y%m%d-%H%M%S')}"
@@ -222,6 +224,31 @@ def _write_sweep_meta(path: Path, total_s: float, resumed: bool, study: dict[str
         earlier = [*previous.pop("earlier_runs", []), previous]
     meta["earlier_runs"] = earlier
     write_json(path, meta)
+
+
+def _parse_axes(axes: list[str], overrides: list[str]) -> dict[str, list[object]]:
+    """The --axis options as sweep axes.
+
+    Raises:
+        ConfigError: A malformed axis, a key given twice (as two axes, or as an axis and an
+            override), the searched push.force_n as an axis, or a value listed twice.
+    """
+    parsed: dict[str, list[object]] = {}
+    given = {o.split("=", 1)[0] for o in overrides}
+    for text in axes:
+        key, values = _parse_axis(text)
+        if key == "push.force_n":
+            raise ConfigError(
+                "--axis", "push.force_n is what the sweep searches; it cannot be an axis"
+            )
+        if key in parsed or key in given:
+            raise ConfigError(
+                f"--axis {key}", "given twice; give each key once, as an axis or an override"
+            )
+        if len(set(map(str, values))) != len(values):
+            raise ConfigError(f"--axis {key}", f"lists a value twice: {values}")
+        parsed[key] = values
+    return parsed
 
 
 def _parse_axis(axis: str) -> tuple[str, list[object]]:
@@ -290,6 +317,7 @@ def bench(
 
     names = [c.strip() for c in controllers.split(",") if c.strip()]
     try:
+        reject_repeats([*(overrides or []), "controller=--controllers"])
         for name in names:
             load_config([*(overrides or []), f"controller={name}"])
         target = (
@@ -368,6 +396,7 @@ def budget(
     from camctl.budget import cam_budget
 
     try:
+        reject_repeats(overrides or [])
         result = cam_budget(load_config(overrides or []))
     except CamctlError as exc:
         raise _fail(exc) from None

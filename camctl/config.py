@@ -17,16 +17,18 @@ from typing import Any
 from hydra import compose, initialize_config_dir
 from hydra.core.config_store import ConfigStore
 from hydra.core.global_hydra import GlobalHydra
-from hydra.errors import ConfigCompositionException, MissingConfigException, OverrideParseException
+from hydra.core.override_parser.overrides_parser import OverridesParser
+from hydra.errors import (
+    ConfigCompositionException,
+    HydraException,
+    MissingConfigException,
+    OverrideParseException,
+)
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
-from camctl.balance.cmp import DAMPING_LIMITS, DAMPING_LIMITS_Y
-from camctl.balance.zmp_control import MOMENT_POINTS
-from camctl.cam.a_cam import A_CAM_FORMS
 from camctl.cam.params import soft_limits_rad
 from camctl.errors import ConfigError
-from camctl.robot.model import ACTUATOR_SETS, INERTIAL_SETS
 from camctl.schema import (
     CONTROLLERS,
     CamctlConfig,
@@ -36,6 +38,7 @@ from camctl.schema import (
     SimConfig,
     SweepConfig,
 )
+from camctl.validation import check_fields
 
 __all__ = [
     "CONF_DIR",
@@ -141,22 +144,79 @@ def _translate(exc: Exception) -> ConfigError:
     return ConfigError("config", str(exc).splitlines()[0])
 
 
+TOP_KEYS = tuple(f.name for f in dataclasses.fields(CamctlConfig))
+"""The top-level keys (and config groups) of the configuration."""
+
+
+def _schema_type(key: str) -> Any:
+    """The schema's type hint of a dotted key, or None if the key is not a dataclass field."""
+    cls: Any = CamctlConfig
+    hint: Any = None
+    for part in key.split("."):
+        if not dataclasses.is_dataclass(cls):
+            return None
+        hint = typing.get_type_hints(cls).get(part)
+        if hint is None:
+            return None
+        cls = hint
+    return hint
+
+
+def check_overrides(overrides: list[str] | tuple[str, ...]) -> None:
+    """Parse the overrides with Hydra's parser and refuse what composition would get wrong.
+
+    Refused: a malformed override, adding or deleting keys, an unknown top-level key, and a
+    bool key set to anything but true or false (OmegaConf reads 2 as true). A key given twice
+    is allowed here (camctl layers a sweep cell's overrides on the base ones); the command
+    line refuses it (``reject_repeats``).
+
+    Raises:
+        ConfigError: Naming the override and what is allowed.
+    """
+    parser = OverridesParser.create()
+    for text in overrides:
+        if "=" not in text or text.startswith("="):
+            shown = text if text else "''"
+            raise ConfigError("overrides", f"{shown} is not key=value, e.g. push.force_n=350")
+        try:
+            override = parser.parse_override(text)
+        except (HydraException, ValueError) as exc:
+            reason = "".join(c if c.isprintable() else "?" for c in str(exc).splitlines()[0])
+            raise ConfigError(
+                text.split("=", 1)[0] or "overrides",
+                f"cannot read the value of {text[:60]!r} ({reason[:80]}); values are numbers, "
+                "true / false, names, or [lists] of them",
+            ) from None
+        key = override.key_or_group
+        if override.is_add() or override.is_delete() or override.is_force_add():
+            raise ConfigError(key, "adding or deleting keys is not allowed; set an existing key")
+        if key.split(".")[0] not in TOP_KEYS:
+            raise ConfigError(key, f"unknown key; top-level keys: {', '.join(TOP_KEYS)}")
+        if _schema_type(key) is bool and not isinstance(override.value(), bool):
+            raise ConfigError(key, f"must be true or false, got {override.value()!r}")
+
+
+def reject_repeats(overrides: list[str] | tuple[str, ...]) -> None:
+    """Refuse a key or group given twice on the command line (the last would silently win).
+
+    Raises:
+        ConfigError: Naming the repeated key.
+    """
+    seen: set[str] = set()
+    for text in overrides:
+        key = text.split("=", 1)[0].lstrip("+~")
+        if key in seen:
+            raise ConfigError(key, "given twice; give each key or group once")
+        seen.add(key)
+
+
 def compose_config(overrides: list[str] | tuple[str, ...] = ()) -> DictConfig:
     """Compose ``conf/config.yaml`` with Hydra overrides, without validating ranges.
 
     Raises:
         ConfigError: An unknown key or group option, a wrong type or a malformed override.
     """
-    for override in overrides:
-        key = override.split("=", 1)[0].lstrip("+~")
-        if "=" not in override:
-            raise ConfigError(override, "an override is key=value, e.g. push.force_n=350")
-        if key.startswith("+") or override.startswith(("+", "~")):
-            raise ConfigError(key, "adding or deleting keys is not allowed; set an existing key")
-        top = key.split(".")[0]
-        if top not in {f.name for f in dataclasses.fields(CamctlConfig)}:
-            allowed = ", ".join(f.name for f in dataclasses.fields(CamctlConfig))
-            raise ConfigError(key, f"unknown key; top-level keys: {allowed}")
+    check_overrides(overrides)
     GlobalHydra.instance().clear()
     try:
         with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
@@ -175,73 +235,84 @@ def _require(ok: bool, key: str, message: str) -> None:
 
 
 def validate(cfg: CamctlConfig) -> CamctlConfig:
-    """Check every value's range and the relations between values.
+    """Check every value against its field's rule, then the relations between values.
 
     Returns:
         The same configuration.
 
     Raises:
-        ConfigError: The first value that is out of range, naming the key and what is allowed.
+        ConfigError: The first value that is not allowed, naming the key and what is allowed.
     """
-    r, s, p = cfg.robot, cfg.sim, cfg.push
+    check_fields(cfg)
+    _check_sim(cfg)
+    _check_push(cfg)
+    _check_controller(cfg)
+    w = cfg.walking
     _require(
-        r.foot_scale > 0.0 and math.isfinite(r.foot_scale),
-        "robot.foot_scale",
-        f"must be > 0 (the paper's study: 1.0, 0.85, 0.7), got {r.foot_scale}",
+        w.step_s > w.dsp_start_s + w.dsp_end_s,
+        "walking.step_s",
+        f"must exceed dsp_start_s + dsp_end_s, got {w.step_s} <= {w.dsp_start_s + w.dsp_end_s}",
     )
+    cmp = cfg.balance.cmp
     _require(
-        r.actuators in ACTUATOR_SETS,
-        "robot.actuators",
-        f"unknown actuator set '{r.actuators}'; choose one of: {', '.join(ACTUATOR_SETS)}",
+        cmp.foot_toe_m + cmp.foot_heel_m > 0.0, "balance.cmp.foot_toe_m", "the sole has no length"
     )
+    sw = cfg.sweep
     _require(
-        r.inertials in INERTIAL_SETS,
-        "robot.inertials",
-        f"unknown inertial set '{r.inertials}'; choose one of: {', '.join(INERTIAL_SETS)}",
+        sw.lo_n < sw.hi_n, "sweep.lo_n", f"must be below sweep.hi_n, got {sw.lo_n} >= {sw.hi_n}"
     )
-    _require(s.dt_s > 0.0, "sim.dt_s", f"must be > 0, got {s.dt_s}")
-    _require(s.duration_s > 0.0, "sim.duration_s", f"must be > 0, got {s.duration_s}")
-    _require(s.log_every >= 1, "sim.log_every", f"must be an integer >= 1, got {s.log_every}")
+    for key, values in sw.axes.items():
+        _require(len(values) > 0, f"sweep.axes.{key}", "must list at least one value")
+    return cfg
+
+
+def _check_sim(cfg: CamctlConfig) -> None:
+    """The trial must log at least two rows (snapshot times past its end are not reached)."""
+    s = cfg.sim
+    ticks = s.duration_s / s.dt_s
     _require(
-        s.fall.min_pelvis_height_m >= 0.0,
-        "sim.fall.min_pelvis_height_m",
-        f"must be >= 0, got {s.fall.min_pelvis_height_m}",
+        ticks >= 2 * s.log_every,
+        "sim.duration_s",
+        f"must last at least two logged rows (2 x sim.log_every x sim.dt_s = "
+        f"{2 * s.log_every * s.dt_s:g} s), got {s.duration_s}",
     )
+
+
+def _check_push(cfg: CamctlConfig) -> None:
+    """A push acts for a whole number of ticks, inside the trial, along a real direction."""
+    p, s = cfg.push, cfg.sim
+    scale = max(abs(v) for v in p.direction)
     _require(
-        0.0 < s.fall.max_trunk_tilt_deg <= 180.0,
-        "sim.fall.max_trunk_tilt_deg",
-        f"must be in (0, 180], got {s.fall.max_trunk_tilt_deg}",
-    )
-    _require(
-        p.force_n >= 0.0 and math.isfinite(p.force_n),
-        "push.force_n",
-        f"must be >= 0 (set the sign with push.direction), got {p.force_n}",
-    )
-    _require(p.duration_s >= 0.0, "push.duration_s", f"must be >= 0, got {p.duration_s}")
-    _require(p.start_s >= 0.0, "push.start_s", f"must be >= 0, got {p.start_s}")
-    _require(
-        len(p.direction) == 3,
+        scale > 0.0 and math.hypot(*(v / scale for v in p.direction)) > 0.0,
         "push.direction",
-        f"must have 3 components [x, y, z], got {list(p.direction)}",
+        f"must be a non-zero vector [x, y, z], got {list(p.direction)}",
     )
-    _require(math.hypot(*p.direction) > 0.0, "push.direction", "must not be the zero vector")
-    if p.force_n > 0.0 and p.duration_s > 0.0:
-        _require(
-            p.start_s < s.duration_s,
-            "push.start_s",
-            f"the push starts at {p.start_s} s, after the trial ends "
-            f"(sim.duration_s={s.duration_s})",
-        )
+    if p.force_n == 0.0:
+        return
+    _require(
+        p.duration_s > 0.0,
+        "push.duration_s",
+        f"is 0, so push.force_n={p.force_n} would never act; set a duration (the paper: 0.1)",
+    )
+    ticks = p.duration_s / s.dt_s
+    _require(
+        round(ticks) >= 1 and abs(ticks - round(ticks)) < 1e-6,
+        "push.duration_s",
+        f"must be a whole number of ticks of sim.dt_s={s.dt_s} (at least one), got {p.duration_s}",
+    )
+    _require(
+        p.start_s < s.duration_s,
+        "push.start_s",
+        f"the push starts at {p.start_s} s, after the trial ends (sim.duration_s={s.duration_s})",
+    )
+
+
+def _check_controller(cfg: CamctlConfig) -> None:
+    """A known controller, an installed QP backend, sound CAM soft ranges and tolerance."""
     _require(
         cfg.controller.name in CONTROLLERS,
         "controller.name",
         f"unknown controller '{cfg.controller.name}'; choose one of: {', '.join(CONTROLLERS)}",
-    )
-    soft_limits_rad(cfg.controller.cam)
-    _require(
-        cfg.controller.cam.a_cam in A_CAM_FORMS,
-        "controller.cam.a_cam",
-        f"unknown form '{cfg.controller.cam.a_cam}'; choose one of: {', '.join(A_CAM_FORMS)}",
     )
     import qpsolvers
 
@@ -251,71 +322,13 @@ def validate(cfg: CamctlConfig) -> CamctlConfig:
         "solver.name",
         f"QP solver '{cfg.solver.name}' is not installed; available: {', '.join(installed)}",
     )
-    w = cfg.walking
-    _require(w.n_steps >= 0, "walking.n_steps", f"must be >= 0, got {w.n_steps}")
+    cam = cfg.controller.cam
+    soft_limits_rad(cam)
     _require(
-        w.step_s > w.dsp_start_s + w.dsp_end_s and min(w.dsp_start_s, w.dsp_end_s) >= 0,
-        "walking.step_s",
-        "must exceed dsp_start_s + dsp_end_s (both >= 0)",
+        cam.eps_h_min_nms < cam.eps_h_max_nms,
+        "controller.cam.eps_h_min_nms",
+        f"must be below eps_h_max_nms, got {cam.eps_h_min_nms} >= {cam.eps_h_max_nms}",
     )
-    for name in ("stand_s", "swing_height_m", "preview_com_height_m", "preview_horizon_s"):
-        _require(
-            getattr(w, name) > 0.0 or (name == "swing_height_m" and getattr(w, name) >= 0.0),
-            f"walking.{name}",
-            f"must be > 0, got {getattr(w, name)}",
-        )
-    c = cfg.balance.cmp
-    _require(
-        0.0 < c.margin_ratio <= 1.0,
-        "balance.cmp.margin_ratio",
-        f"must be in (0, 1], got {c.margin_ratio}",
-    )
-    for name in ("torque_cap_nm", "cam_cap_nms", "damping_gain_per_s"):
-        _require(
-            getattr(c, name) >= 0.0, f"balance.cmp.{name}", f"must be >= 0, got {getattr(c, name)}"
-        )
-    for key, form, allowed in (
-        ("balance.cmp.damping_limit", c.damping_limit, DAMPING_LIMITS),
-        ("balance.cmp.damping_limit_y", c.damping_limit_y, DAMPING_LIMITS_Y),
-        (
-            "balance.zmp.admittance_moment_point",
-            cfg.balance.zmp.admittance_moment_point,
-            MOMENT_POINTS,
-        ),
-    ):
-        _require(
-            form in allowed,
-            key,
-            f"unknown form '{form}'; choose one of: {', '.join(allowed)}",
-        )
-    _require(
-        cfg.balance.cp_velocity_cutoff_hz > 0.0,
-        "balance.cp_velocity_cutoff_hz",
-        f"must be > 0, got {cfg.balance.cp_velocity_cutoff_hz}",
-    )
-    sw = cfg.sweep
-    _require(
-        0.0 <= sw.lo_n < sw.hi_n,
-        "sweep.lo_n",
-        f"must satisfy 0 <= lo_n < hi_n, got {sw.lo_n}, {sw.hi_n}",
-    )
-    _require(sw.resolution_n > 0.0, "sweep.resolution_n", f"must be > 0, got {sw.resolution_n}")
-    _require(0.0 < sw.split < 1.0, "sweep.split", f"must be in (0, 1), got {sw.split}")
-    _require(sw.jobs >= 0, "sweep.jobs", f"must be >= 0 (0 = one per core), got {sw.jobs}")
-    _require(
-        sw.executor in ("local", "dask"),
-        "sweep.executor",
-        f"unknown executor '{sw.executor}'; choose one of: local, dask",
-    )
-    for key, values in sw.axes.items():
-        _require(len(values) > 0, f"sweep.axes.{key}", "must list at least one value")
-    for joint, gains in cfg.gains.joints.items():
-        _require(
-            len(gains) == 2 and min(gains) >= 0.0,
-            f"gains.joints.{joint}",
-            f"must be [kp, kd] with both >= 0, got {list(gains)}",
-        )
-    return cfg
 
 
 def load_config(overrides: list[str] | tuple[str, ...] = ()) -> CamctlConfig:

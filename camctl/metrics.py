@@ -75,7 +75,8 @@ def cam_integral_metrics(
         cam_cmd_y_integral_nms2: the running integral of A q_dot* in y from the push start at
         its largest magnitude, signed (N m s^2): what the upper body delivered before it
         returned (the return to the initial pose brings the whole integral back near 0); and
-        j_eq_x_ns = -(omega / c_z) * integral of h_y exp(-omega (t - t_push)) dt (N s): the
+        j_eq_x_ns = -(omega / c_z) * integral of (h_y - h_y(t_push)) exp(-omega (t - t_push)) dt
+        (N s): the
         x impulse at the CoM with the same effect on the capture point (positive forward, so
         positive against the paper's backward push); the same for x: cam_cmd_x_integral_nms2 and
         j_eq_y_ns = +(omega / c_z) * integral of h_x exp(...) dt.
@@ -95,11 +96,12 @@ def cam_integral_metrics(
     decay = np.exp(-omega_rad_s * (t - push_start_s))
     gain = omega_rad_s**3 / gravity_mps2  # omega / c_z with c_z = g / omega^2
     h_x, h_y = after["cam_cmd_x_nms"].to_numpy(), after["cam_cmd_y_nms"].to_numpy()
+    # Integrating the CMP shift dh/dt / (m g) by parts gives h - h(t_push) under the integral.
     return {
         "cam_cmd_y_integral_nms2": _peak_running_integral(h_y, t),
-        "j_eq_x_ns": float(-gain * np.trapezoid(h_y * decay, t)),
+        "j_eq_x_ns": float(-gain * np.trapezoid((h_y - h_y[0]) * decay, t)),
         "cam_cmd_x_integral_nms2": _peak_running_integral(h_x, t),
-        "j_eq_y_ns": float(gain * np.trapezoid(h_x * decay, t)),
+        "j_eq_y_ns": float(gain * np.trapezoid((h_x - h_x[0]) * decay, t)),
     }
 
 

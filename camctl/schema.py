@@ -8,6 +8,8 @@ from typing import Any
 from camctl.balance.cmp import CmpParams
 from camctl.balance.zmp_control import ZmpParams
 from camctl.cam.params import CamParams
+from camctl.robot.model import ACTUATOR_SETS, INERTIAL_SETS
+from camctl.validation import allowed
 from camctl.walking.plan import WalkingParams
 
 
@@ -16,18 +18,22 @@ class RobotConfig:
     """Which robot model and how it is modified at load time."""
 
     model: str = "tocabi"
-    foot_scale: float = 1.0
-    actuators: str = "paper_era"
+    foot_scale: float = field(
+        default=1.0, metadata=allowed(gt=0.25, le=2.0, hint="the paper's study: 1.0, 0.85, 0.7")
+    )
+    actuators: str = field(default="paper_era", metadata=allowed(choices=ACTUATOR_SETS))
     keyframe: str = "front"
-    inertials: str = "paper_era"
+    inertials: str = field(default="paper_era", metadata=allowed(choices=INERTIAL_SETS))
 
 
 @dataclass(frozen=True, slots=True)
 class FallConfig:
     """Fall-detection thresholds; a fall ends the trial."""
 
-    min_pelvis_height_m: float = 0.55
-    max_trunk_tilt_deg: float = 45.0
+    min_pelvis_height_m: float = field(
+        default=0.55, metadata=allowed(ge=0.0, lt=0.93, hint="the pelvis starts at 0.93 m")
+    )
+    max_trunk_tilt_deg: float = field(default=45.0, metadata=allowed(gt=0.0, le=180.0))
     non_sole_contact: bool = True
 
 
@@ -44,10 +50,12 @@ class SimConfig:
         fall: Fall-detection thresholds.
     """
 
-    dt_s: float = 0.0005
-    duration_s: float = 12.0
-    log_every: int = 10
-    snapshot_times_s: list[float] = field(default_factory=list)
+    dt_s: float = field(
+        default=0.0005, metadata=allowed(ge=1e-4, le=2e-3, hint="the paper: 0.0005")
+    )
+    duration_s: float = field(default=12.0, metadata=allowed(gt=0.0, le=600.0))
+    log_every: int = field(default=10, metadata=allowed(ge=1))
+    snapshot_times_s: list[float] = field(default_factory=list, metadata=allowed(ge=0.0))
     fall: FallConfig = field(default_factory=FallConfig)
 
 
@@ -55,10 +63,14 @@ class SimConfig:
 class PushConfig:
     """A constant push at a body's CoM: ``force_n * direction``, direction normalised."""
 
-    force_n: float = 350.0
-    direction: list[float] = field(default_factory=lambda: [-1.0, 0.0, 0.0])
-    start_s: float = 7.5
-    duration_s: float = 0.1
+    force_n: float = field(
+        default=350.0, metadata=allowed(ge=0.0, le=1e5, hint="set the sign with push.direction")
+    )
+    direction: list[float] = field(
+        default_factory=lambda: [-1.0, 0.0, 0.0], metadata=allowed(length=3)
+    )
+    start_s: float = field(default=7.5, metadata=allowed(ge=0.0))
+    duration_s: float = field(default=0.1, metadata=allowed(ge=0.0, le=10.0))
     body: str = "base_link"
 
 
@@ -106,16 +118,16 @@ class BalanceConfig:
         zmp: ZMP-controller parameters.
     """
 
-    cp_gain_x: float = 1.4
-    cp_gain_y: float = 1.3
-    cp_velocity_cutoff_hz: float = 6.0
-    com_feedback_gain: float = 0.7
-    pelvis_height_m: float = 0.77172
-    pelvis_pitch_gain_per_s: float = 1.5
-    leg_blend_s: float = 1.0
-    support_switch_blend_s: float = 0.05
-    thigh_m: float = 0.35
-    shank_m: float = 0.35
+    cp_gain_x: float = field(default=1.4, metadata=allowed(ge=0.0, le=10.0))
+    cp_gain_y: float = field(default=1.3, metadata=allowed(ge=0.0, le=10.0))
+    cp_velocity_cutoff_hz: float = field(default=6.0, metadata=allowed(gt=0.0))
+    com_feedback_gain: float = field(default=0.7, metadata=allowed(ge=0.0, le=2.0))
+    pelvis_height_m: float = field(default=0.77172, metadata=allowed(gt=0.3, lt=1.2))
+    pelvis_pitch_gain_per_s: float = field(default=1.5, metadata=allowed(ge=0.0))
+    leg_blend_s: float = field(default=1.0, metadata=allowed(gt=0.0))
+    support_switch_blend_s: float = field(default=0.05, metadata=allowed(ge=0.0))
+    thigh_m: float = field(default=0.35, metadata=allowed(gt=0.1, lt=1.0))
+    shank_m: float = field(default=0.35, metadata=allowed(gt=0.1, lt=1.0))
     cmp: CmpParams = field(default_factory=CmpParams)
     zmp: ZmpParams = field(default_factory=ZmpParams)
 
@@ -124,7 +136,11 @@ class BalanceConfig:
 class GainsConfig:
     """Joint PD gains: joint name -> [kp N m/rad, kd N m s/rad]."""
 
-    joints: dict[str, list[float]] = field(default_factory=dict)
+    joints: dict[str, list[float]] = field(default_factory=dict, metadata=allowed(ge=0.0, length=2))
+
+
+EXECUTORS = ("local", "dask")
+"""Where a sweep's trials run (``sweep.executor``)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -147,16 +163,18 @@ class SweepConfig:
     """
 
     axes: dict[str, list[Any]] = field(default_factory=dict)
-    lo_n: float = 150.0
-    hi_n: float = 600.0
-    resolution_n: float = 1.0
-    split: float = 0.7
-    neighbourhood_n: list[float] = field(default_factory=lambda: [5.0, 10.0])
+    lo_n: float = field(default=150.0, metadata=allowed(ge=0.0, le=1e5))
+    hi_n: float = field(default=600.0, metadata=allowed(gt=0.0, le=1e5))
+    resolution_n: float = field(default=1.0, metadata=allowed(gt=0.0))
+    split: float = field(default=0.7, metadata=allowed(gt=0.0, lt=1.0))
+    neighbourhood_n: list[float] = field(
+        default_factory=lambda: [5.0, 10.0], metadata=allowed(gt=0.0)
+    )
     branch: bool = True
-    jobs: int = 0
-    executor: str = "local"
+    jobs: int = field(default=0, metadata=allowed(ge=0, le=256))
+    executor: str = field(default="local", metadata=allowed(choices=EXECUTORS))
     scheduler: str = ""
-    retries: int = 1
+    retries: int = field(default=1, metadata=allowed(ge=0, le=10))
 
 
 @dataclass(frozen=True, slots=True)

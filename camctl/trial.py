@@ -106,6 +106,7 @@ def _push(cfg: CamctlConfig, robot: Robot) -> Push:
     if body < 0:
         raise ConfigError("push.body", f"the model has no body '{p.body}'")
     direction = np.asarray(p.direction, dtype=float)
+    direction /= np.abs(direction).max()  # first to order 1: no overflow or underflow in the norm
     force = p.force_n * direction / np.linalg.norm(direction)
     return Push.from_seconds(force, p.start_s, p.duration_s, cfg.sim.dt_s, body)
 

@@ -220,9 +220,13 @@ class WalkingController:
         cmd.cp_ref_in_world_m[:] = pat.cp_ref_m[k] + offset
 
         t1 = clock()
-        # CP feedback and Algorithm 1 (relative to the stance ankle for the damping limit).
+        # CP feedback and Algorithm 1. The damping limit takes the measured ZMP relative to the
+        # stance ankle in x (the authors' support frame) and to the reference ZMP in y, where in
+        # double support the reference lies between the feet, far from either ankle's box.
         dp_c = self.cp.update(com, state.com_vel_in_world_m_s[:2], pat.cp_ref_m[k])
-        zmp_rel = state.zmp_in_world_m[:2] - offset - feet[stance, :2]
+        zmp_rel = state.zmp_in_world_m[:2] - offset
+        zmp_rel[0] -= feet[stance, 0]
+        zmp_rel[1] -= pat.zmp_ref_plain_m[k, 1]
         out = self.cmp.update(dp_c, zmp_rel)
         self.zmp_des_m[:] = pat.zmp_ref_plain_m[k] + out.dp_z_m
 

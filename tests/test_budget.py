@@ -96,7 +96,7 @@ def test_the_torque_capped_j_eq_is_the_integral_of_its_ramp():
 def test_trial_metrics_integrate_the_commanded_cam_from_the_push_on():
     t = np.arange(0.0, 3.0, 0.005)
     # -2 N m s for 0.5 s after a push at 1 s, then +1 N m s for 1 s: the return to the pose.
-    h_y = np.where((t >= 1.0) & (t < 1.5), -2.0, np.where((t >= 1.5) & (t < 2.5), 1.0, 0.0))
+    h_y = np.where((t > 1.0) & (t <= 1.5), -2.0, np.where((t > 1.5) & (t <= 2.5), 1.0, 0.0))
     ts = pd.DataFrame({"t_s": t, "cam_cmd_x_nms": 0.0 * t, "cam_cmd_y_nms": h_y})
     omega, g = 3.7, 9.81
     m = cam_integral_metrics(ts, 1.0, omega, g)

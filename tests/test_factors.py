@@ -2,7 +2,9 @@
 
 zmp_only computes h_des (Algorithm 1) but does not realise it, and has no CAM controller: the
 damping limit, the torque cap (it pre-clips dp_c only beyond the margin, where dp_z is already
-saturated), A_cam and every CAM parameter leave its trial bit for bit unchanged.
+saturated), A_cam and every CAM parameter leave its trial bit for bit unchanged. The CAM
+parameters cannot reach zmp_only in today's code at all; their cases guard that invariant,
+on which the ablation's choice of rows rests, against a future change.
 """
 
 import numpy as np
@@ -16,7 +18,7 @@ BASE = [
     "walking.stand_s=0.3",
     "sim.duration_s=2.0",
     "push.start_s=0.6",
-    "push.force_n=330",
+    "push.force_n=400",
 ]
 CAM_ONLY = [
     "balance.cmp.damping_limit=physical",
@@ -37,8 +39,10 @@ def reference():
     ts = run_trial(load_config(BASE)).timeseries
     # The push saturates Algorithm 1 and the damping limit binds afterwards: the factors act.
     physical = run_trial(load_config([*BASE, "balance.cmp.damping_limit=physical"])).timeseries
+    capped = run_trial(load_config([*BASE, "balance.cmp.torque_cap_nm=40"])).timeseries
     assert ts["h_des_y_nms"].min() < -1.0
     assert np.abs(physical["h_des_y_nms"] - ts["h_des_y_nms"]).max() > 0.1
+    assert np.abs(capped["h_des_y_nms"] - ts["h_des_y_nms"]).max() > 0.1
     return ts.drop(columns=H_DES_COLUMNS)
 
 

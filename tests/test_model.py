@@ -142,8 +142,17 @@ def test_latest_inertials_replace_the_head_and_nothing_else(robot):
         a, b = getattr(robot.mj_model, name), getattr(latest.mj_model, name)
         np.testing.assert_array_equal(b[others], a[others], err_msg=name)
     np.testing.assert_allclose(latest.mj_model.body_ipos[head], [0.037, 0.0, 0.071])
-    # The full inertia's trace is kept by MuJoCo's diagonalisation.
-    assert latest.mj_model.body_inertia[head].sum() == pytest.approx(0.0079 + 0.012 + 0.01)
+    # MuJoCo's principal moments and axes give back the file's full inertia, off-diagonals too.
+    rot = np.zeros(9)
+    mujoco.mju_quat2Mat(rot, latest.mj_model.body_iquat[head])
+    rot = rot.reshape(3, 3)
+    full = rot @ np.diag(latest.mj_model.body_inertia[head]) @ rot.T
+    expected = [[0.0079, 0.0, 0.0025], [0.0, 0.012, 0.0], [0.0025, 0.0, 0.01]]
+    np.testing.assert_allclose(full, expected, atol=1e-12)
+    # And Pinocchio's head joint carries exactly the same body.
+    jid = latest.pin_model.getJointId("Head_Joint")
+    np.testing.assert_allclose(latest.pin_model.inertias[jid].inertia, expected, atol=1e-12)
+    np.testing.assert_allclose(latest.pin_model.inertias[jid].lever, [0.037, 0.0, 0.071])
 
 
 def test_load_time_errors_name_the_key():

@@ -167,3 +167,15 @@ def test_support_frame_follows_the_real_stance_foot_with_a_smooth_blend():
             1, landed + 0.05, plan_r
         )  # later readings of the same stance are ignored
     np.testing.assert_allclose(end, [0.02, 0.0], atol=1e-12)
+
+
+def test_the_y_damping_limit_holds_still_in_double_support_without_a_push():
+    """The y limit's ZMP is taken about the reference ZMP, which lies between the feet in
+    double support: standing still, h_des stays at zero (about an ankle it would be driven)."""
+    from camctl.config import load_config
+    from camctl.trial import run_trial
+
+    for form in ("physical", "mirrored"):
+        overrides = ["controller=zmp_only", "push=none", "sim.duration_s=0.3"]
+        ts = run_trial(load_config([*overrides, f"balance.cmp.damping_limit_y={form}"])).timeseries
+        assert np.abs(ts["h_des_x_nms"]).max() < 1e-6, form

@@ -11,9 +11,12 @@ the paper's p_c = p_z + tau_y / (m g), so tau_y goes with x and tau_x with -y.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
+
+from camctl.errors import ConfigError
+from camctl.validation import allowed
 
 DAMPING_LIMITS = ("physical", "authors", "mirrored", "off")
 """Forms of the damping-torque limit (``balance.cmp.damping_limit``): ``damping_limit_bounds``."""
@@ -49,7 +52,12 @@ def damping_limit_bounds(
         return (lo_m + zmp_m) * mg_n, (hi_m + zmp_m) * mg_n
     if form == "mirrored":
         return (lo_m - zmp_m) * mg_n, (hi_m - zmp_m) * mg_n
-    return -math.inf, math.inf
+    if form == "off":
+        return -math.inf, math.inf
+    raise ConfigError(
+        "balance.cmp.damping_limit",
+        f"unknown form '{form}'; choose one of: {', '.join(DAMPING_LIMITS)}",
+    )
 
 
 @dataclass(frozen=True, slots=True)
@@ -72,16 +80,16 @@ class CmpParams:
             commented out: ``off``).
     """
 
-    foot_toe_m: float = 0.18
-    foot_heel_m: float = 0.12
-    foot_half_width_m: float = 0.065
-    margin_ratio: float = 0.8
+    foot_toe_m: float = field(default=0.18, metadata=allowed(gt=0.0))
+    foot_heel_m: float = field(default=0.12, metadata=allowed(gt=0.0))
+    foot_half_width_m: float = field(default=0.065, metadata=allowed(gt=0.0))
+    margin_ratio: float = field(default=0.8, metadata=allowed(gt=0.0, le=1.0))
     margin_scales_with_foot: bool = True
-    torque_cap_nm: float = 20.0
-    cam_cap_nms: float = 15.0
-    damping_gain_per_s: float = 7.0
-    damping_limit: str = "authors"
-    damping_limit_y: str = "off"
+    torque_cap_nm: float = field(default=20.0, metadata=allowed(ge=0.0))
+    cam_cap_nms: float = field(default=15.0, metadata=allowed(ge=0.0))
+    damping_gain_per_s: float = field(default=7.0, metadata=allowed(ge=0.0))
+    damping_limit: str = field(default="authors", metadata=allowed(choices=DAMPING_LIMITS))
+    damping_limit_y: str = field(default="off", metadata=allowed(choices=DAMPING_LIMITS_Y))
 
 
 @dataclass(slots=True)
@@ -135,8 +143,8 @@ class CmpDecomposer:
 
         Args:
             dp_c_m: CMP correction from the CP feedback (x, y).
-            zmp_meas_rel_m: Measured ZMP relative to the support foot's ankle (x, y), for the
-                damping limit; NaN disables the limit this tick.
+            zmp_meas_rel_m: Measured ZMP for the damping limit: x relative to the support
+                foot's ankle, y relative to the reference ZMP; NaN disables the limit this tick.
         """
         p, out, mg = self.params, self.out, self.mg
         (lo_x, lo_y), (hi_x, hi_y) = self._lo.tolist(), self._hi.tolist()

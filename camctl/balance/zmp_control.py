@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from camctl.balance.filters import LowPass
+from camctl.validation import allowed
 
 MOMENT_POINTS = ("sole", "sensor")
 """Points about which the admittance may take the measured foot moment."""
@@ -46,24 +47,36 @@ class ZmpParams:
         com_shift_scale: Fraction of the shift applied to the pelvis target (x, y).
     """
 
-    force_gain_m_per_ns: float = 0.0005
-    force_leak_per_s: float = 3.0
-    force_limit_m: float = 0.02
-    admittance_gain: float = 0.2
-    admittance_leak_per_s: float = 10.0
-    admittance_leak_swing_per_s: float = 50.0
-    admittance_limit_rad: float = 0.15
-    moment_limit_nm: float = 100.0
-    moment_cutoff_hz: float = 6.0
-    admittance_moment_point: str = "sole"
+    force_gain_m_per_ns: float = field(default=0.0005, metadata=allowed(ge=0.0))
+    force_leak_per_s: float = field(default=3.0, metadata=allowed(ge=0.0))
+    force_limit_m: float = field(default=0.02, metadata=allowed(ge=0.0))
+    admittance_gain: float = field(default=0.2, metadata=allowed(ge=0.0))
+    admittance_leak_per_s: float = field(default=10.0, metadata=allowed(ge=0.0))
+    admittance_leak_swing_per_s: float = field(default=50.0, metadata=allowed(ge=0.0))
+    admittance_limit_rad: float = field(default=0.15, metadata=allowed(ge=0.0))
+    moment_limit_nm: float = field(default=100.0, metadata=allowed(ge=0.0))
+    moment_cutoff_hz: float = field(default=6.0, metadata=allowed(gt=0.0))
+    admittance_moment_point: str = field(default="sole", metadata=allowed(choices=MOMENT_POINTS))
     ankle_feedforward: bool = True
     com_shift: bool = True
-    com_shift_gain_x: list[float] = field(default_factory=lambda: [0.0083, 0.19])
-    com_shift_gain_y: list[float] = field(default_factory=lambda: [-0.375, 0.125])
-    com_shift_ff: list[float] = field(default_factory=lambda: [1.008, 0.625])
-    com_shift_cutoff_hz: list[float] = field(default_factory=lambda: [3.0, 6.0])
-    com_shift_limit_m: list[float] = field(default_factory=lambda: [0.02, 0.03])
-    com_shift_scale: list[float] = field(default_factory=lambda: [0.15, 0.6])
+    com_shift_gain_x: list[float] = field(
+        default_factory=lambda: [0.0083, 0.19], metadata=allowed(length=2)
+    )
+    com_shift_gain_y: list[float] = field(
+        default_factory=lambda: [-0.375, 0.125], metadata=allowed(length=2)
+    )
+    com_shift_ff: list[float] = field(
+        default_factory=lambda: [1.008, 0.625], metadata=allowed(length=2)
+    )
+    com_shift_cutoff_hz: list[float] = field(
+        default_factory=lambda: [3.0, 6.0], metadata=allowed(gt=0.0, length=2)
+    )
+    com_shift_limit_m: list[float] = field(
+        default_factory=lambda: [0.02, 0.03], metadata=allowed(ge=0.0, length=2)
+    )
+    com_shift_scale: list[float] = field(
+        default_factory=lambda: [0.15, 0.6], metadata=allowed(length=2)
+    )
 
 
 class ZmpController:

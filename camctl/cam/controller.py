@@ -15,7 +15,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from camctl.cam.a_cam import A_CAM_FORMS, AuthorsCmm
+from camctl.cam.a_cam import AuthorsCmm
 from camctl.cam.params import CamParams, soft_limits_rad
 from camctl.cam.tolerance import cam_tolerance
 from camctl.errors import ConfigError
@@ -26,7 +26,6 @@ from camctl.robot.model import Robot
 from camctl.sim.pd import JointCommand
 from camctl.sim.sensors import RobotState, Sensors
 
-ON_FAILURE = ("hold", "zero")
 CAM_LOG_COLUMNS: tuple[str, ...] = (
     "cam_des_x_nms",
     "cam_des_y_nms",
@@ -50,8 +49,7 @@ class CamUpperBody:
         dt_s: Tick.
 
     Raises:
-        ConfigError: An unknown failure policy, a soft range missing or reversed, or a backend
-            that is not installed.
+        ConfigError: A soft range missing or reversed, or a backend that is not installed.
     """
 
     log_columns = CAM_LOG_COLUMNS
@@ -66,16 +64,6 @@ class CamUpperBody:
         q_init_rad: np.ndarray,
         dt_s: float,
     ) -> None:
-        if params.on_failure not in ON_FAILURE:
-            raise ConfigError(
-                "controller.cam.on_failure",
-                f"unknown policy '{params.on_failure}'; choose one of: {', '.join(ON_FAILURE)}",
-            )
-        if params.a_cam not in A_CAM_FORMS:
-            raise ConfigError(
-                "controller.cam.a_cam",
-                f"unknown form '{params.a_cam}'; choose one of: {', '.join(A_CAM_FORMS)}",
-            )
         try:
             check_solver(solver)
         except Exception as exc:

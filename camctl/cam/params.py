@@ -7,8 +7,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from camctl.cam.a_cam import A_CAM_FORMS
 from camctl.errors import ConfigError
 from camctl.robot.joints import CAM_JOINTS
+from camctl.validation import allowed
 
 CAM_SOFT_RANGES_DEG: dict[str, list[float]] = {
     "Waist2_Joint": [-20.0, 20.0],
@@ -21,6 +23,8 @@ CAM_SOFT_RANGES_DEG: dict[str, list[float]] = {
     "R_Elbow_Joint": [-40.0, 110.0],
 }
 """The authors' soft position ranges of the 8 CAM joints in the HQP (deg)."""
+ON_FAILURE = ("hold", "zero")
+"""What the CAM controller does when its first level fails (``controller.cam.on_failure``)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -43,20 +47,20 @@ class CamParams:
             authors' mass-matrix formula), see ``camctl.cam.a_cam``.
     """
 
-    w_cam: float = 2500.0
-    w_q: float = 50.0
-    w_init: float = 2500.0
-    k_init_per_s: float = 20.0
-    k_q_per_s: float = 50.0
-    velocity_limit_rad_s: float = 3.0 * math.pi
+    w_cam: float = field(default=2500.0, metadata=allowed(gt=0.0))
+    w_q: float = field(default=50.0, metadata=allowed(ge=0.0))
+    w_init: float = field(default=2500.0, metadata=allowed(ge=0.0))
+    k_init_per_s: float = field(default=20.0, metadata=allowed(ge=0.0))
+    k_q_per_s: float = field(default=50.0, metadata=allowed(gt=0.0))
+    velocity_limit_rad_s: float = field(default=3.0 * math.pi, metadata=allowed(gt=0.0))
     soft_ranges_deg: dict[str, list[float]] = field(
         default_factory=lambda: dict(CAM_SOFT_RANGES_DEG)
     )
-    eps_max_nms: float = 0.4
-    eps_h_min_nms: float = 1.0
-    eps_h_max_nms: float = 3.0
-    on_failure: str = "hold"
-    a_cam: str = "cmm"
+    eps_max_nms: float = field(default=0.4, metadata=allowed(ge=0.0))
+    eps_h_min_nms: float = field(default=1.0, metadata=allowed(ge=0.0))
+    eps_h_max_nms: float = field(default=3.0, metadata=allowed(gt=0.0))
+    on_failure: str = field(default="hold", metadata=allowed(choices=ON_FAILURE))
+    a_cam: str = field(default="cmm", metadata=allowed(choices=A_CAM_FORMS))
 
 
 def soft_limits_rad(params: CamParams) -> tuple[np.ndarray, np.ndarray]:

@@ -148,6 +148,17 @@ def _pin_inertia(entry: dict[str, list[float] | float]) -> pin.Inertia:
     return pin.Inertia(float(entry["mass"]), np.array(entry["pos"], dtype=float), about_com)  # type: ignore[arg-type]
 
 
+def _about_com(body: mujoco.MjsBody) -> np.ndarray:
+    """A spec body's inertia matrix about its CoM in the body frame, from either MJCF form."""
+    if not np.isnan(body.fullinertia[0]):
+        xx, yy, zz, xy, xz, yz = body.fullinertia
+        return np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
+    principal = np.zeros(9)
+    mujoco.mju_quat2Mat(principal, np.array(body.iquat))
+    rot = principal.reshape(3, 3)
+    return rot @ np.diag(body.inertia) @ rot.T
+
+
 def _replace_inertials(
     spec: mujoco.MjSpec, pin_model: pin.Model, bodies: dict[str, dict[str, list[float] | float]]
 ) -> None:
@@ -161,10 +172,7 @@ def _replace_inertials(
         if body is None or not pin_model.existBodyName(name):
             raise ModelError(f"inertials: the model has no body '{name}'")
         frame = pin_model.frames[pin_model.getBodyId(name)]
-        principal = np.zeros(9)
-        mujoco.mju_quat2Mat(principal, np.array(body.iquat))
-        rot = principal.reshape(3, 3)
-        old = pin.Inertia(body.mass, np.array(body.ipos), rot @ np.diag(body.inertia) @ rot.T)
+        old = pin.Inertia(body.mass, np.array(body.ipos), _about_com(body))
         new = _pin_inertia(entry)
         joint_inertia = pin_model.inertias[frame.parentJoint]
         params = (
@@ -182,6 +190,7 @@ def _replace_inertials(
         body.ipos = new.lever.copy()
         body.inertia = moments
         body.iquat = quat
+        body.fullinertia = np.full(6, np.nan)  # the principal form only
 
 
 def load_robot(

@@ -9,9 +9,11 @@ single-support phase (0.64 s), a double-support part of ``dsp_end_s`` (0.23 s).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
+
+from camctl.validation import allowed
 
 LEFT, RIGHT = 0, 1
 
@@ -35,18 +37,18 @@ class WalkingParams:
         preview_r: Jerk-increment weight.
     """
 
-    stand_s: float = 4.0
-    step_s: float = 1.1
-    dsp_start_s: float = 0.23
-    dsp_end_s: float = 0.23
-    n_steps: int = 16
-    swing_height_m: float = 0.055
-    zmp_inward_offset_m: float = 0.01
-    preview_com_height_m: float = 0.71
-    preview_horizon_s: float = 1.6
-    preview_gravity_mps2: float = 9.81
-    preview_q_e: float = 1.0
-    preview_r: float = 1e-6
+    stand_s: float = field(default=4.0, metadata=allowed(gt=0.0, le=60.0))
+    step_s: float = field(default=1.1, metadata=allowed(gt=0.0, le=10.0))
+    dsp_start_s: float = field(default=0.23, metadata=allowed(ge=0.0))
+    dsp_end_s: float = field(default=0.23, metadata=allowed(ge=0.0))
+    n_steps: int = field(default=16, metadata=allowed(ge=0, le=200))
+    swing_height_m: float = field(default=0.055, metadata=allowed(ge=0.0, le=0.3))
+    zmp_inward_offset_m: float = field(default=0.01, metadata=allowed(ge=-0.1, le=0.1))
+    preview_com_height_m: float = field(default=0.71, metadata=allowed(gt=0.1, lt=2.0))
+    preview_horizon_s: float = field(default=1.6, metadata=allowed(gt=0.0, le=5.0))
+    preview_gravity_mps2: float = field(default=9.81, metadata=allowed(gt=0.0))
+    preview_q_e: float = field(default=1.0, metadata=allowed(gt=0.0))
+    preview_r: float = field(default=1e-6, metadata=allowed(gt=0.0))
 
     @property
     def ssp_s(self) -> float:

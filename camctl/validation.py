@@ -1,0 +1,127 @@
+"""Validation where each value lives: every schema field declares what it allows.
+
+A field's allowed values sit in its ``metadata`` (``field(default=..., metadata=allowed(...))``)
+next to its default and docstring; ``check_fields`` walks a configuration and raises one
+``ConfigError`` naming the first value that breaks its field's rule. Without a declaration a
+float must still be finite and a bool a real bool; lists and dicts are checked element by
+element.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import typing
+from typing import Any
+
+from camctl.errors import ConfigError
+
+KEY = "camctl.allowed"
+"""The metadata key of a field's ``Allowed``."""
+
+
+@dataclasses.dataclass(frozen=True, slots=True)
+class Allowed:
+    """What a field (or each element of a list or dict field) allows.
+
+    Attributes:
+        gt, ge, lt, le: Bounds (exclusive, inclusive); None for none.
+        choices: The allowed strings, if the field is a name.
+        length: The required number of elements of a list.
+        hint: Appended to the message (for example the paper's values).
+    """
+
+    gt: float | None = None
+    ge: float | None = None
+    lt: float | None = None
+    le: float | None = None
+    choices: tuple[str, ...] | None = None
+    length: int | None = None
+    hint: str = ""
+
+    def describe(self) -> str:
+        """The rule in words, e.g. "in (0, 2]" or "> 0"."""
+        low = (
+            f"({self.gt:g}"
+            if self.gt is not None
+            else (f"[{self.ge:g}" if self.ge is not None else None)
+        )
+        high = (
+            f"{self.lt:g})"
+            if self.lt is not None
+            else (f"{self.le:g}]" if self.le is not None else None)
+        )
+        if low and high:
+            return f"in {low}, {high}"
+        if low:
+            return f"{'>' if self.gt is not None else '>='} {low[1:]}"
+        if high:
+            return f"{'<' if self.lt is not None else '<='} {high[:-1]}"
+        return "finite"
+
+    def check_number(self, key: str, value: float) -> None:
+        """Raise unless value is finite and within the bounds."""
+        ok = math.isfinite(value)
+        ok = ok and (self.gt is None or value > self.gt) and (self.ge is None or value >= self.ge)
+        ok = ok and (self.lt is None or value < self.lt) and (self.le is None or value <= self.le)
+        if not ok:
+            hint = f" ({self.hint})" if self.hint else ""
+            rule = "" if self.describe() == "finite" else f" {self.describe()}"
+            raise ConfigError(key, f"must be a finite number{rule}{hint}, got {value}")
+
+
+def allowed(**rule: Any) -> dict[str, Allowed]:
+    """Field metadata declaring what the field allows (the keyword arguments of ``Allowed``)."""
+    if "choices" in rule:
+        rule["choices"] = tuple(rule["choices"])
+    return {KEY: Allowed(**rule)}
+
+
+ANY = Allowed()
+
+
+def _check_value(key: str, value: object, hint: Any, rule: Allowed) -> None:
+    """Check one value against its type hint and rule; recurse into lists, dicts, dataclasses."""
+    origin, args = typing.get_origin(hint), typing.get_args(hint)
+    if dataclasses.is_dataclass(hint):
+        check_fields(value, key)
+    elif hint is bool:
+        if not isinstance(value, bool):
+            raise ConfigError(key, f"must be true or false, got {value!r}")
+    elif hint in (int, float):
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise ConfigError(key, f"must be a number, got {value!r}")
+        rule.check_number(key, float(value))
+    elif hint is str:
+        if not isinstance(value, str):
+            raise ConfigError(key, f"must be a name, got {value!r}")
+        if rule.choices is not None and value not in rule.choices:
+            raise ConfigError(
+                key, f"unknown name '{value}'; choose one of: {', '.join(rule.choices)}"
+            )
+    elif origin is list:
+        if not isinstance(value, list | tuple):
+            raise ConfigError(key, f"must be a list, got {value!r}")
+        if rule.length is not None and len(value) != rule.length:
+            raise ConfigError(key, f"must have {rule.length} elements, got {list(value)}")
+        for i, item in enumerate(value):
+            _check_value(f"{key}[{i}]", item, args[0], dataclasses.replace(rule, length=None))
+    elif origin is dict:
+        for name, item in value.items():  # type: ignore[attr-defined]
+            _check_value(f"{key}.{name}", item, args[1], rule)
+
+
+def check_fields(obj: object, prefix: str = "") -> None:
+    """Check every field of a configuration dataclass against its type and what it allows.
+
+    Args:
+        obj: A dataclass instance (nested dataclasses are checked too).
+        prefix: Its dotted key (``balance.cmp``); empty at the top.
+
+    Raises:
+        ConfigError: The first value its field does not allow, naming its key.
+    """
+    hints = typing.get_type_hints(type(obj))
+    for f in dataclasses.fields(obj):  # type: ignore[arg-type]
+        key = f"{prefix}.{f.name}" if prefix else f.name
+        _check_value(key, getattr(obj, f.name), hints[f.name], f.metadata.get(KEY, ANY))
