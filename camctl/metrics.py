@@ -142,10 +142,12 @@ def cam_metrics(ts: pd.DataFrame, push_start_s: float, window_s: float = 0.5) ->
     err = window["cam_des_y_nms"] - window["cam_cmd_y_nms"]
     q_cols = [c for c in ts.columns if c.startswith("q_cmd_")]
     q = ts[q_cols].to_numpy()
-    away = np.any(np.abs(q - q[0]) > POSE_RETURNED_RAD, axis=1)
+    away = np.any(np.abs(q - q[:1]) > POSE_RETURNED_RAD, axis=1)
     after = ts["t_s"].to_numpy() >= push_start_s
     moved = np.nonzero(away & after)[0]
-    if len(moved) == 0:
+    if len(ts) == 0:  # a fall on the first tick
+        pose_return = math.nan
+    elif len(moved) == 0:
         pose_return = 0.0
     elif moved[-1] == len(ts) - 1:
         pose_return = math.nan

@@ -28,7 +28,7 @@ from camctl.metrics import (
 )
 from camctl.robot.joints import CAM_JOINTS
 from camctl.robot.model import Robot, load_robot
-from camctl.sim.fall import FallDetector
+from camctl.sim.fall import FallDetector, route_mujoco_warnings
 from camctl.sim.pd import JointPD
 from camctl.sim.push import Push
 from camctl.sim.sensors import GRAVITY_MPS2, RobotState, Sensors
@@ -178,6 +178,7 @@ class Trial:
         self, cfg: CamctlConfig, inspect: Callable[[Controller], None] | None = None
     ) -> None:
         self.cfg = cfg
+        route_mujoco_warnings()
         robot = load_robot(**dataclasses.asdict(cfg.robot))
         self.robot = robot
         model = robot.mj_model
@@ -270,7 +271,7 @@ class Trial:
             t0 = clock()
             state = sensors.read(data)
             if self.fall.fallen(data):
-                self.fall_time_s = state.t_s
+                self.fall_time_s = tick * dt  # not data.time: MuJoCo resets it when unstable
                 self.done = True
                 break
             if tick == self.n_ticks:

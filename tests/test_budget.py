@@ -42,6 +42,7 @@ CHUNK_TICKS = 10
 """The driven joint's target moves every 5 ms (each ``Trial.run`` call collects garbage once)."""
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("joint, axis", [("Waist2_Joint", "y"), ("Upperbody_Joint", "x")])
 def test_the_budget_integral_is_what_a_trial_driving_one_joint_to_its_soft_limit_makes(joint, axis):
     """A stand trial drives one joint to its soft minimum. Its CMM column (the trial's own

@@ -13,6 +13,8 @@ import pytest
 from camctl.config import load_config
 from camctl.trial import run_trial
 
+pytestmark = pytest.mark.slow  # 12 short walking trials
+
 BASE = [
     "controller=zmp_only",
     "walking.stand_s=0.3",

@@ -4,6 +4,7 @@ import math
 
 import mujoco
 import numpy as np
+import pytest
 
 from camctl.sim.fall import FallDetector
 
@@ -46,3 +47,34 @@ def test_a_low_pelvis_a_tilted_trunk_and_a_body_on_the_floor_are_falls(robot):
     lying = _detector(robot, min_height_m=-np.inf, max_tilt_deg=180.0)
     assert lying.fallen(_placed(robot, 0.12, math.radians(90)))
     assert lying.reason == "non_sole_contact"
+
+
+def test_an_unstable_simulation_is_its_own_outcome_and_ends_the_trial(tmp_path, monkeypatch):
+    """MuJoCo resets its data (time included) when the state blows up: the trial must stop at
+    that tick, say ``unstable`` at the right time, and write no MUJOCO_LOG.TXT anywhere."""
+    import numpy as np
+
+    from camctl.config import load_config
+    from camctl.trial import Trial
+
+    monkeypatch.chdir(tmp_path)
+    trial = Trial(load_config(["controller=zmp_only", "push=none", "sim.duration_s=0.5"]))
+    trial.run(until_tick=200)
+    trial.data.qvel[0] = np.nan  # the state blows up during tick 200's step
+    result = trial.run().result()
+    assert result.fall_reason == "unstable"
+    assert result.metrics["survived"] is False
+    assert result.metrics["fall_time_s"] == pytest.approx(201 * 0.0005)
+    assert result.timeseries["t_s"].max() <= 0.1005
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("controller", ["stand", "zmp_only", "hqp_cam"])
+def test_a_fall_on_the_first_tick_gives_metrics_not_an_error(controller):
+    from camctl.config import load_config
+    from camctl.trial import run_trial
+
+    cfg = load_config([f"controller={controller}", "sim.fall.min_pelvis_height_m=0.9299"])
+    result = run_trial(cfg)  # the pelvis starts at 0.92983 m
+    assert result.fall_reason == "pelvis_low" and result.metrics["fall_time_s"] == 0.0
+    assert len(result.timeseries) == 0

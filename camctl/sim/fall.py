@@ -2,9 +2,31 @@
 
 from __future__ import annotations
 
+import logging
 import math
 
 import mujoco
+
+UNSTABLE_WARNINGS = tuple(
+    int(w)
+    for w in (
+        mujoco.mjtWarning.mjWARN_BADQPOS,
+        mujoco.mjtWarning.mjWARN_BADQVEL,
+        mujoco.mjtWarning.mjWARN_BADQACC,
+    )
+)
+"""MuJoCo's warnings for a NaN, Inf or huge state, after which it resets the simulation."""
+LOGGER = logging.getLogger("camctl.mujoco")
+
+
+def route_mujoco_warnings() -> None:
+    """Send MuJoCo's warnings to the ``camctl.mujoco`` logger instead of MUJOCO_LOG.TXT.
+
+    MuJoCo's default handler prints and appends to MUJOCO_LOG.TXT in the current folder; a run
+    writes nothing outside its run folder, and an unstable simulation is reported as the
+    trial's outcome (``unstable``) instead.
+    """
+    mujoco.set_mju_user_warning(LOGGER.warning)
 
 
 class FallDetector:
@@ -44,7 +66,14 @@ class FallDetector:
         self.reason = ""
 
     def fallen(self, data: mujoco.MjData) -> bool:
-        """Whether the current state is a fall; sets ``reason`` when it is."""
+        """Whether the current state is a fall; sets ``reason`` when it is.
+
+        A simulation that went unstable (MuJoCo found a NaN, Inf or huge acceleration and reset
+        its data, time included) ends the trial too, with reason ``unstable``.
+        """
+        if any(data.warning[w].number for w in UNSTABLE_WARNINGS):
+            self.reason = "unstable"
+            return True
         if data.xpos[self._pelvis, 2] < self._min_height:
             self.reason = "pelvis_low"
             return True
