@@ -187,3 +187,54 @@ def test_every_cell_searches_at_once_and_finds_its_threshold(tmp_path):
     assert pool.max_in_flight >= len(thresholds) > pool.workers
     trials = pd.read_csv(tmp_path / "trials.csv")
     assert not trials.duplicated(["cell", "force_n"]).any()
+
+
+def _children(pid: int) -> list[int]:
+    """The child processes of pid (Linux /proc)."""
+    found = []
+    for task in os.listdir(f"/proc/{pid}/task"):
+        with open(f"/proc/{pid}/task/{task}/children") as f:
+            found += [int(c) for c in f.read().split()]
+    return found
+
+
+def _alive(pid: int) -> bool:
+    """Running (a zombie that only waits to be reaped counts as gone)."""
+    try:
+        with open(f"/proc/{pid}/status") as f:
+            state = next(line for line in f if line.startswith("State:"))
+    except (FileNotFoundError, ProcessLookupError):
+        return False
+    return "Z" not in state.split()[1]
+
+
+@pytest.mark.slow
+def test_sigkill_of_the_sweep_process_alone_leaves_no_worker(tmp_path):
+    command = [
+        sys.executable,
+        "-m",
+        "camctl.cli",
+        "sweep",
+        *QUICK,
+        "--axis",
+        "robot.foot_scale=1.0,0.7",
+        "--jobs",
+        "2",
+        "--out",
+        str(tmp_path),
+    ]
+    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + 120
+    trials = tmp_path / "trials.csv"
+    while time.monotonic() < deadline and not (
+        trials.is_file() and len(trials.read_text().splitlines()) > 2
+    ):
+        time.sleep(0.2)
+    workers = _children(process.pid)
+    assert len(workers) >= 2  # the pool's workers (and the resource tracker)
+    os.kill(process.pid, signal.SIGKILL)  # the main process only, not its group
+    process.wait(timeout=10)
+    deadline = time.monotonic() + 10
+    while time.monotonic() < deadline and any(_alive(w) for w in workers):
+        time.sleep(0.2)
+    assert not [w for w in workers if _alive(w)]

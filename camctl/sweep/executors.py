@@ -10,6 +10,8 @@ import concurrent.futures as cf
 import itertools
 import multiprocessing
 import os
+import threading
+import time
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures.process import BrokenProcessPool
 from typing import Any, Protocol
@@ -53,6 +55,25 @@ def run_all(
             yield index.pop(key), result
 
 
+PARENT_POLL_S = 1.0
+"""How often a local worker checks that the sweep that started it is still alive (s)."""
+
+
+def exit_with_parent(parent_pid: int) -> None:
+    """Run in each local worker: exit as soon as the process that started it is gone.
+
+    A sweep killed with SIGKILL cannot stop its pool; without this its workers (about 270 MB
+    each) would run on as orphans. A daemon thread polls the parent pid.
+    """
+
+    def watch() -> None:
+        while os.getppid() == parent_pid:
+            time.sleep(PARENT_POLL_S)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="exit-with-parent", daemon=True).start()
+
+
 class LocalExecutor:
     """A pool of local processes (spawned, so no state leaks from the parent).
 
@@ -75,7 +96,12 @@ class LocalExecutor:
         self._futures: dict[cf.Future[Any], int] = {}
 
     def _new_pool(self) -> cf.ProcessPoolExecutor:
-        return cf.ProcessPoolExecutor(self.workers, mp_context=multiprocessing.get_context("spawn"))
+        return cf.ProcessPoolExecutor(
+            self.workers,
+            mp_context=multiprocessing.get_context("spawn"),
+            initializer=exit_with_parent,
+            initargs=(os.getpid(),),
+        )
 
     def submit(self, fn: Callable[..., Any], *args: Any) -> int:
         """Queue fn(*args) on the pool."""
