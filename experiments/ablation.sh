@@ -3,6 +3,8 @@
 # each row a max-force sweep to 1 N with 24 s trials, at foot x1.0 and x0.7 (and a two-factor
 # block at x0.85). zmp_only runs only in rows whose factor can change it: every other factor
 # acts on the CAM path alone and leaves zmp_only's trials unchanged (tests/test_factors.py).
+# Row 13 is the later public model as published (its inertials and its actuators); rows 14 and
+# 19 take its actuators and its inertials (a heavier head) one at a time.
 # Rows run two at a time on one core each; every row resumes, so the study may be continued
 # later by rerunning this script. About 1 hour on a 2-core machine.
 # Then: camctl report reports/ablation --out reports/ablation (table.md, table.csv, factors.png).
@@ -37,6 +39,7 @@ rows=(
   "16_block_waist_20|zmp_only,hqp_cam|0.85|"
   "17_block_waist_30|hqp_cam|0.85|controller.cam.soft_ranges_deg.Waist2_Joint=[-30,30]"
   "18_block_waist_40|hqp_cam|0.85|controller.cam.soft_ranges_deg.Waist2_Joint=[-40,40]"
+  "19_inertials_latest|zmp_only,hqp_cam|1.0,0.7|robot.inertials=latest"
 )
 run_row() {
   local name controllers feet overrides

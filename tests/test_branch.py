@@ -10,6 +10,7 @@ from camctl.trial import Trial, run_trial
 SCENARIO = ["controller=hqp_cam", "push.start_s=1.0", "sim.duration_s=1.6", "walking.stand_s=0.5"]
 
 
+@pytest.mark.slow
 def test_a_branched_trial_gives_the_same_time_series_as_one_run_from_zero():
     base = Trial(load_config([*SCENARIO, "push.force_n=0"])).run(until_tick=2000)
     for force in (150.0, 400.0):

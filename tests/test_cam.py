@@ -33,30 +33,45 @@ def test_a_cam_times_joint_velocity_is_mujocos_cam_when_only_cam_joints_move(rob
         np.testing.assert_allclose(A_cam @ qd, h_mj, rtol=1e-6, atol=1e-9)
 
 
-def test_a_cam_predicts_the_finite_difference_of_mujocos_cam(robot, rng):
-    """Moving the CAM joints for one tick changes the momentum by A_cam * dq / dt (1e-6 rel)."""
+def _body_kinematics(m, d, qpos):
+    """Each body's CoM position and orientation (MuJoCo's kinematics only, no velocities)."""
+    d.qpos[:] = qpos
+    mujoco.mj_kinematics(m, d)
+    mujoco.mj_comPos(m, d)
+    return d.xipos.copy(), d.ximat.reshape(-1, 3, 3).copy()
+
+
+def test_a_cam_is_the_finite_difference_of_the_bodies_motion(robot, rng):
+    """A_cam q_dot equals the CAM summed body by body, m (p - c) x v + R I R^T w, with each
+    body's v and w taken by central differences of its pose when the CAM joints move by
+    +-q_dot dt / 2: no velocity from MuJoCo or Pinocchio enters the reference."""
     m = robot.mj_model
     d = mujoco.MjData(m)
-    sensors = Sensors(robot, omega_rad_s=3.69)
     cam = robot.joints.groups.cam
-    dt = 1e-7
-    d.qpos[:] = random_qpos(robot, rng)
-    qd = rng.normal(size=len(cam))
-    d.qvel[:] = 0.0
-    d.qvel[robot.joints.mj_dof[cam]] = qd
-    mujoco.mj_forward(m, d)
-    mujoco.mj_subtreeVel(m, d)
-    h0 = d.subtree_angmom[robot.pelvis_body][:2].copy()
-    sensors.read(d)
-    A0 = sensors.pin_data.Ag[3:5, robot.joints.pin_v[cam]].copy()
-    d.qpos[robot.joints.mj_qpos[cam]] += qd * dt
-    mujoco.mj_forward(m, d)
-    mujoco.mj_subtreeVel(m, d)
-    h1 = d.subtree_angmom[robot.pelvis_body][:2]
-    sensors.read(d)
-    A1 = sensors.pin_data.Ag[3:5, robot.joints.pin_v[cam]]
-    np.testing.assert_allclose((A1 - A0) @ qd / dt, (h1 - h0) / dt, rtol=1e-3, atol=1e-3)
-    np.testing.assert_allclose(A0 @ qd, h0, rtol=1e-6)
+    sensors = Sensors(robot, omega_rad_s=3.69)
+    dt = 1e-6
+    for _ in range(3):
+        q0 = random_qpos(robot, rng)
+        qd = rng.normal(size=len(cam))
+        step = np.zeros(m.nq)
+        step[robot.joints.mj_qpos[cam]] = qd * dt / 2
+        p_a, r_a = _body_kinematics(m, d, q0 - step)
+        p_b, r_b = _body_kinematics(m, d, q0 + step)
+        p, r = _body_kinematics(m, d, q0)
+        com = np.sum(m.body_mass[:, None] * p, axis=0) / m.body_mass.sum()
+        h = np.zeros(3)
+        for i in range(1, m.nbody):
+            v = (p_b[i] - p_a[i]) / dt
+            w_skew = (r_b[i] - r_a[i]) @ r[i].T / dt
+            w = np.array([w_skew[2, 1], w_skew[0, 2], w_skew[1, 0]])
+            inertia = r[i] @ np.diag(m.body_inertia[i]) @ r[i].T
+            h += m.body_mass[i] * np.cross(p[i] - com, v) + inertia @ w
+        d.qpos[:] = q0
+        d.qvel[:] = 0.0
+        mujoco.mj_forward(m, d)
+        sensors.read(d)
+        a_cam = sensors.pin_data.Ag[3:5, robot.joints.pin_v[cam]]
+        np.testing.assert_allclose(a_cam @ qd, h[:2], rtol=1e-5, atol=1e-6)
 
 
 @pytest.mark.parametrize(

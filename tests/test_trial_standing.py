@@ -11,7 +11,7 @@ pytestmark = pytest.mark.slow
 
 
 def test_standing_without_push_survives_and_holds_the_pelvis_height():
-    result = run_trial(load_config(["push=none", "sim.duration_s=10"]))
+    result = run_trial(load_config(["controller=stand", "push=none", "sim.duration_s=10"]))
     m = result.metrics
     assert m["survived"] is True
     assert math.isnan(m["fall_time_s"])
@@ -20,7 +20,7 @@ def test_standing_without_push_survives_and_holds_the_pelvis_height():
 
 
 def test_standing_under_a_600_n_push_falls_after_the_push():
-    result = run_trial(load_config(["push.force_n=600", "sim.duration_s=10"]))
+    result = run_trial(load_config(["controller=stand", "push.force_n=600", "sim.duration_s=10"]))
     m = result.metrics
     assert m["survived"] is False
     assert 7.5 < m["fall_time_s"] < 10.0
