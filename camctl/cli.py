@@ -350,6 +350,36 @@ def bench(
     console.print(f"-> {target}", highlight=False)
 
 
+@app.command()
+def config(
+    overrides: OverridesArg = None,
+) -> None:
+    """The configuration groups with their options, then the resolved configuration as YAML.
+
+    What every key is set to for these overrides (the defaults without any), so that nobody
+    needs to read conf/ to know what can be set. Each key's rule is in its dataclass.
+
+    Example: camctl config controller=qp_cam robot.foot_scale=0.7
+    """
+    from camctl.config import CONF_DIR, GROUPS, group_options
+
+    try:
+        reject_repeats(overrides or [])
+        cfg = load_config(overrides or [])
+    except CamctlError as exc:
+        raise _fail(exc) from None
+    defaults = yaml.safe_load((CONF_DIR / "config.yaml").read_text())["defaults"]
+    chosen = {k: v for entry in defaults if isinstance(entry, dict) for k, v in entry.items()}
+    chosen.update(o.split("=", 1) for o in overrides or [] if "." not in o.split("=", 1)[0])
+    table = Table(title="Config groups (group=option)")
+    for column in ("group", "options", "chosen"):
+        table.add_column(column)
+    for group in GROUPS:
+        table.add_row(group, ", ".join(group_options(group)), chosen.get(group, ""))
+    console.print(table)
+    console.print(to_yaml(cfg), highlight=False, markup=False)
+
+
 BUDGET_HEADERS = {
     "joint": "joint",
     "a_x_nms_per_rad_s": "A_x",

@@ -100,3 +100,17 @@ def test_every_command_has_help():
         result = runner.invoke(app, args)
         assert result.exit_code == 0
         assert "Usage" in result.output
+
+
+def test_config_lists_the_groups_and_prints_the_resolved_configuration():
+    import yaml
+
+    result = runner.invoke(app, ["config", "controller=qp_cam", "robot.foot_scale=0.7"])
+    assert result.exit_code == 0, result.output
+    table, _, resolved = result.stdout.partition("robot:\n")
+    assert "stiff_elbows" in table and "qp_cam" in table and "paper_350n" in table
+    cfg = yaml.safe_load("robot:\n" + resolved)
+    assert cfg["robot"]["foot_scale"] == 0.7
+    assert cfg["controller"]["name"] == "qp_cam" and cfg["controller"]["cam"]["w_q"] == 0.0
+    bad = runner.invoke(app, ["config", "push.force_n=-1"])
+    assert bad.exit_code == 2 and "push.force_n: must be" in bad.stderr
