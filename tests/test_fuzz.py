@@ -82,6 +82,18 @@ def test_a_value_its_field_does_not_allow_is_refused_naming_the_key(key, value):
 
 
 runner = CliRunner()
+
+
+def _assert_one_line_exit_2(result, message, folder) -> None:
+    """One line on stderr that starts camctl's error and holds message; exit 2; no files."""
+    assert result.exit_code == 2, result.output
+    lines = [line for line in result.stderr.splitlines() if line.strip()]
+    assert len(lines) == 1 and lines[0].startswith("camctl: error: "), result.stderr
+    assert message in lines[0]
+    assert "Traceback" not in result.output
+    assert list(folder.iterdir()) == []
+
+
 BASE = ["sim.duration_s=0.5", "push.start_s=0.1"]
 COMMAND_LINES = [
     (["push.duration_s=inf"], "push.duration_s"),
@@ -137,24 +149,14 @@ SWEEP_LINES = [
 
 @pytest.mark.parametrize(("argv", "message"), SWEEP_LINES, ids=[m for _, m in SWEEP_LINES])
 def test_a_malformed_sweep_is_one_line_exit_2_and_writes_nothing(tmp_path, argv, message):
-    out = tmp_path / "sweep"
-    result = runner.invoke(app, ["sweep", *argv, "--out", str(out)])
-    assert result.exit_code == 2, result.output
-    lines = [line for line in result.stderr.splitlines() if line.strip()]
-    assert len(lines) == 1 and message in lines[0], result.stderr
-    assert list(tmp_path.iterdir()) == []
+    result = runner.invoke(app, ["sweep", *argv, "--out", str(tmp_path / "sweep")])
+    _assert_one_line_exit_2(result, message, tmp_path)
 
 
 @pytest.mark.parametrize(("argv", "message"), COMMAND_LINES, ids=[m for _, m in COMMAND_LINES])
 def test_a_malformed_command_line_is_one_line_exit_2_and_writes_nothing(tmp_path, argv, message):
-    out = tmp_path / "run"
-    result = runner.invoke(app, ["run", *BASE, *argv, "-q", "--out", str(out)])
-    assert result.exit_code == 2, result.output
-    lines = [line for line in result.stderr.splitlines() if line.strip()]
-    assert len(lines) == 1 and lines[0].startswith("camctl: error: "), result.stderr
-    assert message in lines[0]
-    assert "Traceback" not in result.output
-    assert list(tmp_path.iterdir()) == []
+    result = runner.invoke(app, ["run", *BASE, *argv, "-q", "--out", str(tmp_path / "run")])
+    _assert_one_line_exit_2(result, message, tmp_path)
 
 
 @pytest.mark.parametrize("direction", ["[1e300,1e300,0]", "[1e-300,0,0]"])

@@ -99,11 +99,9 @@ def test_a_local_worker_that_dies_costs_a_retried_call_not_the_sweep(tmp_path):
     assert os.path.exists(marker)
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGKILL])
-def test_a_killed_sweep_resumes_without_repeating_a_trial(reference, tmp_path, sig):
-    table, _ = reference
-    command = [
+def _quick_sweep_command(folder):
+    """``camctl sweep`` of the quick grid on two local workers, as a subprocess command."""
+    return [
         sys.executable,
         "-m",
         "camctl.cli",
@@ -114,8 +112,15 @@ def test_a_killed_sweep_resumes_without_repeating_a_trial(reference, tmp_path, s
         "--jobs",
         "2",
         "--out",
-        str(tmp_path),
+        str(folder),
     ]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGKILL])
+def test_a_killed_sweep_resumes_without_repeating_a_trial(reference, tmp_path, sig):
+    table, _ = reference
+    command = _quick_sweep_command(tmp_path)
     process = subprocess.Popen(
         command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
     )
@@ -210,19 +215,7 @@ def _alive(pid: int) -> bool:
 
 @pytest.mark.slow
 def test_sigkill_of_the_sweep_process_alone_leaves_no_worker(tmp_path):
-    command = [
-        sys.executable,
-        "-m",
-        "camctl.cli",
-        "sweep",
-        *QUICK,
-        "--axis",
-        "robot.foot_scale=1.0,0.7",
-        "--jobs",
-        "2",
-        "--out",
-        str(tmp_path),
-    ]
+    command = _quick_sweep_command(tmp_path)
     process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.monotonic() + 120
     trials = tmp_path / "trials.csv"
