@@ -7,7 +7,7 @@
 # 19 take its actuators and its inertials (a heavier head) one at a time.
 # Rows run two at a time on one core each; every row resumes, so the study may be continued
 # later by rerunning this script. About 1 hour on a 2-core machine.
-# Then: camctl report reports/ablation --out reports/ablation (table.md, table.csv, factors.png).
+# Then: camctl report reports/ablation --out reports/ablation (table.md, factors.csv, factors.png).
 set -euo pipefail
 out=${1:-reports/ablation}
 logs=${TMPDIR:-/tmp}/camctl-ablation-logs

@@ -121,7 +121,7 @@ def test_sweeps_that_share_a_folder_make_a_factor_table(tmp_path):
     out = tmp_path / "report"
     result = runner.invoke(app, ["report", str(study), "--out", str(out)])
     assert result.exit_code == 0, result.output
-    table = pd.read_csv(out / "table.csv").set_index(["row", "controller", "robot.foot_scale"])
+    table = pd.read_csv(out / "factors.csv").set_index(["row", "controller", "robot.foot_scale"])
     assert table.loc[("01_defaults", "hqp_cam", 1.0), "over_zmp_only_pct"] == pytest.approx(5.0)
     assert table.loc[("02_waist_40", "hqp_cam", 1.0), "over_zmp_only_pct"] == pytest.approx(10.0)
     assert table.loc[("02_waist_40", "hqp_cam", 0.7), "over_zmp_only_pct"] == pytest.approx(10.0)
@@ -134,3 +134,10 @@ def test_sweeps_that_share_a_folder_make_a_factor_table(tmp_path):
     assert "sweep.jobs" not in md and "10.0 *" in md
     assert (out / "factors.png").stat().st_size > 10_000
     assert "## Sweep" not in (out / "report.md").read_text()  # one table, not one per row
+    # The study's folder as the output folder: a rerun reads the same rows, not its own table.
+    for _ in range(2):
+        again = runner.invoke(app, ["report", str(study), "--out", str(study)])
+        assert again.exit_code == 0, again.output
+    pd.testing.assert_frame_equal(
+        pd.read_csv(study / "factors.csv"), pd.read_csv(out / "factors.csv")
+    )

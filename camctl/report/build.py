@@ -56,13 +56,17 @@ def _studies(sweeps: list[Path]) -> dict[Path, list[Path]]:
 def _factor_section(
     parent: Path, rows: list[Path], out: Path, only: bool, written: list[Path]
 ) -> list[str]:
-    """A factor study's table (table.md, table.csv) and figure; the report.md lines."""
+    """A factor study's table (table.md, factors.csv) and figure; the report.md lines.
+
+    The CSV is not called table.csv: a folder with a table.csv is read as a sweep folder, and
+    the study's own folder is often the report's output folder too.
+    """
     prefix = "" if only else f"{parent.name}_"
     df = factor_table(rows)
-    df.to_csv(out / f"{prefix}table.csv", index=False)
+    df.to_csv(out / f"{prefix}factors.csv", index=False)
     text = factor_markdown(df, f"Factor study `{parent}`: one factor changed per row")
     (out / f"{prefix}table.md").write_text(text)
-    written += [out / f"{prefix}table.csv", out / f"{prefix}table.md"]
+    written += [out / f"{prefix}factors.csv", out / f"{prefix}table.md"]
     written += save(factor_figure(df), out, f"{prefix}factors")
     return [f"![]({prefix}factors.png)", "", text.replace("# Factor", "## Factor", 1), ""]
 
