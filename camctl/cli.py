@@ -6,7 +6,7 @@ import json
 import math
 import time
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import pandas as pd
 import typer
@@ -153,7 +153,6 @@ def sweep(
     Example: camctl sweep --out outputs/table1 --jobs 2
     Example: camctl sweep controller=hqp_cam --axis push.duration_s=0.05,0.1,0.2
     """
-    from camctl.sweep.runner import grid, run_sweep
     from camctl.sweep.table import write_tables
 
     extra = [
@@ -170,29 +169,14 @@ def sweep(
             out if out is not None else Path("outputs") / f"sweep-{time.strftime('%Y%m%d-%H%M%S')}"
         )
         resumed = (folder / "trials.csv").is_file()
-        n_cells = len(grid(axes if axes is not None else cfg.sweep.axes))
+        grid_axes = axes if axes is not None else cfg.sweep.axes
         started = time.perf_counter()
-        with Progress(
-            TextColumn("[bold]sweep[/] {task.description}"),
-            BarColumn(),
-            TextColumn("{task.completed}/{task.total} cells"),
-            TimeRemainingColumn(),
-            console=err_console,
-            transient=True,
-            auto_refresh=False,  # redrawn when a trial finishes; no thread beside the workers
-        ) as bar:
-            task = bar.add_task("starting", total=n_cells)
-            bar.refresh()
-
-            def progress(event: str, cells: int, trials: int) -> None:
-                bar.update(task, completed=cells, description=f"{trials} trials", refresh=True)
-
-            results = run_sweep(args, folder, progress=progress, axes=axes)
+        results = _sweep_with_bar(args, folder, grid_axes)
         _write_sweep_meta(
             folder / "meta.json",
             time.perf_counter() - started,
             resumed,
-            {"overrides": args, "axes": axes if axes is not None else cfg.sweep.axes},
+            {"overrides": args, "axes": grid_axes},
         )
         table = write_tables(results, folder)
     except KeyboardInterrupt:
@@ -208,6 +192,28 @@ def sweep(
         f"{len(table)} cells{note} in {time.perf_counter() - started:.0f} s -> {folder}",
         highlight=False,
     )
+
+
+def _sweep_with_bar(args: list[str], folder: Path, axes: dict[str, list[object]]) -> list[Any]:
+    """run_sweep with a progress bar on stderr, redrawn only when a trial or cell finishes."""
+    from camctl.sweep.runner import grid, run_sweep
+
+    with Progress(
+        TextColumn("[bold]sweep[/] {task.description}"),
+        BarColumn(),
+        TextColumn("{task.completed}/{task.total} cells"),
+        TimeRemainingColumn(),
+        console=err_console,
+        transient=True,
+        auto_refresh=False,  # redrawn when a trial finishes; no thread beside the workers
+    ) as bar:
+        task = bar.add_task("starting", total=len(grid(axes)))
+        bar.refresh()
+
+        def progress(event: str, cells: int, trials: int) -> None:
+            bar.update(task, completed=cells, description=f"{trials} trials", refresh=True)
+
+        return run_sweep(args, folder, progress=progress, axes=axes)
 
 
 def _write_sweep_meta(path: Path, total_s: float, resumed: bool, study: dict[str, object]) -> None:

@@ -103,15 +103,22 @@ def group_options(group: str) -> list[str]:
     return sorted(p.stem for p in (CONF_DIR / group).glob("*.yaml"))
 
 
+def _schema_type(key: str) -> Any:
+    """The schema's type hint of a dotted key (the schema itself for ""), or None if no field."""
+    hint: Any = CamctlConfig
+    for part in [p for p in key.split(".") if p]:
+        if not dataclasses.is_dataclass(hint):
+            return None
+        hint = typing.get_type_hints(hint).get(part)
+        if hint is None:
+            return None
+    return hint
+
+
 def _schema_keys(path: str) -> list[str] | None:
     """Field names of the schema node at a dotted path, or None if it is not a dataclass."""
-    cls: Any = CamctlConfig
-    for part in [p for p in path.split(".") if p]:
-        hints = typing.get_type_hints(cls)
-        if part not in hints or not dataclasses.is_dataclass(hints[part]):
-            return None
-        cls = hints[part]
-    return [f.name for f in dataclasses.fields(cls)]
+    node = _schema_type(path)
+    return [f.name for f in dataclasses.fields(node)] if dataclasses.is_dataclass(node) else None
 
 
 def _translate(exc: Exception) -> ConfigError:
@@ -146,20 +153,6 @@ def _translate(exc: Exception) -> ConfigError:
 
 TOP_KEYS = tuple(f.name for f in dataclasses.fields(CamctlConfig))
 """The top-level keys (and config groups) of the configuration."""
-
-
-def _schema_type(key: str) -> Any:
-    """The schema's type hint of a dotted key, or None if the key is not a dataclass field."""
-    cls: Any = CamctlConfig
-    hint: Any = None
-    for part in key.split("."):
-        if not dataclasses.is_dataclass(cls):
-            return None
-        hint = typing.get_type_hints(cls).get(part)
-        if hint is None:
-            return None
-        cls = hint
-    return hint
 
 
 def check_overrides(overrides: list[str] | tuple[str, ...]) -> None:

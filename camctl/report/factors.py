@@ -15,6 +15,7 @@ from pathlib import Path
 
 import matplotlib.pyplot as plt
 import pandas as pd
+import yaml
 from matplotlib.figure import Figure
 
 from camctl.report.figures import COLORS, STYLE
@@ -47,8 +48,6 @@ def _factor(folder: Path) -> str:
 
 def _push_start_s(folder: Path) -> float:
     """push.start_s of a sweep folder's configuration."""
-    import yaml
-
     text = (folder / "config.yaml").read_text().split("\n# axes\n")[0]
     return float(yaml.safe_load(text)["push"]["start_s"])
 

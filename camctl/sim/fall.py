@@ -7,14 +7,14 @@ import math
 
 import mujoco
 
-UNSTABLE_WARNINGS = tuple(
+UNSTABLE_WARNINGS = [
     int(w)
     for w in (
         mujoco.mjtWarning.mjWARN_BADQPOS,
         mujoco.mjtWarning.mjWARN_BADQVEL,
         mujoco.mjtWarning.mjWARN_BADQACC,
     )
-)
+]
 """MuJoCo's warnings for a NaN, Inf or huge state, after which it resets the simulation."""
 LOGGER = logging.getLogger("camctl.mujoco")
 
@@ -64,14 +64,19 @@ class FallDetector:
         self._min_cos_tilt = math.cos(math.radians(max_trunk_tilt_deg))
         self._check_contacts = non_sole_contact
         self.reason = ""
+        self._last_time_s = -math.inf
 
     def fallen(self, data: mujoco.MjData) -> bool:
         """Whether the current state is a fall; sets ``reason`` when it is.
 
-        A simulation that went unstable (MuJoCo found a NaN, Inf or huge acceleration and reset
-        its data, time included) ends the trial too, with reason ``unstable``.
+        A simulation that went unstable (MuJoCo found a NaN, Inf or huge state and reset its
+        data, time included) ends the trial too, with reason ``unstable``. MuJoCo's warning
+        counters cost about 2 us to read, so they are read only when time did not advance (a
+        reset) or after the first step; every other tick costs one comparison.
         """
-        if any(data.warning[w].number for w in UNSTABLE_WARNINGS):
+        t_s, last_s = data.time, self._last_time_s
+        self._last_time_s = t_s
+        if (t_s <= last_s or last_s <= 0.0) and data.warning.number[UNSTABLE_WARNINGS].any():
             self.reason = "unstable"
             return True
         if data.xpos[self._pelvis, 2] < self._min_height:
