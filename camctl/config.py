@@ -8,7 +8,6 @@ becomes one ``ConfigError`` naming the key and what is allowed.
 from __future__ import annotations
 
 import dataclasses
-import math
 import re
 import typing
 from pathlib import Path
@@ -29,6 +28,7 @@ from omegaconf.errors import OmegaConfBaseException
 
 from camctl.cam.params import soft_limits_rad
 from camctl.errors import ConfigError
+from camctl.push.params import check_push
 from camctl.schema import (
     CONTROLLERS,
     CamctlConfig,
@@ -238,7 +238,7 @@ def validate(cfg: CamctlConfig) -> CamctlConfig:
     """
     check_fields(cfg)
     _check_sim(cfg)
-    _check_push(cfg)
+    check_push(cfg.push, cfg.sim.dt_s, cfg.sim.duration_s, cfg.walking)
     _check_controller(cfg)
     w = cfg.walking
     _require(
@@ -268,35 +268,6 @@ def _check_sim(cfg: CamctlConfig) -> None:
         "sim.duration_s",
         f"must last at least two logged rows (2 x sim.log_every x sim.dt_s = "
         f"{2 * s.log_every * s.dt_s:g} s), got {s.duration_s}",
-    )
-
-
-def _check_push(cfg: CamctlConfig) -> None:
-    """A push acts for a whole number of ticks, inside the trial, along a real direction."""
-    p, s = cfg.push, cfg.sim
-    scale = max(abs(v) for v in p.direction)
-    _require(
-        scale > 0.0 and math.hypot(*(v / scale for v in p.direction)) > 0.0,
-        "push.direction",
-        f"must be a non-zero vector [x, y, z], got {list(p.direction)}",
-    )
-    if p.force_n == 0.0:
-        return
-    _require(
-        p.duration_s > 0.0,
-        "push.duration_s",
-        f"is 0, so push.force_n={p.force_n} would never act; set a duration (the paper: 0.1)",
-    )
-    ticks = p.duration_s / s.dt_s
-    _require(
-        round(ticks) >= 1 and abs(ticks - round(ticks)) < 1e-6,
-        "push.duration_s",
-        f"must be a whole number of ticks of sim.dt_s={s.dt_s} (at least one), got {p.duration_s}",
-    )
-    _require(
-        p.start_s < s.duration_s,
-        "push.start_s",
-        f"the push starts at {p.start_s} s, after the trial ends (sim.duration_s={s.duration_s})",
     )
 
 

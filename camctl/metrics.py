@@ -135,7 +135,9 @@ def cam_metrics(ts: pd.DataFrame, push_start_s: float, window_s: float = 0.5) ->
         peak_cam_cmd_y_nms and peak_cam_des_y_nms (signed values of largest magnitude of the
         commanded CAM A q_dot* and of h_des, y), peak_cam_y_nms (the same of the robot's
         measured CAM), rms_cam_error_nms (RMS of h_des - A q_dot* in y over ``window_s`` from
-        the push start), pose_return_time_s (from the push start until every CAM joint
+        the push start), peak_cam_cmd_x_nms (the same as peak_cam_cmd_y_nms, in x),
+        peak_cam_cmd_xy_nms (the largest horizontal magnitude of A q_dot*),
+        pose_return_time_s (from the push start until every CAM joint
         command is back within 1 deg of its initial value for good; NaN if not).
     """
     window = ts[(ts["t_s"] >= push_start_s) & (ts["t_s"] < push_start_s + window_s)]
@@ -157,6 +159,10 @@ def cam_metrics(ts: pd.DataFrame, push_start_s: float, window_s: float = 0.5) ->
         "peak_cam_cmd_y_nms": _peak(ts["cam_cmd_y_nms"]),
         "peak_cam_des_y_nms": _peak(ts["cam_des_y_nms"]),
         "peak_cam_y_nms": _peak(ts.loc[ts["t_s"] >= push_start_s, "cam_y_nms"]),
+        "peak_cam_cmd_x_nms": _peak(ts["cam_cmd_x_nms"]),
+        "peak_cam_cmd_xy_nms": float(np.hypot(ts["cam_cmd_x_nms"], ts["cam_cmd_y_nms"]).max())
+        if len(ts)
+        else math.nan,
         "rms_cam_error_nms": float(np.sqrt(np.mean(err**2))) if len(err) else math.nan,
         "pose_return_time_s": pose_return,
     }

@@ -8,6 +8,7 @@ from typing import Any
 from camctl.balance.cmp import CmpParams
 from camctl.balance.zmp_control import ZmpParams
 from camctl.cam.params import CamParams
+from camctl.push.params import PushConfig
 from camctl.robot.model import ACTUATOR_SETS, INERTIAL_SETS
 from camctl.validation import allowed
 from camctl.walking.plan import WalkingParams
@@ -57,21 +58,6 @@ class SimConfig:
     log_every: int = field(default=10, metadata=allowed(ge=1))
     snapshot_times_s: list[float] = field(default_factory=list, metadata=allowed(ge=0.0))
     fall: FallConfig = field(default_factory=FallConfig)
-
-
-@dataclass(frozen=True, slots=True)
-class PushConfig:
-    """A constant push at a body's CoM: ``force_n * direction``, direction normalised."""
-
-    force_n: float = field(
-        default=350.0, metadata=allowed(ge=0.0, le=1e5, hint="set the sign with push.direction")
-    )
-    direction: list[float] = field(
-        default_factory=lambda: [-1.0, 0.0, 0.0], metadata=allowed(length=3)
-    )
-    start_s: float = field(default=7.5, metadata=allowed(ge=0.0))
-    duration_s: float = field(default=0.1, metadata=allowed(ge=0.0, le=10.0))
-    body: str = "base_link"
 
 
 @dataclass(frozen=True, slots=True)

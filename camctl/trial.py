@@ -26,11 +26,11 @@ from camctl.metrics import (
     trial_metrics,
     walking_metrics,
 )
+from camctl.push import Push
 from camctl.robot.joints import CAM_JOINTS
 from camctl.robot.model import Robot, load_robot
 from camctl.sim.fall import FallDetector, route_mujoco_warnings
 from camctl.sim.pd import JointPD
-from camctl.sim.push import Push
 from camctl.sim.sensors import GRAVITY_MPS2, RobotState, Sensors
 from camctl.sim.slip import FootSlip
 
@@ -54,6 +54,8 @@ BASE_COLUMNS = (
     "fz_left_n",
     "fz_right_n",
     "push_fx_n",
+    "push_fy_n",
+    "push_fz_n",
 )
 """Time-series columns every trial logs; positions and momenta in the world frame."""
 
@@ -105,10 +107,7 @@ def _push(cfg: CamctlConfig, robot: Robot) -> Push:
     body = mujoco.mj_name2id(robot.mj_model, mujoco.mjtObj.mjOBJ_BODY, p.body)
     if body < 0:
         raise ConfigError("push.body", f"the model has no body '{p.body}'")
-    direction = np.asarray(p.direction, dtype=float)
-    direction /= np.abs(direction).max()  # first to order 1: no overflow or underflow in the norm
-    force = p.force_n * direction / np.linalg.norm(direction)
-    return Push.from_seconds(force, p.start_s, p.duration_s, cfg.sim.dt_s, body)
+    return Push.from_config(p, cfg.walking, cfg.sim.dt_s, body)
 
 
 def initial_data(cfg: CamctlConfig, robot: Robot) -> mujoco.MjData:
@@ -222,23 +221,25 @@ class Trial:
     def branch(self, cfg: CamctlConfig) -> Trial:
         """A copy of this trial that continues with the push of ``cfg``.
 
+        Any push that has not started yet may replace this trial's: before its onset a push
+        changes nothing.
+
         Raises:
-            ConfigError: ``cfg`` differs from this trial's in more than ``push.force_n``, or
-                the push has already started.
+            ConfigError: ``cfg`` differs from this trial's outside ``push``, or the new push
+                starts before the tick this trial is at.
         """
-        if (
-            dataclasses.replace(cfg, push=self.cfg.push) != self.cfg
-            or dataclasses.replace(cfg.push, force_n=self.cfg.push.force_n) != self.cfg.push
-        ):
-            raise ConfigError("push.force_n", "a branch may change the push force and nothing else")
-        if self.tick > self.push.start_tick:
+        if dataclasses.replace(cfg, push=self.cfg.push) != self.cfg:
+            raise ConfigError("push", "a branch may change the push and nothing else")
+        push = _push(cfg, self.robot)
+        if push.start_tick < self.tick:
             raise ConfigError(
                 "push.start_s",
-                f"the trial is at tick {self.tick}, past the push start; cannot branch",
+                f"the push starts at tick {push.start_tick}, before the branch point "
+                f"(tick {self.tick}); cannot branch",
             )
         child = copy.deepcopy(self)
         child.cfg = cfg
-        child.push = _push(cfg, child.robot)
+        child.push = push
         return child
 
     def run(
@@ -290,7 +291,7 @@ class Trial:
                 state.qd_rad_s,
                 command.tau_ff_nm,
             )
-            push_fx_n = self.push.apply(data.xfrc_applied, tick)
+            push_n = self.push.apply(data.xfrc_applied, tick)
             if tick in self.snapshot_ticks:
                 self.snapshots.append(np.concatenate([[tick * dt], data.qpos]))
             if tick % log_every == 0:
@@ -304,7 +305,7 @@ class Trial:
                 row[11:13] = state.zmp_in_world_m[:2]
                 row[13:16] = state.cam_in_world_nms
                 row[16:18] = state.fz_n
-                row[18] = push_fx_n
+                row[18:21] = push_n
                 controller.log_values(row[n_base:])
                 self.n_rows += 1
             t3 = clock()
@@ -329,11 +330,12 @@ class Trial:
     def result(self) -> TrialResult:
         """The time series and metrics of the trial so far."""
         cfg = self.cfg
+        push_start_s = self.push.start_s
         timeseries = pd.DataFrame(self.log[: self.n_rows], columns=list(self.columns))
         metrics = trial_metrics(
             timeseries,
             fall_time_s=self.fall_time_s,
-            push_start_s=cfg.push.start_s,
+            push_start_s=push_start_s,
             simulated_s=float(self.data.time),
             wall_time_s=self.wall_s,
         )
@@ -344,17 +346,20 @@ class Trial:
                     timeseries,
                     w.stand_s,
                     w.stand_s + w.n_steps * w.step_s,
-                    cfg.push.start_s,
+                    push_start_s,
                     cfg.sim.dt_s * cfg.sim.log_every,
                 )
             )
         if "cam_cmd_y_nms" in timeseries:
-            metrics.update(cam_metrics(timeseries, cfg.push.start_s))
+            metrics.update(cam_metrics(timeseries, push_start_s))
             omega = self.sensors.omega_rad_s
-            metrics.update(cam_integral_metrics(timeseries, cfg.push.start_s, omega, GRAVITY_MPS2))
+            metrics.update(cam_integral_metrics(timeseries, push_start_s, omega, GRAVITY_MPS2))
             lo, hi = soft_limits_rad(cfg.controller.cam)
             limits = {n: (a, b) for n, a, b in zip(CAM_JOINTS, lo, hi, strict=True)}
-            metrics.update(soft_limit_times(timeseries, cfg.push.start_s, limits))
+            metrics.update(soft_limit_times(timeseries, push_start_s, limits))
+        metrics["push_start_s"] = push_start_s
+        metrics["push_peak_n"] = self.push.peak_n
+        metrics["push_impulse_ns"] = float(np.linalg.norm(self.push.impulse_in_world_ns))
         metrics["foot_slip_max_m"] = self.slip.max_slip_m
         metrics.update(self.controller.metrics())
         metrics["fall_reason"] = self.fall.reason if math.isfinite(self.fall_time_s) else ""

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import types
 import typing
 from typing import Any
 
@@ -83,7 +84,11 @@ ANY = Allowed()
 def _check_value(key: str, value: object, hint: Any, rule: Allowed) -> None:
     """Check one value against its type hint and rule; recurse into lists, dicts, dataclasses."""
     origin, args = typing.get_origin(hint), typing.get_args(hint)
-    if dataclasses.is_dataclass(hint):
+    if origin in (types.UnionType, typing.Union) and type(None) in args:  # X | None
+        if value is not None:
+            (inner,) = (a for a in args if a is not type(None))
+            _check_value(key, value, inner, rule)
+    elif dataclasses.is_dataclass(hint):
         check_fields(value, key)
     elif hint is bool:
         if not isinstance(value, bool):

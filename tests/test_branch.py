@@ -13,8 +13,18 @@ SCENARIO = ["controller=hqp_cam", "push.start_s=1.0", "sim.duration_s=1.6", "wal
 @pytest.mark.slow
 def test_a_branched_trial_gives_the_same_time_series_as_one_run_from_zero():
     base = Trial(load_config([*SCENARIO, "push.force_n=0"])).run(until_tick=2000)
-    for force in (150.0, 400.0):
-        cfg = load_config([*SCENARIO, f"push.force_n={force}"])
+    pushes = (
+        ["push.force_n=150"],
+        ["push.force_n=400"],
+        [
+            "push.impulse_ns=20",
+            "push.profile=half_sine",
+            "push.azimuth_deg=90",
+            "push.start_s=1.05",
+        ],
+    )
+    for push in pushes:
+        cfg = load_config([*SCENARIO, *push])
         branched = base.branch(cfg).run().result()
         scratch = run_trial(cfg)
         pd_equal = np.array_equal(
@@ -22,19 +32,23 @@ def test_a_branched_trial_gives_the_same_time_series_as_one_run_from_zero():
         )
         assert pd_equal
         assert branched.metrics["peak_cp_error_m"] == scratch.metrics["peak_cp_error_m"]
-        assert branched.timeseries["push_fx_n"].min() == -force
+        applied_ns = branched.timeseries[["push_fx_n", "push_fy_n"]].abs().sum().max() * 0.005
+        assert applied_ns == pytest.approx(branched.metrics["push_impulse_ns"], rel=0.1)
     # The checkpoint itself is untouched by its branches.
     assert base.tick == 2000
-    assert base.result().timeseries["push_fx_n"].eq(0).all()
+    assert base.result().timeseries[["push_fx_n", "push_fy_n", "push_fz_n"]].eq(0).all().all()
 
 
-def test_a_branch_may_change_the_push_force_only():
+def test_a_branch_may_change_the_push_only():
     base = Trial(load_config([*SCENARIO, "push.force_n=0"])).run(until_tick=100)
-    with pytest.raises(ConfigError, match="a branch may change the push force and nothing else"):
+    with pytest.raises(ConfigError, match="a branch may change the push and nothing else"):
         base.branch(load_config([*SCENARIO, "push.force_n=10", "robot.foot_scale=0.7"]))
+    later = base.branch(load_config([*SCENARIO, "push.azimuth_deg=45", "push.start_s=1.2"]))
+    assert later.push.start_tick == 2400
+    assert later.tick == base.tick == 100
 
 
 def test_no_branch_after_the_push_started():
     base = Trial(load_config([*SCENARIO, "push.force_n=0"])).run(until_tick=2100)
-    with pytest.raises(ConfigError, match="past the push start"):
+    with pytest.raises(ConfigError, match="before the branch point"):
         base.branch(load_config([*SCENARIO, "push.force_n=10"]))

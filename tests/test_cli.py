@@ -12,7 +12,7 @@ BAD_INPUTS = [
         ["foo.bar=1"],
         "foo.bar: unknown key; top-level keys: robot, sim, push, controller, gains, walking",
     ),
-    (["push.foo=1"], "push.foo: unknown key; allowed keys in push: force_n, direction"),
+    (["push.foo=1"], "push.foo: unknown key; allowed keys in push: force_n, impulse_ns, profile"),
     (["push=huge"], "push: unknown option 'huge'; choose one of: none, paper_317n, paper_350n"),
     (["controller=hqp"], "controller: unknown option 'hqp'; choose one of:"),
     (

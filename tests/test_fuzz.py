@@ -165,5 +165,5 @@ def test_a_huge_or_tiny_direction_is_normalised_without_overflow(direction):
     from camctl.trial import _push
 
     cfg = load_config([f"push.direction={direction}", "push.force_n=350"])
-    force = _push(cfg, load_robot()).force_in_world_n
-    assert math.isclose(float((force**2).sum()) ** 0.5, 350.0, rel_tol=1e-12)
+    push = _push(cfg, load_robot())
+    assert math.isclose(push.peak_n, 350.0, rel_tol=1e-12)

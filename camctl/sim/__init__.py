@@ -1,8 +1,7 @@
-"""Headless MuJoCo stepping at 2 kHz: joint PD, pushes, sensors, fall detection."""
+"""Headless MuJoCo stepping at 2 kHz: joint PD, sensors, fall detection, foot slip."""
 
 from camctl.sim.fall import FallDetector
 from camctl.sim.pd import JointPD
-from camctl.sim.push import Push
 from camctl.sim.sensors import RobotState, Sensors
 
-__all__ = ["FallDetector", "JointPD", "Push", "RobotState", "Sensors"]
+__all__ = ["FallDetector", "JointPD", "RobotState", "Sensors"]
