@@ -7,9 +7,9 @@ set -euo pipefail
 out="${1:-reports/atlas}"
 jobs="${2:-2}"
 start=$(date +%s)
-camctl sweep sweep=atlas --out "$out/sweep" --jobs "$jobs"
+camctl sweep sweep=atlas --out "$out" --jobs "$jobs"
 camctl sweep --out "$out/paper_cell" --jobs "$jobs" \
   --axis controller=zmp_only,qp_cam,hqp_cam --axis push.step=3 \
   --axis push.phase=0.97273 --axis push.azimuth_deg=180
-camctl report "$out/sweep" --out "$out"
+camctl report "$out" --out "$out"
 echo "atlas: $(( $(date +%s) - start )) s -> $out/report.md"

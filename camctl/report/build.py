@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from camctl.report.atlas import atlas_frame, atlas_markdown, gain_figure, is_atlas, polar_figure
 from camctl.report.factors import factor_figure, factor_markdown, factor_table
 from camctl.report.figures import ablation_figure, cam_and_cp_figure, save, table_figure
 from camctl.report.folders import Run, find_folders
@@ -46,10 +47,12 @@ def _snapshot_section(runs: list[Run], out: Path, force: float, written: list[Pa
 
 
 def _studies(sweeps: list[Path]) -> dict[Path, list[Path]]:
-    """Sweep folders that share a parent folder (two or more): the rows of a factor study."""
+    """Sweeps over controller x foot that share a parent (two or more): a factor study's rows."""
     by_parent: dict[Path, list[Path]] = defaultdict(list)
     for folder in sweeps:
-        by_parent[folder.parent].append(folder)
+        columns = pd.read_csv(folder / "table.csv", nrows=0).columns
+        if {"controller", "robot.foot_scale"} <= set(columns):
+            by_parent[folder.parent].append(folder)
     return {parent: sorted(rows) for parent, rows in by_parent.items() if len(rows) >= 2}
 
 
@@ -69,6 +72,28 @@ def _factor_section(
     written += [out / f"{prefix}factors.csv", out / f"{prefix}table.md"]
     written += save(factor_figure(df), out, f"{prefix}factors")
     return [f"![]({prefix}factors.png)", "", text.replace("# Factor", "## Factor", 1), ""]
+
+
+def _atlas_section(folder: Path, out: Path, suffix: str, written: list[Path]) -> list[str]:
+    """An atlas's polar plots, gain heat map and table (atlas.csv); the report.md lines."""
+    df = atlas_frame(folder)
+    df.to_csv(out / f"atlas{suffix}.csv", index=False)
+    written.append(out / f"atlas{suffix}.csv")
+    written += save(polar_figure(df), out, f"atlas_polar{suffix}")
+    written += save(gain_figure(df), out, f"atlas_gain{suffix}")
+    return [
+        f"## Push atlas `{folder}`",
+        "",
+        f"![](atlas_polar{suffix}.png)",
+        "",
+        f"![](atlas_gain{suffix}.png)",
+        "",
+        "Max withstood force (N), its impulse over the model's mass (N s/kg) and the gain over "
+        "zmp_only at the same direction and onset:",
+        "",
+        atlas_markdown(df),
+        "",
+    ]
 
 
 def build_report(folders: list[Path], out: Path) -> list[Path]:
@@ -154,6 +179,10 @@ def build_report(folders: list[Path], out: Path) -> list[Path]:
                 )
             md.append("")
 
+    atlases = [f for f in sweeps if is_atlas(pd.read_csv(f / "table.csv"))]
+    for i, folder in enumerate(atlases):
+        md += _atlas_section(folder, out, "" if i == 0 else f"_{i}", written)
+    sweeps = [f for f in sweeps if f not in atlases]
     studies = _studies(sweeps)
     for parent, rows in studies.items():
         md += _factor_section(parent, rows, out, len(studies) == 1, written)
