@@ -30,7 +30,6 @@ from camctl.cam.params import soft_limits_rad
 from camctl.errors import ConfigError
 from camctl.push.params import check_push
 from camctl.schema import (
-    CONTROLLERS,
     CamctlConfig,
     ControllerConfig,
     PushConfig,
@@ -42,7 +41,6 @@ from camctl.validation import check_fields
 
 __all__ = [
     "CONF_DIR",
-    "CONTROLLERS",
     "GROUPS",
     "CamctlConfig",
     "ControllerConfig",
@@ -272,12 +270,7 @@ def _check_sim(cfg: CamctlConfig) -> None:
 
 
 def _check_controller(cfg: CamctlConfig) -> None:
-    """A known controller, an installed QP backend, sound CAM soft ranges and tolerance."""
-    _require(
-        cfg.controller.name in CONTROLLERS,
-        "controller.name",
-        f"unknown controller '{cfg.controller.name}'; choose one of: {', '.join(CONTROLLERS)}",
-    )
+    """An installed QP backend, sound CAM soft ranges and tolerance."""
     import qpsolvers
 
     installed = sorted(qpsolvers.available_solvers)

@@ -5,9 +5,12 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from omegaconf import MISSING
+
 from camctl.balance.cmp import CmpParams
 from camctl.balance.zmp_control import ZmpParams
 from camctl.cam.params import CamParams
+from camctl.controllers.registry import REGISTRY
 from camctl.push.params import PushConfig
 from camctl.robot.model import ACTUATOR_SETS, INERTIAL_SETS
 from camctl.validation import allowed
@@ -54,9 +57,11 @@ class SimConfig:
     dt_s: float = field(
         default=0.0005, metadata=allowed(ge=1e-4, le=2e-3, hint="the paper: 0.0005")
     )
-    duration_s: float = field(default=12.0, metadata=allowed(gt=0.0, le=600.0))
+    duration_s: float = field(default=24.0, metadata=allowed(gt=0.0, le=600.0))
     log_every: int = field(default=10, metadata=allowed(ge=1))
-    snapshot_times_s: list[float] = field(default_factory=list, metadata=allowed(ge=0.0))
+    snapshot_times_s: list[float] = field(
+        default_factory=lambda: [7.4, 7.7, 8.0, 8.4, 8.9, 9.6], metadata=allowed(ge=0.0)
+    )
     fall: FallConfig = field(default_factory=FallConfig)
 
 
@@ -65,16 +70,16 @@ class ControllerConfig:
     """The controller under study.
 
     Attributes:
-        name: One of ``CONTROLLERS``.
+        name: A controller of ``camctl.controllers.registry.REGISTRY``.
         gravity_compensation: Add contact-consistent gravity torques to the joint PD.
         upper_body_init_deg: Initial upper-body pose (deg) by joint name; other joints keep
             the keyframe. The authors' CAM initial pose.
         cam: Parameters of the CAM controllers (qp_cam, hqp_cam).
     """
 
-    name: str = "stand"
+    name: str = field(default="hqp_cam", metadata=allowed(choices=tuple(REGISTRY)))
     gravity_compensation: bool = True
-    upper_body_init_deg: dict[str, float] = field(default_factory=dict)
+    upper_body_init_deg: dict[str, float] = field(default=MISSING)  # from the preset
     cam: CamParams = field(default_factory=CamParams)
 
 
@@ -122,7 +127,9 @@ class BalanceConfig:
 class GainsConfig:
     """Joint PD gains: joint name -> [kp N m/rad, kd N m s/rad]."""
 
-    joints: dict[str, list[float]] = field(default_factory=dict, metadata=allowed(ge=0.0, length=2))
+    joints: dict[str, list[float]] = field(
+        default=MISSING, metadata=allowed(ge=0.0, length=2)
+    )  # from the preset
 
 
 EXECUTORS = ("local", "dask")
@@ -148,7 +155,7 @@ class SweepConfig:
         retries: Dask retries of a trial whose worker died.
     """
 
-    axes: dict[str, list[Any]] = field(default_factory=dict)
+    axes: dict[str, list[Any]] = field(default=MISSING)  # from the preset
     lo_n: float = field(default=150.0, metadata=allowed(ge=0.0, le=1e5))
     hi_n: float = field(default=600.0, metadata=allowed(gt=0.0, le=1e5))
     resolution_n: float = field(default=1.0, metadata=allowed(gt=0.0))
@@ -176,7 +183,3 @@ class CamctlConfig:
     balance: BalanceConfig = field(default_factory=BalanceConfig)
     solver: SolverConfig = field(default_factory=SolverConfig)
     sweep: SweepConfig = field(default_factory=SweepConfig)
-
-
-CONTROLLERS = ("stand", "zmp_only", "qp_cam", "hqp_cam")
-"""Controller names ``controller.name`` accepts."""

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 import time
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 
@@ -18,13 +18,15 @@ from camctl.balance.cp_feedback import CpFeedback
 from camctl.balance.gravity import GravityCompensation
 from camctl.balance.leg_ik import leg_ik
 from camctl.balance.zmp_control import ZmpController, ZmpParams
-from camctl.config import CamctlConfig
 from camctl.robot.model import Robot
 from camctl.sim.pd import JointCommand
 from camctl.sim.sensors import GRAVITY_MPS2, RobotState, Sensors
 from camctl.walking.pattern import DOUBLE_SUPPORT, WalkingParams, WalkingPattern, build_pattern
 from camctl.walking.support_frame import SupportFrame
 from camctl.walking.swing import smoothstep
+
+if TYPE_CHECKING:
+    from camctl.config import CamctlConfig
 
 LEG_NAMES = ("HipYaw", "HipRoll", "HipPitch", "Knee", "AnklePitch", "AnkleRoll")
 PELVIS_PITCH_LIMIT_RAD = math.radians(5.0)

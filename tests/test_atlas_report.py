@@ -95,6 +95,5 @@ def test_the_report_of_an_atlas_writes_its_figures_and_table(atlas, tmp_path):
     for _, r in df[df["controller"] != "zmp_only"].iterrows():
         assert (
             f"{r['max_force_n']:.0f} ({r['max_impulse_nskg']:.3f}) "
-            f"({r['over_zmp_only_pct']:+.1f} %)"
-            in text
+            f"({r['over_zmp_only_pct']:+.1f} %)" in text
         )

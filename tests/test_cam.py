@@ -10,6 +10,7 @@ from conftest import random_qpos
 from camctl.cam.controller import CamUpperBody
 from camctl.cam.params import CamParams
 from camctl.cam.tolerance import cam_tolerance
+from camctl.controllers import hqp_cam, qp_cam
 from camctl.robot.joints import CAM_JOINTS
 from camctl.sim.pd import JointCommand
 from camctl.sim.sensors import Sensors
@@ -92,7 +93,7 @@ def test_the_tolerance_is_smooth_at_both_ends():
     assert slope(2.0) == pytest.approx(-0.3, rel=1e-4)
 
 
-def make_upper(robot, hierarchical, **params):
+def make_upper(robot, variant, **params):
     d = mujoco.MjData(robot.mj_model)
     d.qpos[:] = robot.q_keyframe
     init = {
@@ -109,26 +110,28 @@ def make_upper(robot, hierarchical, **params):
     sensors = Sensors(robot, omega_rad_s=3.69)
     state = sensors.read(d)
     q_init = d.qpos[robot.joints.mj_qpos].copy()
-    upper = CamUpperBody(robot, sensors, CamParams(**params), hierarchical, "daqp", q_init, 0.0005)
+    upper = CamUpperBody(
+        robot, sensors, CamParams(**params), variant.levels, "daqp", q_init, 0.0005
+    )
     return upper, state
 
 
 def test_the_hqp_tracks_a_feasible_h_des_closer_than_the_1_to_1_qp(robot):
     h_des = np.array([0.5, -5.0])  # above 3 N m s: the HQP tolerance is 0
     errors = {}
-    for hierarchical in (True, False):
-        upper, state = make_upper(robot, hierarchical)
+    for variant in (hqp_cam, qp_cam):
+        upper, state = make_upper(robot, variant)
         cmd = JointCommand.zeros(robot.joints.n)
         upper.update(state, h_des, cmd)
-        errors[hierarchical] = float(np.linalg.norm(upper.cam_cmd - h_des))
+        errors[variant] = float(np.linalg.norm(upper.cam_cmd - h_des))
         assert np.all(np.abs(upper.qd_cmd) <= upper.params.velocity_limit_rad_s + 1e-9)
         np.testing.assert_allclose(cmd.qd_des_rad_s[upper.idx], upper.qd_cmd)
-    assert errors[True] < 0.01  # only the w_q regulariser keeps level 1 off h_des
-    assert errors[False] > 5 * errors[True]  # the 1:1 return task pulls the QP off h_des
+    assert errors[hqp_cam] < 0.01  # only the w_q regulariser keeps level 1 off h_des
+    assert errors[qp_cam] > 5 * errors[hqp_cam]  # the 1:1 return task pulls the QP off h_des
 
 
 def test_the_position_bounds_keep_q_cmd_inside_the_soft_ranges(robot):
-    upper, state = make_upper(robot, True)
+    upper, state = make_upper(robot, hqp_cam)
     cmd = JointCommand.zeros(robot.joints.n)
     for _ in range(4000):  # 2 s of a large constant h_des: the joints run into their ranges
         upper.update(state, np.array([0.0, -15.0]), cmd)
@@ -141,7 +144,7 @@ def test_the_position_bounds_keep_q_cmd_inside_the_soft_ranges(robot):
 
 
 def test_with_small_h_des_the_hqp_returns_to_the_initial_pose(robot):
-    upper, state = make_upper(robot, True)
+    upper, state = make_upper(robot, hqp_cam)
     cmd = JointCommand.zeros(robot.joints.n)
     upper.q_cmd += 0.1  # displaced from the initial pose
     for _ in range(8000):  # 4 s
@@ -177,8 +180,8 @@ def test_the_authors_a_cam_is_their_mass_matrix_formula_on_pinocchios_centroidal
 
 
 def test_the_authors_a_cam_is_larger_in_the_waist_pitch_column_as_the_fact_sheet_says(robot):
-    upper, state = make_upper(robot, True)
-    authors, _ = make_upper(robot, True, a_cam="authors")
+    upper, state = make_upper(robot, hqp_cam)
+    authors, _ = make_upper(robot, hqp_cam, a_cam="authors")
     h_des, command = np.zeros(2), JointCommand.zeros(robot.joints.n)
     upper.update(state, h_des, command)
     authors.update(state, h_des, command)

@@ -1,12 +1,19 @@
 """The names the configuration accepts and the registries behind them agree."""
 
-from camctl.config import CONTROLLERS, GROUPS, group_options
-from camctl.controllers import REGISTRY
+import pytest
+
+from camctl.config import GROUPS, group_options, load_config
+from camctl.controllers.registry import REGISTRY
+from camctl.errors import ConfigError
 
 
-def test_every_accepted_controller_name_has_a_factory_and_a_preset():
-    assert set(CONTROLLERS) == set(REGISTRY)
-    assert set(CONTROLLERS) <= set(group_options("controller"))
+def test_every_registered_controller_is_accepted_and_every_preset_is_registered():
+    for name in REGISTRY:
+        assert load_config([f"controller.name={name}"]).controller.name == name
+    for preset in group_options("controller"):
+        assert load_config([f"controller={preset}"]).controller.name in REGISTRY
+    with pytest.raises(ConfigError, match="choose one of: " + ", ".join(REGISTRY)):
+        load_config(["controller.name=lqr"])
 
 
 def test_every_config_group_has_options():

@@ -1,10 +1,12 @@
-"""QP-CAM (paper eq. 12) and HQP-CAM (eqs. 13-14) over the 8 CAM joints.
+"""The CAM upper body: a stack of QP levels over the 8 CAM joints, laid out by a variant.
 
-Each tick: A_cam = the x, y angular rows of Pinocchio's centroidal momentum matrix (the
-sensors' one pass) at the CAM joints' columns, or the authors' mass-matrix formula
-(``controller.cam.a_cam``, see ``camctl.cam.a_cam``); q_dot_init = K_init (q_init - q_cmd); bounds
-clamp(K_q (q_lim - q_cmd), -v, v); one stack solved with the configured backend;
-q_cmd += q_dot* dt; q_cmd and q_dot* go to the upper-body PD.
+The variants (``camctl.controllers.qp_cam``: eq. 12; ``hqp_cam``: eqs. 13-14) are level
+builders: functions of this tick's ``CamTasks`` that return the levels. Each tick: A_cam = the
+x, y angular rows of Pinocchio's centroidal momentum matrix (the sensors' one pass) at the CAM
+joints' columns, or the authors' mass-matrix formula (``controller.cam.a_cam``, see
+``camctl.cam.a_cam``); q_dot_init = K_init (q_init - q_cmd); bounds clamp(K_q (q_lim - q_cmd),
+-v, v); the variant's stack solved with the configured backend; q_cmd += q_dot* dt; q_cmd and
+q_dot* go to the upper-body PD.
 """
 
 from __future__ import annotations
@@ -12,12 +14,12 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 
 from camctl.cam.a_cam import AuthorsCmm
 from camctl.cam.params import CamParams, soft_limits_rad
-from camctl.cam.tolerance import cam_tolerance
 from camctl.errors import ConfigError
 from camctl.hqp import Task, solve_stack
 from camctl.hqp.stack import check_solver
@@ -36,14 +38,43 @@ CAM_LOG_COLUMNS: tuple[str, ...] = (
 )
 
 
+@dataclass(frozen=True, slots=True)
+class CamTasks:
+    """This tick's tasks on the CAM joints' velocities q_dot (rad/s), for a level builder.
+
+    The arrays are the controller's own, rewritten in place every tick.
+
+    Attributes:
+        a_cam: A_cam, the x and y rows of the centroidal momentum matrix at the CAM joints'
+            columns (N m s per rad/s), shape (2, 8).
+        h_des_nms: The desired CAM h_des in x and y (N m s), world axes.
+        pose_return: q_dot ~ q_dot_init = K_init (q_init - q_cmd), weight w_init.
+        posture: The regulariser q_dot ~ 0, weight w_q; lower levels do not preserve it.
+    """
+
+    a_cam: np.ndarray
+    h_des_nms: np.ndarray
+    pose_return: Task
+    posture: Task
+
+    def cam(self, weight: float, tolerance: float | None) -> Task:
+        """The CAM task A_cam q_dot ~ h_des with a weight and a tolerance (N m s)."""
+        return Task(self.a_cam, self.h_des_nms, weight, tolerance)
+
+
+LevelBuilder = Callable[[CamTasks, CamParams], list[list[Task]]]
+"""levels(tasks, params): a variant's stack, highest priority first; the CAM task comes first
+in the first level (its tolerance is logged as ``cam_tolerance_nms``)."""
+
+
 class CamUpperBody:
-    """The upper body of ``qp_cam`` (one level) or ``hqp_cam`` (two levels).
+    """The CAM upper body: the stack a variant's ``LevelBuilder`` lays out, solved every tick.
 
     Args:
         robot: The loaded robot.
         sensors: The trial's sensors; their Pinocchio pass provides the CMM.
         params: Weights, gains, bounds and tolerance.
-        hierarchical: True for HQP-CAM, False for QP-CAM.
+        levels: The variant's level builder.
         solver: qpsolvers backend name.
         q_init_rad: Initial joint positions (actuator order); the CAM joints return to them.
         dt_s: Tick.
@@ -59,7 +90,7 @@ class CamUpperBody:
         robot: Robot,
         sensors: Sensors,
         params: CamParams,
-        hierarchical: bool,
+        levels: LevelBuilder,
         solver: str,
         q_init_rad: np.ndarray,
         dt_s: float,
@@ -70,7 +101,7 @@ class CamUpperBody:
             raise ConfigError("solver.name", str(exc)) from exc
         self.sensors = sensors
         self.params = params
-        self.hierarchical = hierarchical
+        self.levels = levels
         self.solver = solver
         self.dt = dt_s
         jm = robot.joints
@@ -92,8 +123,12 @@ class CamUpperBody:
         self._qd_init = np.zeros(n)
         self._lb = np.zeros(n)
         self._ub = np.zeros(n)
-        self._posture = Task(None, np.zeros(n), params.w_q, None)
-        self._return = Task(None, self._qd_init, params.w_init)
+        self.tasks = CamTasks(
+            a_cam=self._A,
+            h_des_nms=self.h_des,
+            pose_return=Task(None, self._qd_init, params.w_init),
+            posture=Task(None, np.zeros(n), params.w_q, None),
+        )
         self.failures = 0
         self.solve_times_s: list[float] = []
         self.update_time_s = 0.0
@@ -121,16 +156,8 @@ class CamUpperBody:
             bound *= p.k_q_per_s
             # minimum/maximum: np.clip's result at a fraction of its cost on 8 values
             np.minimum(np.maximum(bound, -v, out=bound), v, out=bound)
-        if self.hierarchical:
-            self.tolerance = cam_tolerance(
-                math.hypot(h[0], h[1]), p.eps_max_nms, p.eps_h_min_nms, p.eps_h_max_nms
-            )
-            levels = [[Task(A, h, p.w_cam, self.tolerance), self._posture], [self._return]]
-        else:
-            tasks = [Task(A, h, p.w_cam), self._return]
-            if p.w_q > 0.0:
-                tasks.append(self._posture)
-            levels = [tasks]
+        levels = self.levels(self.tasks, p)
+        self.tolerance = levels[0][0].tolerance or 0.0
         if self.recorder is not None:
             self.recorder(levels, lb, ub)
         result = solve_stack(levels, lb, ub, solver=self.solver, initvals=self.qd_cmd)

@@ -1,0 +1,73 @@
+"""The controller interface of a trial, and building one by name from ``REGISTRY``.
+
+A controller variant is a module of this package with a ``build`` function (a
+``ControllerFactory``) and one line in ``registry.py``; ``controller.name`` accepts exactly the
+registry's names.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Protocol
+
+import numpy as np
+
+from camctl.errors import ConfigError
+from camctl.robot.model import Robot
+from camctl.sim.pd import JointCommand
+from camctl.sim.sensors import RobotState, Sensors
+
+if TYPE_CHECKING:
+    from camctl.config import CamctlConfig
+
+
+class Controller(Protocol):
+    """What the trial loop calls every tick.
+
+    Attributes:
+        log_columns: Names (with units) of the controller's own time-series columns.
+    """
+
+    log_columns: tuple[str, ...]
+
+    def reset(self, state: RobotState) -> None:
+        """Initialise from the first measured state."""
+
+    def update(self, state: RobotState) -> JointCommand:
+        """The joint command for this tick."""
+
+    def log_values(self, out: np.ndarray) -> None:
+        """Write the current values of ``log_columns`` into out."""
+
+    def metrics(self) -> dict[str, float]:
+        """Scalar outcomes of the controller for metrics.csv (QP statistics, ...)."""
+
+
+ControllerFactory = Callable[["CamctlConfig", Robot, Sensors, np.ndarray, int], Controller]
+"""build(cfg, robot, sensors, q_init_rad, n_ticks): a controller variant's constructor."""
+
+
+def make_controller(
+    cfg: CamctlConfig, robot: Robot, sensors: Sensors, q_init_rad: np.ndarray, n_ticks: int
+) -> Controller:
+    """Build the controller named by ``controller.name``.
+
+    Args:
+        cfg: The configuration.
+        robot: The loaded robot.
+        sensors: The trial's sensors.
+        q_init_rad: Initial joint positions and targets (actuator order).
+        n_ticks: Ticks of the trial.
+
+    Raises:
+        ConfigError: No controller of that name.
+    """
+    from camctl.controllers.registry import REGISTRY
+
+    factory = REGISTRY.get(cfg.controller.name)
+    if factory is None:
+        raise ConfigError(
+            "controller.name",
+            f"unknown controller '{cfg.controller.name}'; choose one of: {', '.join(REGISTRY)}",
+        )
+    return factory(cfg, robot, sensors, q_init_rad, n_ticks)
