@@ -153,7 +153,7 @@ def sweep(
     Example: camctl sweep --out outputs/table1 --jobs 2
     Example: camctl sweep controller=hqp_cam --axis push.duration_s=0.05,0.1,0.2
     """
-    from camctl.sweep.table import write_tables
+    from camctl.sweep.table import is_papers_push, write_tables
 
     extra = [
         f"sweep.{key}={value}"
@@ -178,7 +178,7 @@ def sweep(
             resumed,
             {"overrides": args, "axes": grid_axes},
         )
-        table = write_tables(results, folder)
+        table = write_tables(results, folder, cfg.sweep.key, is_papers_push(cfg))
     except KeyboardInterrupt:
         err_console.print(
             "camctl: sweep interrupted; rerun the same command to resume", highlight=False
@@ -237,16 +237,12 @@ def _parse_axes(axes: list[str], overrides: list[str]) -> dict[str, list[object]
 
     Raises:
         ConfigError: A malformed axis, a key given twice (as two axes, or as an axis and an
-            override), the searched push.force_n as an axis, or a value listed twice.
+            override), or a value listed twice.
     """
     parsed: dict[str, list[object]] = {}
     given = {o.split("=", 1)[0] for o in overrides}
     for text in axes:
         key, values = _parse_axis(text)
-        if key == "push.force_n":
-            raise ConfigError(
-                "--axis", "push.force_n is what the sweep searches; it cannot be an axis"
-            )
         if key in parsed or key in given:
             raise ConfigError(
                 f"--axis {key}", "given twice; give each key once, as an axis or an override"

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import re
+import types
 import typing
 from pathlib import Path
 from typing import Any
@@ -249,12 +250,63 @@ def validate(cfg: CamctlConfig) -> CamctlConfig:
         cmp.foot_toe_m + cmp.foot_heel_m > 0.0, "balance.cmp.foot_toe_m", "the sole has no length"
     )
     sw = cfg.sweep
-    _require(
-        sw.lo_n < sw.hi_n, "sweep.lo_n", f"must be below sweep.hi_n, got {sw.lo_n} >= {sw.hi_n}"
-    )
+    _check_search_key(cfg)
+    _require(sw.lo < sw.hi, "sweep.lo", f"must be below sweep.hi, got {sw.lo} >= {sw.hi}")
     for key, values in sw.axes.items():
         _require(len(values) > 0, f"sweep.axes.{key}", "must list at least one value")
     return cfg
+
+
+def _is_optional(hint: Any) -> bool:
+    """Whether a type hint is ``X | None``."""
+    return typing.get_origin(hint) in (types.UnionType, typing.Union) and type(None) in (
+        typing.get_args(hint)
+    )
+
+
+def numeric_keys(cls: type = CamctlConfig, prefix: str = "") -> tuple[str, ...]:
+    """Every dotted key of a number (int or float, or either or None) in the schema."""
+    keys: list[str] = []
+    for name, hint in typing.get_type_hints(cls).items():
+        options = set(typing.get_args(hint)) - {type(None)} if _is_optional(hint) else {hint}
+        if dataclasses.is_dataclass(hint):
+            keys += numeric_keys(hint, f"{prefix}{name}.")  # type: ignore[arg-type]
+        elif options in ({int}, {float}):
+            keys.append(f"{prefix}{name}")
+    return tuple(keys)
+
+
+def _check_search_key(cfg: CamctlConfig) -> None:
+    """sweep.key names a number of the config; only a push's may branch from one walk."""
+    key = cfg.sweep.key
+    _require(
+        key in numeric_keys(),
+        "sweep.key",
+        f"'{key}' is not a number of the configuration; e.g. push.force_n or push.impulse_ns",
+    )
+    _require(
+        not cfg.sweep.branch or key.startswith("push."),
+        "sweep.branch",
+        f"a branch may change only the push, and sweep.key={key} is not a push value; "
+        "set sweep.branch=false",
+    )
+
+
+def with_value(cfg: CamctlConfig, key: str, value: float) -> CamctlConfig:
+    """The configuration with one dotted key set to a number, validated.
+
+    Raises:
+        ConfigError: The key is not a number of the configuration, or the value not allowed.
+    """
+    if key not in numeric_keys():
+        raise ConfigError(key, "not a number of the configuration")
+
+    def replaced(obj: Any, path: list[str]) -> Any:
+        if len(path) == 1:
+            return dataclasses.replace(obj, **{path[0]: value})
+        return dataclasses.replace(obj, **{path[0]: replaced(getattr(obj, path[0]), path[1:])})
+
+    return validate(replaced(cfg, key.split(".")))
 
 
 def _check_sim(cfg: CamctlConfig) -> None:

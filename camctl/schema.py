@@ -142,12 +142,15 @@ class SweepConfig:
 
     Attributes:
         axes: Config key -> the values it takes; the grid is their product.
-        lo_n: A force every cell should survive (N); evaluated if the answer reaches it.
-        hi_n: A force every cell should fall under (N); evaluated if the answer reaches it.
-        resolution_n: Resolution of the max force (N).
+        key: The number of the configuration searched (``push.force_n``: the max force in N;
+            ``push.impulse_ns``: the max impulse in N s; a key outside ``push`` needs
+            ``branch: false``); the bounds, resolution and neighbourhood are in its unit.
+        lo: A value every cell should survive; evaluated if the answer reaches it.
+        hi: A value every cell should fall under; evaluated if the answer reaches it.
+        resolution: Resolution of the answer.
         split: Where each probe sits in the bracket, in (0, 1): 0.5 is bisection; above it
             more probes fall, and a fall ends a trial early (same answer, less simulation).
-        neighbourhood_n: Offsets (N) re-checked below and above the threshold.
+        neighbourhood: Offsets re-checked below and above the threshold.
         branch: Simulate each cell's walk up to the push once and branch every force from it.
         jobs: Local worker processes (0: one per core).
         executor: ``local`` or ``dask``.
@@ -156,11 +159,12 @@ class SweepConfig:
     """
 
     axes: dict[str, list[Any]] = field(default=MISSING)  # from the preset
-    lo_n: float = field(default=150.0, metadata=allowed(ge=0.0, le=1e5))
-    hi_n: float = field(default=600.0, metadata=allowed(gt=0.0, le=1e5))
-    resolution_n: float = field(default=1.0, metadata=allowed(gt=0.0))
+    key: str = "push.force_n"
+    lo: float = field(default=150.0, metadata=allowed(ge=0.0, le=1e5))
+    hi: float = field(default=600.0, metadata=allowed(gt=0.0, le=1e5))
+    resolution: float = field(default=1.0, metadata=allowed(gt=0.0))
     split: float = field(default=0.7, metadata=allowed(gt=0.0, lt=1.0))
-    neighbourhood_n: list[float] = field(
+    neighbourhood: list[float] = field(
         default_factory=lambda: [5.0, 10.0], metadata=allowed(gt=0.0)
     )
     branch: bool = True

@@ -11,7 +11,7 @@ from camctl.report.atlas import atlas_frame, polar_figure
 from camctl.report.build import build_report
 from camctl.robot.model import load_robot
 from camctl.sweep.runner import grid
-from camctl.sweep.trial_log import COLUMNS
+from camctl.sweep.trial_log import KEPT_METRICS
 
 AXES = {
     "controller": ["zmp_only", "qp_cam", "hqp_cam"],
@@ -44,7 +44,7 @@ def atlas(tmp_path_factory):
             {
                 **v,
                 "max_force_n": force,
-                "min_fallen_n": force + 2,
+                "min_fallen_force_n": force + 2,
                 "monotone": True,
                 "trials": 12,
                 "push_impulse_ns": 0.1 * force,
@@ -55,7 +55,9 @@ def atlas(tmp_path_factory):
             {"cell": cell.name, "force_n": force, "survived": True, "push_start_s": onset_s}
         )
     pd.DataFrame(rows).to_csv(folder / "table.csv", index=False)
-    pd.DataFrame(trials).reindex(columns=list(COLUMNS)).to_csv(folder / "trials.csv", index=False)
+    pd.DataFrame(trials).reindex(columns=["cell", "force_n", *KEPT_METRICS]).to_csv(
+        folder / "trials.csv", index=False
+    )
     return folder
 
 

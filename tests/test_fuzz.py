@@ -136,13 +136,15 @@ COMMAND_LINES = [
     (["push.body=nobody"], "push.body: the model has no body 'nobody'"),
 ]
 SWEEP_LINES = [
-    (["--axis", "push.force_n=100,200"], "--axis: push.force_n is what the sweep searches"),
+    (["--axis", "push.force_n=100,200"], "--axis push.force_n: is what the sweep searches"),
+    (["sweep.key=push.direction"], "sweep.key: 'push.direction' is not a number"),
+    (["sweep.key=robot.foot_scale"], "sweep.branch: a branch may change only the push"),
     (["--axis", "robot.foot_scale=1.0,1.0"], "--axis robot.foot_scale: lists a value twice"),
     (["--axis", "robot.foot_scale=1.0", "--axis", "robot.foot_scale=0.7"], "given twice"),
     (["robot.foot_scale=0.7", "--axis", "robot.foot_scale=1.0"], "given twice"),
     (["sweep.jobs=1", "--jobs", "2"], "sweep.jobs: given twice"),
     (["--axis", "robot.foot_scale"], "--axis: 'robot.foot_scale' is not KEY=V1,V2,..."),
-    (["sweep.hi_n=inf"], "sweep.hi_n: must be a finite number"),
+    (["sweep.hi=inf"], "sweep.hi: must be a finite number"),
     (["sweep.retries=-1"], "sweep.retries: must be a finite number in [0, 10]"),
 ]
 

@@ -10,6 +10,8 @@ import time
 import pandas as pd
 import pytest
 
+from camctl.config import load_config, with_value
+from camctl.errors import ConfigError
 from camctl.sweep.executors import DaskExecutor, LocalExecutor, run_all
 from camctl.sweep.runner import run_sweep
 from camctl.sweep.table import write_tables
@@ -19,10 +21,10 @@ QUICK = [
     "controller=stand",
     "push.start_s=0.3",
     "sim.duration_s=0.8",
-    "sweep.lo_n=0",
-    "sweep.hi_n=3000",
-    "sweep.resolution_n=100",
-    "sweep.neighbourhood_n=[100]",
+    "sweep.lo=0",
+    "sweep.hi=3000",
+    "sweep.resolution=100",
+    "sweep.neighbourhood=[100]",
 ]
 AXES = {"robot.foot_scale": [1.0, 0.7]}
 
@@ -45,9 +47,11 @@ def reference(tmp_path_factory):
 def test_the_sweep_brackets_each_cell_to_its_resolution(reference):
     table, trials = reference
     assert list(table["robot.foot_scale"]) == [1.0, 0.7]
-    assert ((table["min_fallen_n"] - table["max_force_n"]) <= 100).all()
+    assert ((table["min_fallen_force_n"] - table["max_force_n"]) <= 100).all()
     assert table["monotone"].all()
-    assert ((table["max_force_n"] > 0) & (table["min_fallen_n"] < 3000)).all()  # inside the bracket
+    assert (
+        (table["max_force_n"] > 0) & (table["min_fallen_force_n"] < 3000)
+    ).all()  # inside the bracket
     assert not trials.duplicated(["cell", "force_n"]).any()
 
 
@@ -172,7 +176,8 @@ class _ThresholdExecutor:
         key, fn, args = self.queue.pop(0)
         if fn.__name__ == "checkpoint":
             return [(key, b"state")]
-        overrides, force, start = args
+        overrides, searched, force, start = args
+        assert searched == "push.force_n"
         assert start == b"state"  # every trial branches from its cell's checkpoint
         scale = next(o for o in overrides if o.startswith("robot.foot_scale="))
         return [(key, {"survived": force <= self.thresholds[scale]})]
@@ -185,8 +190,8 @@ def test_every_cell_searches_at_once_and_finds_its_threshold(tmp_path):
     thresholds = {"1.0": 1234.0, "0.85": 880.0, "0.7": 517.0}
     pool = _ThresholdExecutor({f"robot.foot_scale={k}": v for k, v in thresholds.items()})
     axes = {"robot.foot_scale": [float(k) for k in thresholds]}
-    results = run_sweep([*QUICK, "sweep.resolution_n=1"], tmp_path, executor=pool, axes=axes)
-    assert [r.search.max_survived_n for r in results] == list(thresholds.values())
+    results = run_sweep([*QUICK, "sweep.resolution=1"], tmp_path, executor=pool, axes=axes)
+    assert [r.search.max_survived for r in results] == list(thresholds.values())
     assert all(r.search.monotone for r in results)
     # One probe per cell per round, every cell at once: more trials in flight than workers.
     assert pool.max_in_flight >= len(thresholds) > pool.workers
@@ -231,3 +236,42 @@ def test_sigkill_of_the_sweep_process_alone_leaves_no_worker(tmp_path):
     while time.monotonic() < deadline and any(_alive(w) for w in workers):
         time.sleep(0.2)
     assert not [w for w in workers if _alive(w)]
+
+
+class _ImpulseExecutor(_ThresholdExecutor):
+    """A trial survives iff its push impulse is at most 30 N s."""
+
+    def wait(self):
+        job, fn, args = self.queue.pop(0)
+        if fn.__name__ == "checkpoint":
+            return [(job, b"state")]
+        _, searched, impulse_ns, _ = args
+        assert searched == "push.impulse_ns"
+        return [(job, {"survived": impulse_ns <= 30.0})]
+
+
+def test_a_sweep_searches_any_push_value_named_by_sweep_key(tmp_path):
+    overrides = [*QUICK, "sweep.key=push.impulse_ns", "sweep.lo=5", "sweep.hi=80"]
+    results = run_sweep(
+        [*overrides, "sweep.resolution=0.5"],
+        tmp_path,
+        executor=_ImpulseExecutor({}),
+        axes={"robot.foot_scale": [1.0]},
+    )
+    assert results[0].search.max_survived == 30.0
+    assert list(pd.read_csv(tmp_path / "trials.csv").columns[:2]) == ["cell", "impulse_ns"]
+    table = write_tables(results, tmp_path, "push.impulse_ns")
+    assert table.loc[0, ["max_impulse_ns", "min_fallen_impulse_ns"]].tolist() == [30.0, 30.5]
+
+
+def test_with_value_sets_one_number_and_validates_it():
+    cfg = load_config([])
+    assert with_value(cfg, "push.impulse_ns", 12.5).push.impulse_ns == 12.5
+    assert (
+        with_value(cfg, "robot.foot_scale", 0.7).robot
+        == load_config(["robot.foot_scale=0.7"]).robot
+    )
+    with pytest.raises(ConfigError, match=r"push\.force_n: must be a finite number in"):
+        with_value(cfg, "push.force_n", -1.0)
+    with pytest.raises(ConfigError, match=r"push\.direction: not a number of the configuration"):
+        with_value(cfg, "push.direction", 1.0)

@@ -1,5 +1,6 @@
-"""camctl sweep: the max survived push force of every cell of a config grid.
+"""camctl sweep: the largest survived value of ``sweep.key`` in every cell of a config grid.
 
+The searched key is the push force by default (``push.force_n``).
 For each cell (one value per axis) the threshold search of ``search.py`` runs one probe per
 round; the cells' searches run side by side on the shared workers. Every finished trial is
 appended to ``trials.csv`` at once; a rerun into the same folder reads it back and asks only for
@@ -18,11 +19,11 @@ from typing import Any
 import yaml
 
 from camctl.config import CamctlConfig, load_config, to_yaml
-from camctl.errors import OutputError
+from camctl.errors import ConfigError, OutputError
 from camctl.sweep.executors import Executor, make_executor
 from camctl.sweep.search import SearchResult, ThresholdSearch
 from camctl.sweep.trial_log import TrialLog
-from camctl.sweep.work import checkpoint, run_force
+from camctl.sweep.work import checkpoint, run_value
 
 
 @dataclass(frozen=True, slots=True)
@@ -130,11 +131,13 @@ def run_sweep(
     cfg: CamctlConfig = load_config(list(overrides))
     sw = cfg.sweep
     cells = grid(axes if axes is not None else sw.axes)
+    if sw.key in (axes if axes is not None else sw.axes):
+        raise ConfigError(f"--axis {sw.key}", "is what the sweep searches (sweep.key); not an axis")
     for cell in cells:  # fail on a bad axis before any work is started
         load_config([*overrides, *cell.overrides])
     folder.mkdir(parents=True, exist_ok=True)
     _claim(folder, cfg, axes if axes is not None else sw.axes)
-    log = TrialLog(folder / "trials.csv")
+    log = TrialLog(folder / "trials.csv", sw.key)
     own = executor is None
     pool = (
         executor
@@ -145,25 +148,24 @@ def run_sweep(
         _CellRun(
             cell,
             (*overrides, *cell.overrides),
-            ThresholdSearch(
-                sw.lo_n, sw.hi_n, sw.resolution_n, 1, sw.split, True, sw.neighbourhood_n
-            ),
+            ThresholdSearch(sw.lo, sw.hi, sw.resolution, 1, sw.split, True, sw.neighbourhood),
         )
         for cell in cells
     ]
     counters = {"cells": 0, "trials": len(log.rows)}
-    in_flight: dict[int, tuple[_CellRun, float | None]] = {}  # key -> (cell, force or checkpoint)
+    in_flight: dict[int, tuple[_CellRun, float | None]] = {}  # id -> (cell, value or checkpoint)
 
-    def submit(run: _CellRun, forces: list[float]) -> None:
-        for force in forces:
-            in_flight[pool.submit(run_force, run.overrides, force, run.start)] = (run, force)
+    def submit(run: _CellRun, values: list[float]) -> None:
+        for value in values:
+            job = pool.submit(run_value, run.overrides, sw.key, value, run.start)
+            in_flight[job] = (run, value)
 
     def advance(run: _CellRun) -> None:
         """Ask the cell's search for rounds until one needs trials that are not in the log."""
-        while forces := run.search.next_round():
-            todo = [f for f in forces if log.outcome(run.cell.name, f) is None]
+        while values := run.search.next_round():
+            todo = [v for v in values if log.outcome(run.cell.name, v) is None]
             if todo:
-                run.round, run.waiting = forces, set(todo)
+                run.round, run.waiting = values, set(todo)
                 if sw.branch and run.start is None:
                     if not run.queued:
                         in_flight[pool.submit(checkpoint, run.overrides)] = (run, None)
@@ -171,7 +173,7 @@ def run_sweep(
                 else:
                     submit(run, todo)
                 return
-            run.search.tell(forces, [bool(log.outcome(run.cell.name, f)) for f in forces])
+            run.search.tell(values, [bool(log.outcome(run.cell.name, v)) for v in values])
         counters["cells"] += 1
         if progress is not None:
             progress("cell", counters["cells"], counters["trials"])
@@ -180,20 +182,20 @@ def run_sweep(
         for run in runs:
             advance(run)
         while in_flight:
-            for key, value in pool.wait():
-                run, force = in_flight.pop(key)
-                if force is None:  # the checkpoint
-                    run.start = value
+            for job, returned in pool.wait():
+                run, value = in_flight.pop(job)
+                if value is None:  # the checkpoint
+                    run.start = returned
                     submit(run, run.queued)
                     run.queued = []
                     continue
-                log.append(run.cell.name, force, value)
+                log.append(run.cell.name, value, returned)
                 counters["trials"] += 1
                 if progress is not None:
                     progress("trial", counters["cells"], counters["trials"])
-                run.waiting.discard(force)
+                run.waiting.discard(value)
                 if not run.waiting:
-                    outcomes = [bool(log.outcome(run.cell.name, f)) for f in run.round]
+                    outcomes = [bool(log.outcome(run.cell.name, v)) for v in run.round]
                     run.search.tell(run.round, outcomes)
                     advance(run)
     finally:
@@ -204,7 +206,7 @@ def run_sweep(
             run.cell,
             run.search.result,
             log.threshold_metrics(
-                run.cell.name, run.search.result.max_survived_n, run.search.result.min_fallen_n
+                run.cell.name, run.search.result.max_survived, run.search.result.min_fallen
             ),
         )
         for run in runs

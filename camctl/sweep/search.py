@@ -1,16 +1,16 @@
-"""The largest push a controller survives, by bracketing search between configured bounds.
+"""The largest survived value of a push (its force by default), by bracketing search.
 
-A ``ThresholdSearch`` is a sequence of rounds: each round asks for a few forces, to be
+A ``ThresholdSearch`` is a sequence of rounds: each round asks for a few values, to be
 evaluated in parallel, and is told their outcomes; the bracket (lo survives, hi falls) shrinks
 to the resolution. One probe per round sits at ``split`` of the bracket: a survived trial runs
 to the end of the trial while a fall ends it early, so probing above the middle (more falls)
 costs less simulated time for the same answer. The configured bounds are evaluated only when
-the answer reaches one of them. After convergence, forces a few newtons either side are
-evaluated so that an outcome that is not monotone near the threshold shows up; every trial is
-recorded, so such an outcome is reported, never hidden.
+the answer reaches one of them. After convergence, values at the neighbourhood offsets either
+side are evaluated so that an outcome that is not monotone near the threshold shows up; every
+trial is recorded, so such an outcome is reported, never hidden.
 
-Rounds of independent searches (one per sweep cell) interleave on the same workers; ``max_force``
-drives one search with a plain map.
+Rounds of independent searches (one per sweep cell) interleave on the same workers;
+``find_threshold`` drives one search with a plain map.
 """
 
 from __future__ import annotations
@@ -25,36 +25,36 @@ MapFn = Callable[[Outcome, list[float]], Iterable[bool]]
 
 @dataclass(slots=True)
 class SearchResult:
-    """The outcome of one max-force search.
+    """The outcome of one threshold search.
 
     Attributes:
-        max_survived_n: Largest force found to be survived (N); NaN if the lower bound fell.
-        min_fallen_n: Smallest force found to fall (N); NaN if the upper bound survived.
-        trials: Every (force, survived) evaluated, in order.
+        max_survived: Largest value found to be survived; NaN if the lower bound fell.
+        min_fallen: Smallest value found to fall; NaN if the upper bound survived.
+        trials: Every (value, survived) evaluated, in order.
     """
 
-    max_survived_n: float
-    min_fallen_n: float
+    max_survived: float
+    min_fallen: float
     trials: list[tuple[float, bool]] = field(default_factory=list)
 
     @property
     def monotone(self) -> bool:
-        """Whether every survived force is below every fallen force."""
+        """Whether every survived value is below every fallen value."""
         survived = [f for f, ok in self.trials if ok]
         fallen = [f for f, ok in self.trials if not ok]
         return not survived or not fallen or max(survived) < min(fallen)
 
 
 def _probes(lo: float, hi: float, n: int, resolution: float, split: float) -> list[float]:
-    """Up to n distinct forces on the resolution grid strictly inside (lo, hi).
+    """Up to n distinct values on the resolution grid strictly inside (lo, hi).
 
     One probe sits at lo + split (hi - lo); several are spread evenly.
     """
     inner = math.floor((hi - lo) / resolution) - 1
     n = max(1, min(n, inner))
     fractions = [split] if n == 1 else [(i + 1) / (n + 1) for i in range(n)]
-    forces = sorted({round((lo + (hi - lo) * s) / resolution) * resolution for s in fractions})
-    inside = [f for f in forces if lo < f < hi]
+    values = sorted({round((lo + (hi - lo) * s) / resolution) * resolution for s in fractions})
+    inside = [f for f in values if lo < f < hi]
     if not inside and inner >= 1:  # rounding put the probe on a bound: take the nearest inside
         nearest = round((lo + (hi - lo) * split) / resolution) * resolution
         inside = [min(max(nearest, lo + resolution), hi - resolution)]
@@ -65,38 +65,38 @@ class ThresholdSearch:
     """The survival threshold of one configuration, round by round.
 
     Args:
-        lo_n: A force expected to be survived.
-        hi_n: A force expected to fall.
-        resolution_n: Resolution of the answer.
+        lo_bound: A value expected to be survived.
+        hi_bound: A value expected to fall.
+        resolution: Resolution of the answer.
         probes: Forces per bracketing round.
         split: Where a single probe sits in the bracket, in (0, 1); 0.5 is bisection.
         check_bounds: Evaluate a bound when the answer reaches it: if lo falls the answer is
             below the bracket (NaN), if hi survives it is above.
-        neighbourhood_n: After convergence, also evaluate max_survived - d and min_fallen + d
+        neighbourhood: After convergence, also evaluate max_survived - d and min_fallen + d
             for each d.
     """
 
     def __init__(
         self,
-        lo_n: float,
-        hi_n: float,
-        resolution_n: float = 1.0,
+        lo_bound: float,
+        hi_bound: float,
+        resolution: float = 1.0,
         probes: int = 1,
         split: float = 0.5,
         check_bounds: bool = True,
-        neighbourhood_n: Sequence[float] = (5.0, 10.0),
+        neighbourhood: Sequence[float] = (5.0, 10.0),
     ) -> None:
         if not 0.0 < split < 1.0:
             raise ValueError(f"split must be in (0, 1), got {split}")
-        self.lo_n, self.hi_n = lo_n, hi_n
-        self.resolution_n = resolution_n
+        self.lo_bound, self.hi_bound = lo_bound, hi_bound
+        self.resolution = resolution
         self.probes = probes
         self.split = split
-        self.neighbourhood_n = tuple(neighbourhood_n)
-        self.lo, self.hi = lo_n, hi_n
+        self.neighbourhood = tuple(neighbourhood)
+        self.lo, self.hi = lo_bound, hi_bound
         self._check_bounds = check_bounds
         self._phase = "bracket"  # then "bounds", "neighbourhood", "done"
-        self.result = SearchResult(max_survived_n=lo_n, min_fallen_n=hi_n)
+        self.result = SearchResult(max_survived=lo_bound, min_fallen=hi_bound)
 
     @property
     def done(self) -> bool:
@@ -105,74 +105,77 @@ class ThresholdSearch:
 
     def next_round(self) -> list[float]:
         """Forces to evaluate next, all at once; empty once the search is done."""
-        if self._phase == "bracket" and self.hi - self.lo > self.resolution_n:
-            forces = _probes(self.lo, self.hi, self.probes, self.resolution_n, self.split)
-            if forces:
-                return forces
+        if self._phase == "bracket" and self.hi - self.lo > self.resolution:
+            values = _probes(self.lo, self.hi, self.probes, self.resolution, self.split)
+            if values:
+                return values
         tried = {f for f, _ in self.result.trials}
         if self._phase == "bracket":
             self._phase = "bounds"
-            reached = [f for f in (self.lo_n, self.hi_n) if f in (self.lo, self.hi)]
+            reached = [f for f in (self.lo_bound, self.hi_bound) if f in (self.lo, self.hi)]
             if self._check_bounds and (todo := [f for f in reached if f not in tried]):
                 return todo
         if self._phase == "bounds":
             self._phase = "neighbourhood"
             lo, hi = self.lo, self.hi
-            checks = {f for d in self.neighbourhood_n for f in (lo - d, hi + d)}
-            if todo := sorted(f for f in checks if self.lo_n <= f <= self.hi_n and f not in tried):
+            checks = {f for d in self.neighbourhood for f in (lo - d, hi + d)}
+            inside = (f for f in checks if self.lo_bound <= f <= self.hi_bound)
+            if todo := sorted(f for f in inside if f not in tried):
                 return todo
         if self._phase == "neighbourhood":
             self._phase = "done"
-            self.result.max_survived_n, self.result.min_fallen_n = self.lo, self.hi
+            self.result.max_survived, self.result.min_fallen = self.lo, self.hi
         return []
 
-    def tell(self, forces: Sequence[float], outcomes: Sequence[bool]) -> None:
-        """The outcomes of the forces of the last round."""
-        pairs = list(zip(forces, outcomes, strict=True))
+    def tell(self, values: Sequence[float], outcomes: Sequence[bool]) -> None:
+        """The outcomes of the values of the last round."""
+        pairs = list(zip(values, outcomes, strict=True))
         self.result.trials += pairs
         if self._phase == "bracket":
-            for force, ok in pairs:
+            for value, ok in pairs:
                 if ok:
-                    self.lo = max(self.lo, force)
+                    self.lo = max(self.lo, value)
             self.hi = min([self.hi, *(f for f, ok in pairs if not ok and f > self.lo)])
         elif self._phase == "bounds":
-            for force, ok in pairs:
-                if force == self.lo_n and not ok:  # the lower bound falls: below the bracket
-                    self._answer(math.nan, self.lo_n)
-                elif force == self.hi_n and ok:  # the upper bound survives: above the bracket
-                    self._answer(self.hi_n, math.nan)
+            for value, ok in pairs:
+                if value == self.lo_bound and not ok:  # the lower bound falls: below the bracket
+                    self._answer(math.nan, self.lo_bound)
+                elif value == self.hi_bound and ok:  # the upper bound survives: above the bracket
+                    self._answer(self.hi_bound, math.nan)
 
-    def _answer(self, max_survived_n: float, min_fallen_n: float) -> None:
-        self.result.max_survived_n, self.result.min_fallen_n = max_survived_n, min_fallen_n
+    def _answer(self, max_survived: float, min_fallen: float) -> None:
+        self.result.max_survived, self.result.min_fallen = max_survived, min_fallen
         self._phase = "done"
 
 
-def max_force(
+def find_threshold(
     outcome: Outcome,
-    lo_n: float,
-    hi_n: float,
-    resolution_n: float = 1.0,
+    lo_bound: float,
+    hi_bound: float,
+    resolution: float = 1.0,
     probes: int = 1,
     map_fn: MapFn | None = None,
     check_bounds: bool = True,
-    neighbourhood_n: tuple[float, ...] = (5.0, 10.0),
+    neighbourhood: tuple[float, ...] = (5.0, 10.0),
     split: float = 0.5,
 ) -> SearchResult:
-    """Search the survival threshold of ``outcome`` to ``resolution_n``, one round at a time.
+    """Search the survival threshold of ``outcome`` to ``resolution``, one round at a time.
 
     Args:
-        outcome: force (N) -> survived.
-        lo_n: A force expected to be survived.
-        hi_n: A force expected to fall.
-        resolution_n: Resolution of the answer.
+        outcome: value -> survived.
+        lo_bound: A value expected to be survived.
+        hi_bound: A value expected to fall.
+        resolution: Resolution of the answer.
         probes: Forces per bracketing round.
-        map_fn: Parallel map (outcome, forces) -> outcomes; the builtin map by default.
+        map_fn: Parallel map (outcome, values) -> outcomes; the builtin map by default.
         check_bounds: Evaluate a bound when the answer reaches it.
-        neighbourhood_n: Offsets evaluated either side of the threshold after convergence.
+        neighbourhood: Offsets evaluated either side of the threshold after convergence.
         split: Where a single probe sits in the bracket (see ``ThresholdSearch``).
     """
     run = map_fn if map_fn is not None else (lambda fn, xs: map(fn, xs))
-    search = ThresholdSearch(lo_n, hi_n, resolution_n, probes, split, check_bounds, neighbourhood_n)
-    while forces := search.next_round():
-        search.tell(forces, list(run(outcome, forces)))
+    search = ThresholdSearch(
+        lo_bound, hi_bound, resolution, probes, split, check_bounds, neighbourhood
+    )
+    while values := search.next_round():
+        search.tell(values, list(run(outcome, values)))
     return search.result

@@ -7,7 +7,10 @@ from pathlib import Path
 
 import pandas as pd
 
+from camctl.config import CamctlConfig
+from camctl.push.params import onset_s
 from camctl.sweep.runner import CellResult
+from camctl.sweep.trial_log import value_column
 
 PAPER_TABLE_I_N: dict[tuple[str, float], float] = {
     ("zmp_only", 1.0): 316,
@@ -23,67 +26,96 @@ PAPER_TABLE_I_N: dict[tuple[str, float], float] = {
 """Max withstood force (N) of the paper's Table I by (controller, foot scale)."""
 
 
-def results_frame(results: list[CellResult]) -> pd.DataFrame:
+def results_frame(
+    results: list[CellResult], key: str = "push.force_n", paper: bool = False
+) -> pd.DataFrame:
     """One row per cell of the sweep.
 
-    Columns: its axis values, the max survived force, the bracket, monotonicity, the number
-    of trials, the CAM metrics at the max survived force and the fall at the min fallen one.
+    Columns: its axis values, the largest survived value of the searched key (``max_force_n``
+    for ``push.force_n``) and the smallest fallen one (``min_fallen_force_n``), monotonicity,
+    the number of trials, the CAM metrics at the max survived value and the fall at the min
+    fallen one; for a sweep over controller x foot at the paper's push, Table I beside it.
     """
+    leaf = value_column(key)
     rows = []
     for r in results:
         row: dict[str, object] = dict(r.cell.values)
-        row["max_force_n"] = r.search.max_survived_n
-        row["min_fallen_n"] = r.search.min_fallen_n
+        row[f"max_{leaf}"] = r.search.max_survived
+        row[f"min_fallen_{leaf}"] = r.search.min_fallen
         row["monotone"] = r.search.monotone
         row["trials"] = len(r.search.trials)
         row.update(r.threshold)
-        controller, scale = row.get("controller"), row.get("robot.foot_scale")
-        key = (
-            (str(controller), float(str(scale)))
-            if controller is not None and scale is not None
-            else None
-        )
-        row["paper_n"] = PAPER_TABLE_I_N.get(key, math.nan) if key else math.nan
         rows.append(row)
     df = pd.DataFrame(rows)
     if {"controller", "robot.foot_scale"} <= set(df.columns):
-        base = df[df["controller"] == "zmp_only"].set_index("robot.foot_scale")["max_force_n"]
+        best = f"max_{leaf}"
+        base = df[df["controller"] == "zmp_only"].set_index("robot.foot_scale")[best]
         df["over_zmp_only_pct"] = [
             100.0 * (f / base[s] - 1.0) if s in base.index else math.nan
-            for f, s in zip(df["max_force_n"], df["robot.foot_scale"], strict=True)
+            for f, s in zip(df[best], df["robot.foot_scale"], strict=True)
         ]
+        if paper:
+            df["paper_n"] = [
+                PAPER_TABLE_I_N.get((str(c), float(s)), math.nan)
+                for c, s in zip(df["controller"], df["robot.foot_scale"], strict=True)
+            ]
     return df
 
 
-def write_tables(results: list[CellResult], folder: Path) -> pd.DataFrame:
-    """Write table.csv and table.md into the sweep folder; return the frame."""
-    df = results_frame(results)
+def is_papers_push(cfg: CamctlConfig) -> bool:
+    """Whether a sweep's base configuration searches the paper's Table I push.
+
+    That is the max force of a 0.1 s rectangular -x push at the pelvis from 7.5 s.
+    """
+    p = cfg.push
+    backward = (
+        p.azimuth_deg is None and list(p.direction) == [-1.0, 0.0, 0.0]
+    ) or p.azimuth_deg == 180.0
+    return (
+        cfg.sweep.key == "push.force_n"
+        and backward
+        and p.profile == "rect"
+        and p.duration_s == 0.1
+        and onset_s(p, cfg.walking) == 7.5
+        and p.body == "base_link"
+    )
+
+
+def write_tables(
+    results: list[CellResult], folder: Path, key: str = "push.force_n", paper: bool = False
+) -> pd.DataFrame:
+    """Write table.csv and table.md into the sweep folder; return the frame.
+
+    Args:
+        results: The cells' results, in grid order.
+        folder: The sweep folder.
+        key: The searched config key.
+        paper: Whether the sweep is at the paper's push (``is_papers_push``): a grid over
+            controller x foot then shows Table I beside each cell.
+    """
+    df = results_frame(results, key, paper)
     df.to_csv(folder / "table.csv", index=False)
-    lines = ["# Max withstood push force", ""]
+    leaf = value_column(key)
+    lines = [f"# The largest survived {key}", ""]
     if {"controller", "robot.foot_scale"} <= set(df.columns):
         scales = list(dict.fromkeys(df["robot.foot_scale"]))
-        lines.append("| controller | " + " | ".join(f"foot x{s}" for s in scales) + " |")
-        lines.append("|---|" + "---|" * len(scales))
-        for controller in dict.fromkeys(df["controller"]):
-            cells = []
-            for s in scales:
+        grid: dict[str, list[str]] = {"controller": list(dict.fromkeys(df["controller"]))}
+        for s in scales:
+            column = []
+            for controller in grid["controller"]:
                 r = df[(df["controller"] == controller) & (df["robot.foot_scale"] == s)].iloc[0]
                 pct = "" if controller == "zmp_only" else f" ({r['over_zmp_only_pct']:+.1f} %)"
-                paper = "" if math.isnan(r["paper_n"]) else f"; paper {r['paper_n']:.0f}"
+                table_i = f"; paper {r['paper_n']:.0f}" if paper else ""
                 flag = "" if r["monotone"] else " **non-monotone**"
-                cells.append(f"{r['max_force_n']:.0f} N{pct}{paper}{flag}")
-            lines.append(f"| {controller} | " + " | ".join(cells) + " |")
+                column.append(f"{r[f'max_{leaf}']:.4g}{pct}{table_i}{flag}")
+            grid[f"foot x{s}"] = column
+        lines.append(pd.DataFrame(grid).to_markdown(index=False))
     else:
-        columns = [str(c) for c in df.columns]
-        lines.append("| " + " | ".join(columns) + " |")
-        lines.append("|" + "---|" * len(columns))
-        for _, r in df.iterrows():
-            lines.append(
-                "| " + " | ".join(f"{v:.4g}" if isinstance(v, float) else str(v) for v in r) + " |"
-            )
+        lines.append(df.to_markdown(index=False, floatfmt=".4g"))
     lines += [
         "",
-        "Max force: the largest force survived, to the sweep's resolution; paper: Table I.",
+        f"The largest {key} survived, to the sweep's resolution"
+        + ("; paper: the paper's Table I." if paper else "."),
     ]
     (folder / "table.md").write_text("\n".join(lines) + "\n")
     return df

@@ -56,7 +56,9 @@ def _number(text: str) -> float:
         return math.nan
 
 
-COLUMNS = ("cell", "force_n", *KEPT_METRICS)
+def value_column(key: str) -> str:
+    """The column of the searched key's value in trials.csv: its last part (``force_n``)."""
+    return key.rsplit(".", 1)[-1]
 
 
 class TrialLog:
@@ -64,19 +66,21 @@ class TrialLog:
 
     Args:
         path: ``trials.csv`` in the sweep folder (created with a header if missing).
+        key: The searched config key; its value is the second column.
     """
 
-    def __init__(self, path: Path) -> None:
+    def __init__(self, path: Path, key: str = "push.force_n") -> None:
         self.path = path
+        self.columns = ("cell", value_column(key), *KEPT_METRICS)
         self.rows: dict[tuple[str, float], dict[str, str]] = {}
         if path.is_file():
             with path.open(newline="") as f:
                 for row in csv.DictReader(f):
                     if None in row.values() or row.get("survived") not in ("True", "False"):
                         continue  # a line cut short by a kill
-                    self.rows[(row["cell"], float(row["force_n"]))] = row
+                    self.rows[(row["cell"], float(row[self.columns[1]]))] = row
         else:
-            self._write_line(COLUMNS)
+            self._write_line(self.columns)
 
     def _write_line(self, values: tuple[object, ...] | list[object]) -> None:
         buffer = io.StringIO()
@@ -89,38 +93,36 @@ class TrialLog:
             os.close(fd)
 
     def threshold_metrics(
-        self, cell: str, max_survived_n: float, min_fallen_n: float
+        self, cell: str, max_survived: float, min_fallen: float
     ) -> dict[str, float | str]:
         """The metrics either side of a cell's threshold.
 
         Returns:
-            ``AT_MAX_SURVIVED`` of the trial at max_survived_n and ``AT_MIN_FALLEN`` (suffixed
-            ``_at_min_fallen``) of the one at min_fallen_n; NaN (or "") where a trial is not
+            ``AT_MAX_SURVIVED`` of the trial at max_survived and ``AT_MIN_FALLEN`` (suffixed
+            ``_at_min_fallen``) of the one at min_fallen; NaN (or "") where a trial is not
             logged or the metric is empty.
         """
-        survived = self.rows.get((cell, float(max_survived_n)), {})
-        fallen = self.rows.get((cell, float(min_fallen_n)), {})
+        survived = self.rows.get((cell, float(max_survived)), {})
+        fallen = self.rows.get((cell, float(min_fallen)), {})
         out: dict[str, float | str] = {k: _number(survived.get(k, "")) for k in AT_MAX_SURVIVED}
         out["fall_reason_at_min_fallen"] = fallen.get("fall_reason", "")
         out["fall_time_s_at_min_fallen"] = _number(fallen.get("fall_time_s", ""))
         return out
 
-    def outcome(self, cell: str, force_n: float) -> bool | None:
+    def outcome(self, cell: str, value: float) -> bool | None:
         """Whether this trial survived, or None if it has not been run."""
-        row = self.rows.get((cell, float(force_n)))
+        row = self.rows.get((cell, float(value)))
         return None if row is None else row["survived"] == "True"
 
-    def append(self, cell: str, force_n: float, metrics: dict[str, object]) -> None:
+    def append(self, cell: str, value: float, metrics: dict[str, object]) -> None:
         """Record a finished trial (at most once per cell and force)."""
-        key = (cell, float(force_n))
+        key = (cell, float(value))
         if key in self.rows:
             return
-        values: list[object] = [cell, float(force_n)]
-        for column in COLUMNS[2:]:
-            value = metrics.get(column, math.nan)
-            values.append(value)
+        values: list[object] = [cell, float(value)]
+        values += [metrics.get(column, math.nan) for column in self.columns[2:]]
         self._write_line(values)
         # As csv writes them (None as an empty field), so a resumed sweep reads the same.
         self.rows[key] = {
-            c: "" if v is None else str(v) for c, v in zip(COLUMNS, values, strict=True)
+            c: "" if v is None else str(v) for c, v in zip(self.columns, values, strict=True)
         }

@@ -9,11 +9,11 @@ axes:
   push.step: [3]
   push.phase: [0.1, 0.29, 0.5, 0.97273]
   push.azimuth_deg: [0, 45, 90, 135, 180, 225, 270, 315]
-lo_n: 30.0             # evaluated if the answer reaches it
-hi_n: 800.0            # evaluated if the answer reaches it
-resolution_n: 2.0
+lo: 30.0             # evaluated if the answer reaches it
+hi: 800.0            # evaluated if the answer reaches it
+resolution: 2.0
 split: 0.7
-neighbourhood_n: [5.0, 10.0]
+neighbourhood: [5.0, 10.0]
 branch: true
 jobs: 0
 executor: local

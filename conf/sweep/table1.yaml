@@ -3,11 +3,11 @@
 axes:
   controller: [zmp_only, qp_cam, hqp_cam]
   robot.foot_scale: [1.0, 0.85, 0.7]
-lo_n: 150.0            # a force every cell should survive (evaluated if the answer reaches it)
-hi_n: 600.0            # a force every cell should fall under (evaluated if the answer reaches it)
-resolution_n: 1.0
+lo: 150.0            # a force every cell should survive (evaluated if the answer reaches it)
+hi: 600.0            # a force every cell should fall under (evaluated if the answer reaches it)
+resolution: 1.0
 split: 0.7             # probe at 70 % of the bracket: more falls, which end early; same answer
-neighbourhood_n: [5.0, 10.0]   # re-checked around the threshold to expose non-monotone outcomes
+neighbourhood: [5.0, 10.0]   # re-checked around the threshold to expose non-monotone outcomes
 branch: true           # simulate each cell's walk up to the push once and branch every force
 jobs: 0                # local worker processes; 0 = the number of cores
 executor: local        # local | dask
