@@ -18,16 +18,17 @@ from collections.abc import Callable, Sequence
 import mujoco
 import numpy as np
 import pandas as pd
-import qpsolvers
 
 from camctl.cam.controller import CamUpperBody
 from camctl.config import CamctlConfig, load_config
 from camctl.controllers import Controller
 from camctl.hqp import Task, solve_stack
+from camctl.hqp.daqp_level import DaqpLevel
+from camctl.hqp.stack import INSTALLED
 from camctl.robot.model import load_robot
 from camctl.trial import _gains, frozen_heap, run_trial
 
-BACKENDS = ("daqp", "quadprog", "piqp", "proxqp", "osqp")
+BACKENDS = ("daqp", "daqp_qpsolvers", "quadprog", "piqp", "proxqp", "osqp")
 REPLAY_PASSES = 3
 """Passes over the recorded QPs per backend; p50/p99 of the first, and of each problem's best."""
 Problem = tuple[list[list[Task]], np.ndarray, np.ndarray]
@@ -76,6 +77,18 @@ def _recorder(problems: list[Problem], every: int) -> Callable[[Controller], Non
         upper.recorder = record
 
     return hook
+
+
+def _replay(problems: Sequence[Problem], backend: str) -> list[float]:
+    """Backend time of each recorded stack in order (s).
+
+    The native backend keeps one workspace over the sequence, as the loop does tick to tick.
+    """
+    workspace: list[DaqpLevel] = []
+    return [
+        solve_stack(levels, lb, ub, solver=backend, workspace=workspace).solve_time_s
+        for levels, lb, ub in problems
+    ]
 
 
 def bench(
@@ -133,7 +146,7 @@ def bench(
             }
         )
     backends = []
-    for backend in [b for b in BACKENDS if b in qpsolvers.available_solvers]:
+    for backend in [b for b in BACKENDS if b in INSTALLED]:
         if not problems:
             break
         if progress is not None:
@@ -141,15 +154,7 @@ def bench(
         # Several passes over the problems: the first as a loop would see it, machine jitter
         # included; the per-problem minimum over the passes is the solver's own latency.
         with frozen_heap():  # as in the trial loop
-            passes = 1e6 * np.array(
-                [
-                    [
-                        solve_stack(levels, lb, ub, solver=backend).solve_time_s
-                        for levels, lb, ub in problems
-                    ]
-                    for _ in range(REPLAY_PASSES)
-                ]
-            )
+            passes = 1e6 * np.array([_replay(problems, backend) for _ in range(REPLAY_PASSES)])
         first, best = passes[0], passes.min(axis=0)
         backends.append(
             {

@@ -323,13 +323,12 @@ def _check_sim(cfg: CamctlConfig) -> None:
 
 def _check_controller(cfg: CamctlConfig) -> None:
     """An installed QP backend, sound CAM soft ranges and tolerance."""
-    import qpsolvers
+    from camctl.hqp.stack import INSTALLED
 
-    installed = sorted(qpsolvers.available_solvers)
     _require(
-        cfg.solver.name in installed,
+        cfg.solver.name in INSTALLED,
         "solver.name",
-        f"QP solver '{cfg.solver.name}' is not installed; available: {', '.join(installed)}",
+        f"QP solver '{cfg.solver.name}' is not installed; available: {', '.join(INSTALLED)}",
     )
     cam = cfg.controller.cam
     soft_limits_rad(cam)

@@ -85,7 +85,11 @@ class ControllerConfig:
 
 @dataclass(frozen=True, slots=True)
 class SolverConfig:
-    """QP backend of the CAM controllers, by its qpsolvers name."""
+    """QP backend of the CAM controllers.
+
+    ``daqp``: DAQP's own API, its buffers kept per level; ``daqp_qpsolvers``: the same solver
+    through qpsolvers; or another qpsolvers backend name.
+    """
 
     name: str = "daqp"
 

@@ -1,10 +1,10 @@
 """camctl bench: the table it computes is consistent (no timing thresholds)."""
 
-import qpsolvers
 from typer.testing import CliRunner
 
 from camctl.bench import bench
 from camctl.cli import app
+from camctl.hqp.stack import INSTALLED
 
 
 def test_bench_splits_the_loop_by_stage_and_replays_recorded_qps_on_every_backend():
@@ -29,8 +29,8 @@ def test_bench_splits_the_loop_by_stage_and_replays_recorded_qps_on_every_backen
     assert table.loc[1, "cam_qp_us"] > 0.0
     expected = [
         b
-        for b in ("daqp", "quadprog", "piqp", "proxqp", "osqp")
-        if b in qpsolvers.available_solvers
+        for b in ("daqp", "daqp_qpsolvers", "quadprog", "piqp", "proxqp", "osqp")
+        if b in INSTALLED
     ]
     assert list(backends["backend"]) == expected
     assert (backends["problems"] == 20).all()

@@ -38,7 +38,8 @@ BAD_INPUTS = [
     (["push.force_n"], "overrides: push.force_n is not key=value"),
     (
         ["solver=gurobi"],
-        "solver: unknown option 'gurobi'; choose one of: daqp, osqp, piqp, proxqp, quadprog",
+        "solver: unknown option 'gurobi'; choose one of: daqp, daqp_qpsolvers, osqp, piqp, proxqp, "
+        "quadprog",
     ),
     (["solver.name=gurobi"], "solver.name: QP solver 'gurobi' is not installed; available: "),
 ]

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+import pytest
 
 from camctl.config import load_config
 from camctl.trial import run_trial
@@ -25,9 +26,11 @@ OVERRIDES = [
 ]
 
 
-def test_the_loop_reproduces_the_golden_trace():
+@pytest.mark.parametrize("solver", ["daqp", "daqp_qpsolvers"])
+def test_the_loop_reproduces_the_golden_trace(solver):
+    """The trace was recorded through qpsolvers; DAQP's own API (the default) reproduces it."""
     golden = pd.read_csv(GOLDEN)
-    ts = run_trial(load_config(OVERRIDES)).timeseries[golden.columns]
+    ts = run_trial(load_config([*OVERRIDES, f"solver={solver}"])).timeseries[golden.columns]
     assert len(ts) == len(golden)
     np.testing.assert_allclose(
         ts.to_numpy(), golden.to_numpy(), rtol=1e-9, atol=1e-9, equal_nan=True

@@ -7,11 +7,11 @@ import pytest
 import qpsolvers
 
 from camctl.hqp import Task, solve_stack
-from camctl.hqp.stack import SolverError
+from camctl.hqp.stack import INSTALLED, SolverError
 
 N = 8
 BACKENDS = sorted(
-    s for s in ("daqp", "piqp", "proxqp", "osqp", "quadprog") if s in qpsolvers.available_solvers
+    s for s in ("daqp", "daqp_qpsolvers", "piqp", "proxqp", "osqp", "quadprog") if s in INSTALLED
 )
 
 
@@ -85,6 +85,25 @@ def test_every_backend_gives_the_same_solution(rng, backend):
         other = solve_stack(levels, lb, ub, solver=backend)
         assert other.success
         np.testing.assert_allclose(other.x, reference.x, atol=1e-5)
+
+
+def test_the_native_daqp_workspace_solves_what_daqp_through_qpsolvers_solves(rng):
+    """One workspace over a sequence of stacks (as in the loop) against a fresh qpsolvers
+    problem for each: the same solution."""
+    workspace = []
+    for k in range(60):
+        A1, b1, b2, lb, ub = random_problem(rng, bound=0.2 + 0.3 * (k % 3))
+        levels = [
+            [Task(A1, b1, tolerance=0.05 * (k % 4)), Task(None, np.zeros(N), 0.02, None)],
+            [Task(None, b2)],
+        ]
+        native = solve_stack(levels, lb, ub, solver="daqp", workspace=workspace)
+        through = solve_stack(levels, lb, ub, solver="daqp_qpsolvers")
+        assert native.success and through.success
+        np.testing.assert_allclose(native.x, through.x, rtol=0, atol=1e-12)
+        for a, b in zip(native.levels, through.levels, strict=True):
+            np.testing.assert_allclose(a.x, b.x, rtol=0, atol=1e-12)
+    assert len(workspace) == 2  # one per level, reused
 
 
 def test_the_stack_agrees_with_daqp_hierarchical_mode(rng):

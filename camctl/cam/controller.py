@@ -22,6 +22,7 @@ from camctl.cam.a_cam import AuthorsCmm
 from camctl.cam.params import CamParams, soft_limits_rad
 from camctl.errors import ConfigError
 from camctl.hqp import Task, solve_stack
+from camctl.hqp.daqp_level import DaqpLevel
 from camctl.hqp.stack import check_solver
 from camctl.robot.joints import CAM_JOINTS
 from camctl.robot.model import Robot
@@ -129,6 +130,7 @@ class CamUpperBody:
             pose_return=Task(None, self._qd_init, params.w_init),
             posture=Task(None, np.zeros(n), params.w_q, None),
         )
+        self._workspace: list[DaqpLevel] = []  # the native backend's buffers, one per level
         self.failures = 0
         self.solve_times_s: list[float] = []
         self.update_time_s = 0.0
@@ -160,7 +162,9 @@ class CamUpperBody:
         self.tolerance = levels[0][0].tolerance or 0.0
         if self.recorder is not None:
             self.recorder(levels, lb, ub)
-        result = solve_stack(levels, lb, ub, solver=self.solver, initvals=self.qd_cmd)
+        result = solve_stack(
+            levels, lb, ub, solver=self.solver, initvals=self.qd_cmd, workspace=self._workspace
+        )
         self.solve_times_s.append(result.solve_time_s)
         if not result.success:
             self.failures += 1

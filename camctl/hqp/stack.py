@@ -8,8 +8,9 @@ that coincide with active bounds make quadprog and piqp report failure). A task 
 tolerance is None is a regulariser: lower levels do not preserve it. One level is the plain
 weighted QP.
 
-Each level is a ``qpsolvers.Problem`` handed to the backend named by ``solver``; nothing wraps
-a backend by hand.
+Each level is a ``qpsolvers.Problem`` handed to the backend named by ``solver``, except for the
+default ``daqp``: DAQP's own API with buffers kept from tick to tick (``daqp_level``);
+``daqp_qpsolvers`` is the same solver through qpsolvers, to compare the two paths.
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ import qpsolvers
 from qpsolvers.warnings import SparseConversionWarning
 
 from camctl.errors import CamctlError
+from camctl.hqp.daqp_level import DaqpLevel
 
 
 @dataclass(frozen=True, slots=True)
@@ -149,14 +151,21 @@ class SolverError(CamctlError):
     """An unknown or uninstalled QP backend."""
 
 
-_INSTALLED = frozenset(qpsolvers.available_solvers)
+NATIVE = "daqp"
+"""The backend solved through its own API (``daqp_level``)."""
+THROUGH_QPSOLVERS = {"daqp_qpsolvers": "daqp"}
+"""Names for a native backend's path through qpsolvers (to compare the two)."""
+_QPSOLVERS = frozenset(qpsolvers.available_solvers)
+INSTALLED = tuple(
+    sorted(_QPSOLVERS | {a for a, name in THROUGH_QPSOLVERS.items() if name in _QPSOLVERS})
+)
+"""Every ``solver`` name this machine can run."""
 
 
 def check_solver(solver: str) -> None:
-    """Raise SolverError unless qpsolvers has this backend installed."""
-    if solver not in _INSTALLED:
-        available = ", ".join(sorted(_INSTALLED))
-        raise SolverError(f"solver '{solver}' is not installed; available: {available}")
+    """Raise SolverError unless this backend is installed."""
+    if solver not in INSTALLED:
+        raise SolverError(f"solver '{solver}' is not installed; available: {', '.join(INSTALLED)}")
 
 
 @functools.lru_cache(maxsize=64)
@@ -231,6 +240,7 @@ def solve_stack(
     solver: str = "daqp",
     regularization: float = 1e-12,
     initvals: np.ndarray | None = None,
+    workspace: list[DaqpLevel] | None = None,
 ) -> StackResult:
     """Solve a stack of levels in priority order.
 
@@ -240,9 +250,12 @@ def solve_stack(
         ub: Upper bounds on x.
         G: Shared linear inequalities G x <= h.
         h: Their right-hand side.
-        solver: qpsolvers backend name.
+        solver: Backend name (``INSTALLED``).
         regularization: Tiny weight on |x|^2 that keeps every level's Hessian positive definite.
-        initvals: Warm start for the first level, where the backend supports it.
+        initvals: Warm start for the first level, where the backend supports it; each lower
+            level starts from the solution of the one above.
+        workspace: For the native backend: one ``DaqpLevel`` per level, kept by the caller
+            from tick to tick (grown as needed); None uses fresh ones.
 
     Raises:
         SolverError: The backend is not installed.
@@ -251,19 +264,28 @@ def solve_stack(
     first = levels[0][0]
     n = len(first.b) if first.A is None else first.A.shape[1]
     options = SOLVER_OPTIONS.get(solver, {})
+    native = solver == NATIVE
+    if native and workspace is None:
+        workspace = []
     results: list[LevelResult] = []
     x_last = None
     warm = initvals
     last = len(levels) - 1
     for k, tasks in enumerate(levels):
         P, q = _cost(tasks, n, regularization)
-        problem = qpsolvers.Problem(P, q, G, h, None, None, lb, ub)
         start = time.perf_counter()
-        solution = qpsolvers.solve_problem(problem, solver=solver, initvals=warm, **options)
+        if native:
+            if len(workspace) <= k:  # type: ignore[arg-type]
+                workspace.append(DaqpLevel())  # type: ignore[union-attr]
+            x, found = workspace[k].solve(P, q, G, h, lb, ub, warm)  # type: ignore[index]
+        else:
+            problem = qpsolvers.Problem(P, q, G, h, None, None, lb, ub)
+            backend = THROUGH_QPSOLVERS.get(solver, solver)
+            solution = qpsolvers.solve_problem(problem, solver=backend, initvals=warm, **options)
+            x, found = solution.x, solution.found
         elapsed = time.perf_counter() - start
-        x = solution.x
         # A sum is finite only if every term is: one reduction instead of isfinite + all.
-        if not solution.found or x is None or not math.isfinite(x.sum()):
+        if not found or x is None or not math.isfinite(x.sum()):
             results.append(LevelResult(np.full(n, np.nan), tuple(tasks), False, elapsed))
             break
         x = np.asarray(x, dtype=float)
