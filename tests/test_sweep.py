@@ -275,3 +275,58 @@ def test_with_value_sets_one_number_and_validates_it():
         with_value(cfg, "push.force_n", -1.0)
     with pytest.raises(ConfigError, match=r"push\.direction: not a number of the configuration"):
         with_value(cfg, "push.direction", 1.0)
+
+
+class _RoundsExecutor(_ThresholdExecutor):
+    """Finishes every call in flight at once (a round), recording how many trials each held."""
+
+    def __init__(self, thresholds, workers):
+        super().__init__(thresholds)
+        self.workers = workers
+        self.rounds: list[int] = []
+
+    def wait(self):
+        done = []
+        trials = sum(fn.__name__ != "checkpoint" for _, fn, _ in self.queue)
+        while self.queue:
+            self.queue.insert(0, self.queue.pop(0))
+            done += super().wait()
+        if trials:
+            self.rounds.append(trials)
+        return done
+
+
+@pytest.mark.parametrize("workers", [1, 2, 3])
+def test_a_one_cell_sweep_keeps_every_worker_busy_and_finds_the_same_threshold(tmp_path, workers):
+    pool = _RoundsExecutor({"robot.foot_scale=1.0": 1234.0}, workers)
+    axes = {"robot.foot_scale": [1.0]}
+    results = run_sweep([*QUICK, "sweep.resolution=1"], tmp_path, executor=pool, axes=axes)
+    assert results[0].search.max_survived == 1234.0 and results[0].search.monotone
+    bracketing = pool.rounds[:-2]  # the last rounds re-check the bounds and the neighbourhood
+    assert bracketing and all(n == workers for n in bracketing[:-1])
+
+
+def test_a_sweep_resumes_on_other_workers_without_running_a_trial_again(tmp_path):
+    """How many workers run (sweep.jobs, and the rounds they probe) is not what a sweep is."""
+    thresholds = {"robot.foot_scale=1.0": 1234.0, "robot.foot_scale=0.7": 517.0}
+    axes = {"robot.foot_scale": [1.0, 0.7]}
+    first = run_sweep(
+        [*QUICK, "sweep.resolution=1", "sweep.jobs=3"],
+        tmp_path,
+        executor=_RoundsExecutor(thresholds, 3),
+        axes=axes,
+    )
+
+    class NoWork:
+        workers = 1
+
+        def submit(self, *args):
+            raise AssertionError("a finished sweep must not run trials again")
+
+        wait = close = submit
+
+    again = run_sweep(
+        [*QUICK, "sweep.resolution=1", "sweep.jobs=1"], tmp_path, executor=NoWork(), axes=axes
+    )
+    assert [r.search.max_survived for r in again] == [r.search.max_survived for r in first]
+    assert [r.search.max_survived for r in again] == [1234.0, 517.0]

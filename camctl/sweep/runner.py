@@ -10,6 +10,7 @@ and ends with the same table.
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -20,6 +21,7 @@ import yaml
 
 from camctl.config import CamctlConfig, load_config, to_yaml
 from camctl.errors import ConfigError, OutputError
+from camctl.schema import SweepConfig
 from camctl.sweep.executors import Executor, make_executor
 from camctl.sweep.search import SearchResult, ThresholdSearch
 from camctl.sweep.trial_log import TrialLog
@@ -73,10 +75,25 @@ def grid(axes: dict[str, list[Any]]) -> list[Cell]:
 def _claim(folder: Path, cfg: CamctlConfig, axes: dict[str, list[Any]]) -> None:
     """Record the sweep's configuration in the folder, or check a resumed folder holds the same.
 
+    The workers (``sweep.jobs``, ``executor``, ``scheduler``, ``retries``) are left out: a sweep
+    may resume on other workers.
+
     Raises:
         OutputError: The folder holds trials of a different configuration or grid.
     """
-    signature = to_yaml(cfg) + "\n# axes\n" + yaml.safe_dump({"axes": axes}, sort_keys=False)
+    how = SweepConfig()  # how many workers run where is not what a sweep is
+    what = dataclasses.replace(
+        cfg.sweep,
+        jobs=how.jobs,
+        executor=how.executor,
+        scheduler=how.scheduler,
+        retries=how.retries,
+    )
+    signature = (
+        to_yaml(dataclasses.replace(cfg, sweep=what))
+        + "\n# axes\n"
+        + yaml.safe_dump({"axes": axes}, sort_keys=False)
+    )
     path = folder / "config.yaml"
     if path.is_file() and path.read_text() != signature:
         raise OutputError(
@@ -98,9 +115,31 @@ class _CellRun:
         self.overrides = overrides
         self.search = search
         self.round: list[float] = []
+        self.rounds = 0  # rounds asked for so far
         self.waiting: set[float] = set()
         self.start: bytes | None = None
         self.queued: list[float] = []  # trials waiting for the checkpoint
+
+
+def probes_per_round(workers: int, open_cells: int) -> int:
+    """Probes each open cell's search asks for per round.
+
+    More than one (k-section) when fewer cells are open than there are workers, so that no
+    worker idles (a one-cell sweep, the last cells of a grid); one otherwise, at
+    ``sweep.split`` of the bracket.
+    """
+    return max(1, workers // max(1, open_cells))
+
+
+def _next_round(run: _CellRun, wanted: int, log: TrialLog) -> list[float]:
+    """The cell's next round: ``wanted`` probes, or as many as the log says this round had.
+
+    So a resumed sweep repeats its rounds, whatever its workers now.
+    """
+    search = run.search
+    search.probes = log.probes_of_round(run.cell.name, run.rounds) or wanted
+    run.rounds += 1
+    return search.next_round()
 
 
 def run_sweep(
@@ -162,7 +201,8 @@ def run_sweep(
 
     def advance(run: _CellRun) -> None:
         """Ask the cell's search for rounds until one needs trials that are not in the log."""
-        while values := run.search.next_round():
+        wanted = probes_per_round(pool.workers, sum(not r.search.done for r in runs))
+        while values := _next_round(run, wanted, log):
             todo = [v for v in values if log.outcome(run.cell.name, v) is None]
             if todo:
                 run.round, run.waiting = values, set(todo)
@@ -189,7 +229,7 @@ def run_sweep(
                     submit(run, run.queued)
                     run.queued = []
                     continue
-                log.append(run.cell.name, value, returned)
+                log.append(run.cell.name, value, returned, run.rounds - 1, run.search.probes)
                 counters["trials"] += 1
                 if progress is not None:
                     progress("trial", counters["cells"], counters["trials"])

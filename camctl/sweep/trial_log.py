@@ -71,7 +71,8 @@ class TrialLog:
 
     def __init__(self, path: Path, key: str = "push.force_n") -> None:
         self.path = path
-        self.columns = ("cell", value_column(key), *KEPT_METRICS)
+        self.columns = ("cell", value_column(key), "round", "probes", *KEPT_METRICS)
+        self._probes: dict[tuple[str, int], int] = {}  # (cell, round) -> probes
         self.rows: dict[tuple[str, float], dict[str, str]] = {}
         if path.is_file():
             with path.open(newline="") as f:
@@ -79,6 +80,8 @@ class TrialLog:
                     if None in row.values() or row.get("survived") not in ("True", "False"):
                         continue  # a line cut short by a kill
                     self.rows[(row["cell"], float(row[self.columns[1]]))] = row
+                    if row.get("round"):
+                        self._probes[(row["cell"], int(row["round"]))] = int(row["probes"])
         else:
             self._write_line(self.columns)
 
@@ -114,13 +117,25 @@ class TrialLog:
         row = self.rows.get((cell, float(value)))
         return None if row is None else row["survived"] == "True"
 
-    def append(self, cell: str, value: float, metrics: dict[str, object]) -> None:
-        """Record a finished trial (at most once per cell and force)."""
+    def probes_of_round(self, cell: str, round_index: int) -> int | None:
+        """How many probes a cell's round had, or None if none of its trials is logged."""
+        return self._probes.get((cell, round_index))
+
+    def append(
+        self,
+        cell: str,
+        value: float,
+        metrics: dict[str, object],
+        round_index: int = -1,
+        probes: int = 1,
+    ) -> None:
+        """Record a finished trial (at most once per cell and value), with its search round."""
         key = (cell, float(value))
         if key in self.rows:
             return
-        values: list[object] = [cell, float(value)]
-        values += [metrics.get(column, math.nan) for column in self.columns[2:]]
+        values: list[object] = [cell, float(value), round_index, probes]
+        values += [metrics.get(column, math.nan) for column in self.columns[4:]]
+        self._probes[(cell, round_index)] = probes
         self._write_line(values)
         # As csv writes them (None as an empty field), so a resumed sweep reads the same.
         self.rows[key] = {
