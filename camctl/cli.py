@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import signal
 import time
 from pathlib import Path
 from typing import Annotated, Any
@@ -44,9 +45,24 @@ OverridesArg = Annotated[
 ]
 
 
+class Terminated(BaseException):
+    """SIGTERM, raised where the process is, so that it unwinds like Ctrl-C (and cleans up)."""
+
+
+def _raise_terminated(signum: int, frame: object) -> None:
+    raise Terminated
+
+
 @app.callback()
 def main() -> None:
     """camctl: humanoid push-recovery experiments: run, sweep, report, bench."""
+    signal.signal(signal.SIGTERM, _raise_terminated)
+
+
+def _interrupted(what: str, exc: BaseException) -> typer.Exit:
+    """The exit of a command stopped by Ctrl-C (130) or SIGTERM (143), with one line."""
+    err_console.print(f"camctl: {what}", highlight=False)
+    return typer.Exit(code=143 if isinstance(exc, Terminated) else 130)
 
 
 def _fail(exc: CamctlError) -> typer.Exit:
@@ -106,6 +122,8 @@ def run(
                     }
                 ),
             )
+    except (KeyboardInterrupt, Terminated) as exc:
+        raise _interrupted("run interrupted; nothing was written", exc) from None
     except CamctlError as exc:
         raise _fail(exc) from None
     m = result.metrics
@@ -171,7 +189,7 @@ def sweep(
         resumed = (folder / "trials.csv").is_file()
         grid_axes = axes if axes is not None else cfg.sweep.axes
         started = time.perf_counter()
-        results = _sweep_with_bar(args, folder, grid_axes)
+        results = _sweep_with_bar(args, folder, grid_axes, {"overrides": args, "axes": grid_axes})
         _write_sweep_meta(
             folder / "meta.json",
             time.perf_counter() - started,
@@ -179,11 +197,8 @@ def sweep(
             {"overrides": args, "axes": grid_axes},
         )
         table = write_tables(results, folder, cfg.sweep.key, is_papers_push(cfg))
-    except KeyboardInterrupt:
-        err_console.print(
-            "camctl: sweep interrupted; rerun the same command to resume", highlight=False
-        )
-        raise typer.Exit(code=130) from None
+    except (KeyboardInterrupt, Terminated) as exc:
+        raise _interrupted("sweep interrupted; rerun the same command to resume", exc) from None
     except CamctlError as exc:
         raise _fail(exc) from None
     note = " (resumed)" if resumed else ""
@@ -194,8 +209,13 @@ def sweep(
     )
 
 
-def _sweep_with_bar(args: list[str], folder: Path, axes: dict[str, list[object]]) -> list[Any]:
-    """run_sweep with a progress bar on stderr, redrawn only when a trial or cell finishes."""
+def _sweep_with_bar(
+    args: list[str], folder: Path, axes: dict[str, list[object]], study: dict[str, object]
+) -> list[Any]:
+    """run_sweep with a progress bar on stderr, redrawn only when a trial or cell finishes.
+
+    meta.json records the attempt as running as soon as the folder is claimed.
+    """
     from camctl.sweep.runner import grid, run_sweep
 
     with Progress(
@@ -211,24 +231,37 @@ def _sweep_with_bar(args: list[str], folder: Path, axes: dict[str, list[object]]
         bar.refresh()
 
         def progress(event: str, cells: int, trials: int) -> None:
+            if event == "start":
+                _sweep_meta_started(folder / "meta.json", study)
             bar.update(task, completed=cells, description=f"{trials} trials", refresh=True)
 
         return run_sweep(args, folder, progress=progress, axes=axes)
 
 
-def _write_sweep_meta(path: Path, total_s: float, resumed: bool, study: dict[str, object]) -> None:
-    """meta.json of a sweep; a resumed sweep keeps the earlier runs' entries and adds its own.
+def _sweep_meta_started(path: Path, study: dict[str, object]) -> None:
+    """meta.json of a sweep attempt that starts: ``status: running``, the earlier attempts kept.
 
+    An earlier attempt still marked running was killed; it is kept as ``interrupted``.
     ``study`` (the overrides and axes the sweep was run with) is written at the top level.
     """
-    meta = run_meta({"total": total_s})
-    meta.update(study)
-    meta["resumed"] = resumed
     earlier: list[object] = []
     if path.is_file():
         previous = json.loads(path.read_text())
-        earlier = [*previous.pop("earlier_runs", []), previous]
-    meta["earlier_runs"] = earlier
+        earlier = previous.pop("earlier_runs", [])
+        if previous.get("status") == "running":
+            previous["status"] = "interrupted"
+        earlier.append(previous)
+    write_json(path, {**run_meta({}), **study, "status": "running", "earlier_runs": earlier})
+
+
+def _write_sweep_meta(path: Path, total_s: float, resumed: bool, study: dict[str, object]) -> None:
+    """meta.json of a sweep attempt that finished, after its earlier attempts."""
+    current = json.loads(path.read_text()) if path.is_file() else {}
+    meta = run_meta({"total": total_s})
+    meta.update(study)
+    meta["resumed"] = resumed
+    meta["status"] = "finished"
+    meta["earlier_runs"] = current.get("earlier_runs", [])
     write_json(path, meta)
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import platform
@@ -31,30 +32,79 @@ def default_run_dir(controller: str, root: Path = Path("outputs")) -> Path:
     return path
 
 
+def _alive(pid: int) -> bool:
+    """Whether a process of this id exists."""
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def _remove_stale_stagings(final: Path) -> None:
+    """Delete staging folders of ``final`` left by runs that were killed (their process is gone)."""
+    for stale in final.parent.glob(f".{final.name}.partial-*"):
+        pid = stale.name.rsplit("-", 1)[-1]
+        if pid.isdigit() and not _alive(int(pid)):
+            shutil.rmtree(stale, ignore_errors=True)
+
+
+def _make_parents(folder: Path, created: list[Path]) -> None:
+    """Create folder and its missing parents, recording each created one (deepest first)."""
+    for path in reversed([p for p in [folder, *folder.parents] if not p.exists()]):
+        path.mkdir()
+        created.insert(0, path)
+
+
+def _remove(staging: Path, created: list[Path]) -> None:
+    """Remove the staging folder and the (empty) parents created for it."""
+    shutil.rmtree(staging, ignore_errors=True)
+    for parent in created:
+        with contextlib.suppress(OSError):
+            parent.rmdir()
+
+
 @contextmanager
 def staged_dir(final: Path) -> Iterator[Path]:
     """Yield a temporary folder beside ``final``; rename it to ``final`` only on success.
 
+    On any failure, including SIGINT and (where the CLI turns it into an exception) SIGTERM,
+    the staging folder and the parents this created are removed; staging folders of earlier
+    runs that were killed outright (SIGKILL) are removed on the next run into the same place.
+
     Raises:
         OutputError: ``final`` exists and is not empty, or cannot be created.
     """
-    if final.exists() and (not final.is_dir() or any(final.iterdir())):
-        raise OutputError(f"--out {final}: exists and is not empty; choose a new folder")
     try:
-        final.parent.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
+        taken = final.exists() and (not final.is_dir() or any(final.iterdir()))
+    except OSError as exc:  # a name too long, a folder that cannot be read
         raise OutputError(f"--out {final}: cannot create it ({exc.strerror})") from exc
+    if taken:
+        what = "exists and is not empty" if final.is_dir() else "is not a folder"
+        raise OutputError(f"--out {final}: {what}; choose a new folder")
     staging = final.parent / f".{final.name}.partial-{os.getpid()}"
-    shutil.rmtree(staging, ignore_errors=True)
-    staging.mkdir()
+    created: list[Path] = []
+    try:
+        _make_parents(final.parent, created)
+        _remove_stale_stagings(final)
+        shutil.rmtree(staging, ignore_errors=True)
+        staging.mkdir()
+    except OSError as exc:
+        _remove(staging, created)
+        raise OutputError(f"--out {final}: cannot create it ({exc.strerror})") from exc
     try:
         yield staging
+        if final.exists():
+            final.rmdir()
+        staging.rename(final)
+    except OSError as exc:
+        _remove(staging, created)
+        raise OutputError(f"--out {final}: cannot write it ({exc.strerror})") from exc
     except BaseException:
-        shutil.rmtree(staging, ignore_errors=True)
+        _remove(staging, created)
         raise
-    if final.exists():
-        final.rmdir()
-    staging.rename(final)
 
 
 def _git_sha() -> str:

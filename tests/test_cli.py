@@ -1,5 +1,10 @@
 """Bad input gives one clear line naming the key, exit code 2, and no run folder."""
 
+import signal
+import subprocess
+import sys
+import time
+
 import pytest
 from typer.testing import CliRunner
 
@@ -115,3 +120,51 @@ def test_config_lists_the_groups_and_prints_the_resolved_configuration():
     assert cfg["controller"]["name"] == "qp_cam" and cfg["controller"]["cam"]["w_q"] == 0.0
     bad = runner.invoke(app, ["config", "push.force_n=-1"])
     assert bad.exit_code == 2 and "push.force_n: must be" in bad.stderr
+
+
+SHORT = ["push=none", "sim.duration_s=0.05", "-q"]
+
+
+@pytest.mark.parametrize(
+    ("out", "message"),
+    [
+        ("/proc/camctl-test", "cannot create it (No such file or directory)"),
+        ("x" * 300, "cannot create it (File name too long)"),
+        ("/dev/null", "is not a folder"),
+    ],
+)
+def test_an_output_that_cannot_be_made_is_one_line_exit_2(tmp_path, out, message):
+    target = out if out.startswith("/") else str(tmp_path / out)
+    result = runner.invoke(app, ["run", *SHORT, "--out", target])
+    assert result.exit_code == 2
+    assert message in result.output and "Traceback" not in result.output
+
+
+def test_a_failed_run_removes_the_parents_it_made_and_stale_stagings(tmp_path):
+    nested = tmp_path / "a" / "b" / "c"
+    result = runner.invoke(
+        app, ["run", *SHORT, "gains.joints.NoSuch_Joint=[1,1]", "--out", str(nested)]
+    )
+    assert result.exit_code == 2 and not (tmp_path / "a").exists()
+    stale = tmp_path / ".r.partial-999999999"  # a run killed with SIGKILL: its pid is gone
+    stale.mkdir()
+    assert runner.invoke(app, ["run", *SHORT, "--out", str(tmp_path / "r")]).exit_code == 0
+    assert not stale.exists() and (tmp_path / "r" / "metrics.csv").is_file()
+
+
+@pytest.mark.slow
+def test_sigterm_stops_a_run_with_one_line_and_leaves_nothing(tmp_path):
+    out = tmp_path / "a" / "run"
+    command = [sys.executable, "-m", "camctl.cli", "run", "push=none", "sim.duration_s=20"]
+    process = subprocess.Popen(
+        [*command, "-q", "--out", str(out)], stderr=subprocess.PIPE, text=True
+    )
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline and not any(tmp_path.rglob(".run.partial-*")):
+        time.sleep(0.1)
+    time.sleep(1.0)
+    process.send_signal(signal.SIGTERM)
+    _, stderr = process.communicate(timeout=30)
+    assert process.returncode == 143
+    assert stderr.strip() == "camctl: run interrupted; nothing was written"
+    assert list(tmp_path.iterdir()) == []

@@ -1,6 +1,7 @@
 """camctl sweep: tables, resumption after SIGINT / SIGKILL, the Dask executor."""
 
 import itertools
+import json
 import os
 import signal
 import subprocess
@@ -121,7 +122,7 @@ def _quick_sweep_command(folder):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGKILL])
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM, signal.SIGKILL])
 def test_a_killed_sweep_resumes_without_repeating_a_trial(reference, tmp_path, sig):
     table, _ = reference
     command = _quick_sweep_command(tmp_path)
@@ -135,7 +136,8 @@ def test_a_killed_sweep_resumes_without_repeating_a_trial(reference, tmp_path, s
             break
         time.sleep(0.2)
     os.killpg(process.pid, sig) if sig == signal.SIGKILL else process.send_signal(sig)
-    process.wait(timeout=60)
+    code = process.wait(timeout=60)
+    assert code == {signal.SIGINT: 130, signal.SIGTERM: 143, signal.SIGKILL: -9}[sig]
     done_before = len(pd.read_csv(trials))
     assert 0 < done_before
     finished = subprocess.run(command, capture_output=True, text=True, timeout=300)
@@ -143,6 +145,9 @@ def test_a_killed_sweep_resumes_without_repeating_a_trial(reference, tmp_path, s
     resumed = pd.read_csv(trials)
     assert not resumed.duplicated(["cell", "force_n"]).any()
     pd.testing.assert_frame_equal(pd.read_csv(tmp_path / "table.csv"), table)
+    meta = json.loads((tmp_path / "meta.json").read_text())
+    assert meta["status"] == "finished" and meta["resumed"]
+    assert [run["status"] for run in meta["earlier_runs"]] == ["interrupted"]
 
 
 def test_a_folder_of_another_sweep_is_refused(tmp_path):

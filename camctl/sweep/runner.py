@@ -103,8 +103,24 @@ def _claim(folder: Path, cfg: CamctlConfig, axes: dict[str, list[Any]]) -> None:
     path.write_text(signature)
 
 
+def _open_folder(folder: Path, cfg: CamctlConfig, axes: dict[str, list[Any]]) -> TrialLog:
+    """Create (or reopen) the sweep folder, claim it for this sweep; its trial log.
+
+    Raises:
+        OutputError: The folder cannot be created, is not a folder, or holds another sweep.
+    """
+    try:
+        if folder.exists() and not folder.is_dir():
+            raise OutputError(f"--out {folder}: is not a folder; choose a new one")
+        folder.mkdir(parents=True, exist_ok=True)
+        _claim(folder, cfg, axes)
+        return TrialLog(folder / "trials.csv", cfg.sweep.key)
+    except OSError as exc:
+        raise OutputError(f"--out {folder}: cannot create it ({exc.strerror})") from exc
+
+
 Progress = Callable[[str, int, int], None]
-"""progress(event, cells_done, trials_done), event one of "trial", "cell"."""
+"""progress(event, cells_done, trials_done); event: start (the folder is claimed), trial, cell."""
 
 
 class _CellRun:
@@ -174,15 +190,21 @@ def run_sweep(
         raise ConfigError(f"--axis {sw.key}", "is what the sweep searches (sweep.key); not an axis")
     for cell in cells:  # fail on a bad axis before any work is started
         load_config([*overrides, *cell.overrides])
-    folder.mkdir(parents=True, exist_ok=True)
-    _claim(folder, cfg, axes if axes is not None else sw.axes)
-    log = TrialLog(folder / "trials.csv", sw.key)
     own = executor is None
+    # The workers first: a scheduler that cannot be reached leaves no folder behind.
     pool = (
         executor
         if executor is not None
         else make_executor(sw.executor, sw.jobs, sw.scheduler, sw.retries)
     )
+    try:
+        log = _open_folder(folder, cfg, axes if axes is not None else sw.axes)
+    except BaseException:
+        if own:
+            pool.close()
+        raise
+    if progress is not None:
+        progress("start", 0, len(log.rows))
     runs = [
         _CellRun(
             cell,
