@@ -4,4 +4,8 @@ camctl reproduces Kim et al., "Humanoid Balance Control using Centroidal Angular
 on Hierarchical Quadratic Programming" (IROS 2022) on the 33-DoF humanoid TOCABI in MuJoCo.
 """
 
+from camctl.gl import guard_gl_backend
+
+guard_gl_backend()  # before anything imports MuJoCo
+
 __version__ = "0.1.0"

@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import math
+import os
 from collections import defaultdict
 from pathlib import Path
 
 import pandas as pd
 
+from camctl.gl import UNAVAILABLE as GL_UNAVAILABLE
 from camctl.report.atlas import atlas_frame, atlas_markdown, gain_figure, is_atlas, polar_figure
 from camctl.report.factors import factor_figure, factor_markdown, factor_table
 from camctl.report.figures import ablation_figure, cam_and_cp_figure, save, table_figure
@@ -35,6 +37,8 @@ def _snapshot_section(runs: list[Run], out: Path, force: float, written: list[Pa
     from camctl.report.snapshots import snapshot_strip
 
     name = f"snapshots_{force:.0f}n"
+    if os.environ.get(GL_UNAVAILABLE):
+        return [f"Snapshot strip skipped: {os.environ[GL_UNAVAILABLE]}.", ""]
     try:
         fig = snapshot_strip([(r, pd.read_csv(p)) for r, p in pairs])
     except Exception as exc:  # no OpenGL context: the rest of the report does not need one

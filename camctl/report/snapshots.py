@@ -6,6 +6,7 @@ Rendering uses MuJoCo's own renderer and needs an OpenGL context without a scree
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Sequence
 
 import matplotlib.pyplot as plt
@@ -34,7 +35,10 @@ def render_poses(
     camera.type = mujoco.mjtCamera.mjCAMERA_FREE
     camera.azimuth, camera.elevation, camera.distance = 90.0, -8.0, 2.6
     images = []
-    with mujoco.Renderer(model, size[0], size[1]) as renderer:
+    with warnings.catch_warnings():  # GLFW's "DISPLAY is missing": the error raised says so
+        warnings.filterwarnings("ignore", module="glfw")
+        renderer = mujoco.Renderer(model, size[0], size[1])
+    with renderer:
         for qpos in qpos_rows:
             data.qpos[:] = qpos
             mujoco.mj_forward(model, data)

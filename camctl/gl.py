@@ -1,0 +1,33 @@
+"""The OpenGL back-end MuJoCo is told to use (``MUJOCO_GL``), checked before MuJoCo is imported.
+
+MuJoCo loads the back-end named by ``MUJOCO_GL`` when it is imported, so with
+``MUJOCO_GL=osmesa`` and no libOSMesa every command would die at import, including those that
+render nothing. Only the report's snapshot strip renders; so when the named library is missing,
+the variable is dropped (MuJoCo then imports without an off-screen context), one line says why,
+and the strip is skipped with that reason.
+"""
+
+from __future__ import annotations
+
+import ctypes.util
+import os
+import sys
+
+LIBRARIES = {"osmesa": ("OSMesa", "libosmesa6"), "egl": ("EGL", "libegl1")}
+"""The library each off-screen back-end needs, and its Debian package."""
+UNAVAILABLE = "CAMCTL_GL_UNAVAILABLE"
+"""Set to the reason when ``MUJOCO_GL`` was dropped."""
+
+
+def guard_gl_backend() -> None:
+    """Drop ``MUJOCO_GL`` if it names an off-screen back-end whose library is not installed."""
+    backend = os.environ.get("MUJOCO_GL", "").lower()
+    if backend not in LIBRARIES:
+        return
+    library, package = LIBRARIES[backend]
+    if ctypes.util.find_library(library) is not None:
+        return
+    reason = f"MUJOCO_GL={backend} but lib{library} is not installed (Debian: {package})"
+    del os.environ["MUJOCO_GL"]
+    os.environ[UNAVAILABLE] = reason
+    print(f"camctl: {reason}; rendering is off", file=sys.stderr)
