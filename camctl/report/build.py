@@ -124,7 +124,8 @@ def build_report(folders: list[Path], out: Path) -> list[Path]:
         paper_runs = sorted((r for r in group if r.label in order), key=lambda r: order[r.label])
         if paper_runs:
             name = f"cam_cp_{force:.0f}n"
-            written += save(cam_and_cp_figure(paper_runs), out, name)
+            peaks = {c: v[0] for c, v in PAPER_FIG.get(force, {}).items()}
+            written += save(cam_and_cp_figure(paper_runs, peaks), out, name)
             md += [
                 f"## {force:.0f} N push{FIGURE_OF_FORCE.get(force, '')}",
                 "",
@@ -146,7 +147,8 @@ def build_report(folders: list[Path], out: Path) -> list[Path]:
                     else ("falls" if r.controller == "zmp_only" else "-")
                 )
                 ts = r.timeseries
-                window = ts[(ts["t_s"] >= 7.5) & (ts["t_s"] < 8.5)]
+                t0 = r.push_start_s
+                window = ts[(ts["t_s"] >= t0) & (ts["t_s"] < t0 + 1.0)]
                 min_cp = (
                     100 * float((window["cp_x_m"] - window["cp_ref_x_m"]).min())
                     if len(window)
@@ -161,11 +163,11 @@ def build_report(folders: list[Path], out: Path) -> list[Path]:
             md += _snapshot_section(paper_runs, out, force, written)
         ablation = sorted(
             (r for r in group if r.controller in ("qp_cam", "hqp_cam")),
-            key=lambda r: (r.controller != "hqp_cam", r.label),
+            key=lambda r: (r.controller != "hqp_cam", r.weight_ratio),
         )
         if len({r.label for r in ablation}) >= 3:
             name = f"weight_ratio_{force:.0f}n"
-            written += save(ablation_figure(ablation), out, name)
+            written += save(ablation_figure(ablation, PAPER_ABLATION), out, name)
             md += [
                 f"## QP weight ratio, {force:.0f} N",
                 "",

@@ -14,7 +14,6 @@ import pandas as pd
 from matplotlib.figure import Figure
 
 from camctl.report.folders import Run
-from camctl.sweep.table import PAPER_TABLE_I_N
 
 COLORS = {"hqp_cam": "#d62728", "qp_cam": "#1f77b4", "zmp_only": "#2ca02c", "reference": "black"}
 STYLE: dict[Any, Any] = {
@@ -31,8 +30,8 @@ def _push_span(ax: plt.Axes, run: Run) -> None:
     push = run.config["push"]
     if push["force_n"] > 0 and push["duration_s"] > 0:
         ax.axvspan(
-            push["start_s"],
-            push["start_s"] + push["duration_s"],
+            run.push_start_s,
+            run.push_start_s + push["duration_s"],
             color="#87ceeb",
             alpha=0.5,
             lw=0,
@@ -49,8 +48,16 @@ def save(fig: Figure, out: Path, name: str) -> list[Path]:
     return paths
 
 
-def cam_and_cp_figure(runs: Sequence[Run], window_s: tuple[float, float] = (7.0, 10.5)) -> Figure:
-    """(a) desired and commanded CAM y of the CAM controllers, (b) reference and measured CP x."""
+def cam_and_cp_figure(
+    runs: Sequence[Run], paper_peak_nms: dict[str, float] | None = None
+) -> Figure:
+    """(a) desired and commanded CAM y of the CAM controllers, (b) reference and measured CP x.
+
+    From 0.5 s before the push to 3 s after it; ``paper_peak_nms`` (controller -> the paper's
+    peak commanded CAM y) is drawn as a dash-dot line per controller.
+    """
+    start = runs[0].push_start_s if runs else 7.5
+    window_s = (start - 0.5, start + 3.0)
     with plt.rc_context(STYLE):
         fig, (ax_cam, ax_cp) = plt.subplots(2, 1, figsize=(6.4, 5.2), sharex=True)
         for run in runs:
@@ -90,20 +97,32 @@ def cam_and_cp_figure(runs: Sequence[Run], window_s: tuple[float, float] = (7.0,
             )
             _push_span(ax_cam, runs[0])
             _push_span(ax_cp, runs[0])
+        for controller, peak in (paper_peak_nms or {}).items():
+            if any(r.controller == controller for r in runs):
+                ax_cam.axhline(
+                    peak,
+                    ls="-.",
+                    lw=0.9,
+                    color=COLORS.get(controller),
+                    label=f"paper peak, {controller}",
+                )
         ax_cam.set_ylabel("CAM about y (N m s)")
         ax_cam.set_title("(a) desired and commanded centroidal angular momentum, y")
         ax_cp.set_ylabel("capture point x (cm)")
         ax_cp.set_xlabel("time (s)")
         ax_cp.set_title("(b) reference and measured capture point, x")
         ax_cp.set_ylim(bottom=max(ax_cp.get_ylim()[0], -40))
-        for ax in (ax_cam, ax_cp):
-            ax.legend(loc="best", ncol=2)
+        for ax in (ax_cam, ax_cp):  # beside the axes: no curve is hidden
+            ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
         fig.tight_layout()
     return fig
 
 
 def table_figure(table: pd.DataFrame) -> Figure:
-    """Max withstood force per controller and foot size, beside the paper's Table I."""
+    """Max withstood force per controller and foot size.
+
+    Beside it the paper's Table I, when the sweep is at the paper's push (``paper_n``).
+    """
     with plt.rc_context(STYLE):
         fig, ax = plt.subplots(figsize=(6.4, 3.4))
         scales = list(dict.fromkeys(table["robot.foot_scale"]))
@@ -119,25 +138,34 @@ def table_figure(table: pd.DataFrame) -> Figure:
                 color=COLORS.get(controller),
                 label=f"{controller} (camctl)",
             )
-            ax.scatter(
-                xs,
-                [PAPER_TABLE_I_N.get((controller, float(s)), float("nan")) for s in scales],
-                marker="_",
-                s=250,
-                color="black",
-                zorder=3,
-                label="paper" if i == 0 else None,
-            )
+            if "paper_n" in rows:
+                ax.scatter(
+                    xs,
+                    [rows.loc[s, "paper_n"] for s in scales],
+                    marker="_",
+                    s=250,
+                    color="black",
+                    zorder=3,
+                    label="paper, Table I" if i == 0 else None,
+                )
         ax.set_xticks(range(len(scales)), [f"foot x{s}" for s in scales])
         ax.set_ylabel("max withstood push (N)")
-        ax.set_title("Max -x push for 0.1 s from 7.5 s (Table I); black: the paper")
+        paper = "paper_n" in table
+        ax.set_title(
+            "Max -x push for 0.1 s from 7.5 s (Table I); black: the paper"
+            if paper
+            else "Max withstood push per controller and foot size"
+        )
         ax.legend(loc="upper right", ncol=2)
         fig.tight_layout()
     return fig
 
 
-def ablation_figure(runs: Sequence[Run]) -> Figure:
-    """Peak commanded CAM y and survival of the QP weight ratios against the HQP."""
+def ablation_figure(runs: Sequence[Run], paper_nms: dict[str, float] | None = None) -> Figure:
+    """Peak commanded CAM y and survival of the QP weight ratios against the HQP.
+
+    ``paper_nms`` (label -> the paper's peak) is drawn as a black marker on each bar.
+    """
     with plt.rc_context(STYLE):
         fig, ax = plt.subplots(figsize=(5.2, 3.2))
         labels = [r.label for r in runs]
@@ -154,6 +182,11 @@ def ablation_figure(runs: Sequence[Run]) -> Figure:
                 textcoords="offset points",
                 fontsize=8,
             )
+        paper = [(i, (paper_nms or {}).get(label)) for i, label in enumerate(labels)]
+        paper = [(i, v) for i, v in paper if v is not None]
+        if paper:
+            ax.plot(*zip(*paper, strict=True), "_", ms=18, mew=2, color="black", label="paper")
+            ax.legend(loc="lower right")
         ax.set_ylabel("peak commanded CAM y (N m s)")
         ax.set_title(
             f"QP weight ratio w_cam:w_init vs HQP, {runs[0].force_n:.0f} N push" if runs else ""

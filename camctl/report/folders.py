@@ -36,14 +36,24 @@ class Run:
     metrics: pd.Series
 
     @property
+    def weight_ratio(self) -> float:
+        """w_cam / w_init of the CAM QP (1 where there is none)."""
+        cam = self.config.get("controller", {}).get("cam", {})
+        return cam["w_cam"] / cam["w_init"] if cam.get("w_init") else 1.0
+
+    @property
     def label(self) -> str:
         """controller, with the QP weight ratio where it is not 1:1."""
-        cam = self.config.get("controller", {}).get("cam", {})
-        if self.controller == "qp_cam" and cam.get("w_init"):
-            ratio = cam["w_cam"] / cam["w_init"]
-            if abs(ratio - 1.0) > 1e-9:
-                return f"qp_cam {ratio:g}:1"
+        if self.controller == "qp_cam" and abs(self.weight_ratio - 1.0) > 1e-9:
+            return f"qp_cam {self.weight_ratio:g}:1"
         return self.controller
+
+    @property
+    def push_start_s(self) -> float:
+        """The push onset (s) as the trial resolved it (older runs: ``push.start_s``)."""
+        if "push_start_s" in self.metrics and pd.notna(self.metrics["push_start_s"]):
+            return float(self.metrics["push_start_s"])
+        return float(self.config["push"]["start_s"])
 
 
 def find_folders(paths: list[Path]) -> tuple[list[Run], list[Path]]:
