@@ -13,11 +13,11 @@ import pandas as pd
 import typer
 import yaml
 from rich.console import Console
-from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 from rich.table import Table
 
 from camctl.config import load_config, reject_repeats, to_yaml
 from camctl.errors import CamctlError, ConfigError
+from camctl.progress_display import ProgressDisplay
 from camctl.run_folder import default_run_dir, run_meta, staged_dir, write_json
 from camctl.trial import run_trial
 
@@ -32,9 +32,11 @@ app = typer.Typer(
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
+    rich_markup_mode=None,  # plain help: no type metavars, no box wrapped at 80 columns
+    context_settings={"max_content_width": 100, "terminal_width": 100},
 )
-err_console = Console(stderr=True)
-console = Console()
+err_console = Console(stderr=True, soft_wrap=True)  # one line per message, also in a log
+console = Console(soft_wrap=True)
 
 OverridesArg = Annotated[
     list[str] | None,
@@ -79,7 +81,7 @@ def run(
             "--out", help="Run folder to create (default: outputs/run-<time>-<controller>)."
         ),
     ] = None,
-    quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar.")] = False,
+    quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress.")] = False,
 ) -> None:
     """Run one headless 2 kHz MuJoCo trial and write its run folder.
 
@@ -94,20 +96,8 @@ def run(
         cfg = load_config(overrides or [])
         folder = out if out is not None else default_run_dir(cfg.controller.name)
         with staged_dir(folder) as staging:
-            with Progress(
-                TextColumn("[bold]trial[/] {task.description}"),
-                BarColumn(),
-                TextColumn("{task.percentage:>3.0f}%"),
-                TimeRemainingColumn(),
-                console=err_console,
-                disable=quiet,
-                transient=True,
-                auto_refresh=False,  # redrawn between ticks, never from a thread inside one
-            ) as bar:
-                task = bar.add_task(cfg.controller.name, total=1.0)
-                result = run_trial(
-                    cfg, progress=lambda f: bar.update(task, completed=f, refresh=True)
-                )
+            with ProgressDisplay(err_console, "trial", 1.0, "%", quiet) as bar:
+                result = run_trial(cfg, progress=lambda f: bar.update(f, cfg.controller.name))
             (staging / "config.yaml").write_text(to_yaml(cfg))
             result.timeseries.to_csv(staging / "timeseries.csv", index=False, float_format="%.6g")
             pd.DataFrame([result.metrics]).to_csv(staging / "metrics.csv", index=False)
@@ -162,13 +152,19 @@ def sweep(
         list[str] | None,
         typer.Option("--axis", help="KEY=V1,V2,... ; repeat for more axes; replaces sweep.axes."),
     ] = None,
+    quiet: Annotated[
+        bool, typer.Option("--quiet", "-q", help="No progress (the table is still printed).")
+    ] = False,
 ) -> None:
-    """Max survived push force for every cell of a grid (default: the paper's Table I).
+    """The largest survived push (sweep.key, the force by default) in every cell of a grid.
+
+    The default grid is the paper's Table I; conf/sweep/atlas.yaml is the push atlas.
 
     Writes trials.csv (every trial, appended as it finishes), table.csv and table.md; a killed
     sweep resumes when rerun into the same folder. Axes: sweep.axes in conf/sweep/.
 
     Example: camctl sweep --out outputs/table1 --jobs 2
+
     Example: camctl sweep controller=hqp_cam --axis push.duration_s=0.05,0.1,0.2
     """
     from camctl.sweep.table import is_papers_push, write_tables
@@ -189,7 +185,8 @@ def sweep(
         resumed = (folder / "trials.csv").is_file()
         grid_axes = axes if axes is not None else cfg.sweep.axes
         started = time.perf_counter()
-        results = _sweep_with_bar(args, folder, grid_axes, {"overrides": args, "axes": grid_axes})
+        study = {"overrides": args, "axes": grid_axes}
+        results = _sweep_with_bar(args, folder, grid_axes, study, quiet)
         _write_sweep_meta(
             folder / "meta.json",
             time.perf_counter() - started,
@@ -210,30 +207,24 @@ def sweep(
 
 
 def _sweep_with_bar(
-    args: list[str], folder: Path, axes: dict[str, list[object]], study: dict[str, object]
+    args: list[str],
+    folder: Path,
+    axes: dict[str, list[object]],
+    study: dict[str, object],
+    quiet: bool,
 ) -> list[Any]:
-    """run_sweep with a progress bar on stderr, redrawn only when a trial or cell finishes.
+    """run_sweep with its progress on stderr, redrawn only when a trial or cell finishes.
 
     meta.json records the attempt as running as soon as the folder is claimed.
     """
     from camctl.sweep.runner import grid, run_sweep
 
-    with Progress(
-        TextColumn("[bold]sweep[/] {task.description}"),
-        BarColumn(),
-        TextColumn("{task.completed}/{task.total} cells"),
-        TimeRemainingColumn(),
-        console=err_console,
-        transient=True,
-        auto_refresh=False,  # redrawn when a trial finishes; no thread beside the workers
-    ) as bar:
-        task = bar.add_task("starting", total=len(grid(axes)))
-        bar.refresh()
+    with ProgressDisplay(err_console, "sweep", len(grid(axes)), "cells", quiet) as bar:
 
         def progress(event: str, cells: int, trials: int) -> None:
             if event == "start":
                 _sweep_meta_started(folder / "meta.json", study)
-            bar.update(task, completed=cells, description=f"{trials} trials", refresh=True)
+            bar.update(cells, f"{trials} trials")
 
         return run_sweep(args, folder, progress=progress, axes=axes)
 

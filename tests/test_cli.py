@@ -168,3 +168,18 @@ def test_sigterm_stops_a_run_with_one_line_and_leaves_nothing(tmp_path):
     assert process.returncode == 143
     assert stderr.strip() == "camctl: run interrupted; nothing was written"
     assert list(tmp_path.iterdir()) == []
+
+
+def test_progress_in_a_log_is_plain_lines_and_quiet_is_silent(tmp_path, monkeypatch):
+    import camctl.progress_display as progress_display
+
+    monkeypatch.setattr(progress_display, "PLAIN_EVERY_S", 0.0)
+    result = runner.invoke(
+        app, ["run", "push=none", "sim.duration_s=0.2", "--out", str(tmp_path / "a")]
+    )
+    assert result.exit_code == 0
+    lines = [line for line in result.output.splitlines() if line.startswith("trial: ")]
+    assert lines and all(line.endswith("%, hqp_cam") for line in lines)  # no bar, no escapes
+    quiet = runner.invoke(app, ["run", *SHORT, "--out", str(tmp_path / "b")])
+    assert not [line for line in quiet.output.splitlines() if line.startswith("trial: ")]
+    assert "<bool>" not in runner.invoke(app, ["sweep", "--help"]).output
