@@ -1,9 +1,11 @@
 """camctl sweep: tables, resumption after SIGINT / SIGKILL, the Dask executor."""
 
+import contextlib
 import itertools
 import json
 import os
 import signal
+import socket
 import subprocess
 import sys
 import time
@@ -335,3 +337,64 @@ def test_a_sweep_resumes_on_other_workers_without_running_a_trial_again(tmp_path
     )
     assert [r.search.max_survived for r in again] == [r.search.max_survived for r in first]
     assert [r.search.max_survived for r in again] == [1234.0, 517.0]
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _dask(*args: str) -> subprocess.Popen:
+    """A Dask command-line process (scheduler or worker) in its own process group."""
+    return subprocess.Popen(
+        [sys.executable, "-m", *args, "--no-dashboard"],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
+
+
+@pytest.mark.slow
+def test_a_dask_cluster_over_tcp_loses_no_trial_when_a_worker_dies(reference, tmp_path):
+    """A scheduler and two workers as separate processes on 127.0.0.1, as the README starts
+    them; one worker is killed mid-sweep: same table as the local executor, no trial twice."""
+    distributed = pytest.importorskip("dask.distributed")
+    table, _ = reference
+    address = f"tcp://127.0.0.1:{_free_port()}"
+    scheduler = _dask(
+        "distributed.cli.dask_scheduler", "--host", "127.0.0.1", "--port", address.rsplit(":", 1)[1]
+    )
+    workers = [_dask("distributed.cli.dask_worker", address, "--nthreads", "1") for _ in range(2)]
+    try:
+        with distributed.Client(address, timeout="60s") as client:
+            client.wait_for_workers(2, timeout=60)
+        command = [
+            *_quick_sweep_command(tmp_path)[:-4],
+            "--executor",
+            "dask",
+            "--scheduler",
+            address,
+            "--out",
+            str(tmp_path),
+        ]
+        sweep = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        trials = tmp_path / "trials.csv"
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and not (
+            trials.is_file() and len(trials.read_text().splitlines()) > 4
+        ):
+            time.sleep(0.1)
+        assert sweep.poll() is None  # mid-sweep
+        os.killpg(workers[0].pid, signal.SIGKILL)  # the nanny and its worker
+        _, stderr = sweep.communicate(timeout=300)
+        assert sweep.returncode == 0, stderr
+    finally:
+        for process in (*workers, scheduler):
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(process.pid, signal.SIGKILL)
+    done = pd.read_csv(tmp_path / "trials.csv")
+    assert not done.duplicated(["cell", "force_n"]).any()
+    pd.testing.assert_frame_equal(
+        pd.read_csv(tmp_path / "table.csv").drop(columns="trials"), table.drop(columns="trials")
+    )
