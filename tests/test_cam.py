@@ -190,3 +190,19 @@ def test_the_authors_a_cam_is_larger_in_the_waist_pitch_column_as_the_fact_sheet
     assert authors._A[1, waist] == pytest.approx(4.50, abs=0.01)  # fact sheet: 4.50 vs 4.31
     carries = np.abs(upper._A[1]) > 1e-3  # every column but waist roll's, which is ~0 in y
     np.testing.assert_allclose(authors._A[1, carries] / upper._A[1, carries], 1.045, atol=0.002)
+
+
+def test_a_new_variant_is_a_level_builder_as_the_readme_shows(robot):
+    """The README's HQP-CAM without the posture regulariser: a function, nothing else."""
+
+    def levels(tasks, params):
+        return [[tasks.cam(params.w_cam, params.eps_max_nms)], [tasks.pose_return]]
+
+    variant = type("Variant", (), {"levels": staticmethod(levels)})
+    upper, state = make_upper(robot, variant)
+    h_des = np.array([0.5, -5.0])
+    upper.update(state, h_des, JointCommand.zeros(robot.joints.n))
+    # Level 2 (the pose return) moves the CAM by at most the tolerance this builder gave.
+    assert upper.tolerance == upper.params.eps_max_nms == 0.4
+    assert np.all(np.abs(upper.cam_cmd - h_des) <= 0.4 + 1e-9)
+    assert np.abs(upper.cam_cmd - h_des).max() > 0.1  # and it does use it

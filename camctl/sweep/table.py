@@ -111,7 +111,8 @@ def write_tables(
             grid[f"foot x{s}"] = column
         lines.append(pd.DataFrame(grid).to_markdown(index=False))
     else:
-        lines.append(df.to_markdown(index=False, floatfmt=".4g"))
+        shown = df.dropna(axis=1, how="all")  # e.g. the CAM metrics of a sweep without CAM
+        lines.append(shown.to_markdown(index=False, floatfmt=".4g"))
     lines += [
         "",
         f"The largest {key} survived, to the sweep's resolution"
