@@ -8,7 +8,7 @@ contact-consistent gravity compensation. The upper body (the CAM variant) is giv
 from __future__ import annotations
 
 import math
-import time
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
@@ -21,6 +21,7 @@ from camctl.balance.zmp_control import ZmpController, ZmpParams
 from camctl.robot.model import Robot
 from camctl.sim.pd import JointCommand
 from camctl.sim.sensors import GRAVITY_MPS2, RobotState, Sensors
+from camctl.stage_clock import StageClock
 from camctl.walking.pattern import DOUBLE_SUPPORT, WalkingParams, WalkingPattern, build_pattern
 from camctl.walking.support_frame import SupportFrame
 from camctl.walking.swing import smoothstep
@@ -66,6 +67,27 @@ class HoldPose:
     def metrics(self) -> dict[str, float]:
         """No metrics."""
         return {}
+
+
+@dataclass(frozen=True, slots=True)
+class PlanFrame:
+    """This tick's place in the walking plan.
+
+    Attributes:
+        k: Tick index into the pattern.
+        support: Support foot (0 left, 1 right) or DOUBLE_SUPPORT.
+        stance: Support foot of the current step.
+        feet: Planned ankle targets (2 feet x 3), plan coordinates (m).
+        offset_m: Plan coordinates -> world: world = plan + offset (m, x and y).
+        com: The measured CoM in plan coordinates (m, x and y).
+    """
+
+    k: int
+    support: int
+    stance: int
+    feet: np.ndarray
+    offset_m: np.ndarray
+    com: np.ndarray
 
 
 class WalkingController:
@@ -180,10 +202,9 @@ class WalkingController:
         self._share = np.zeros(2)
         self._com_plan = np.zeros(2)
         self.support_frame = SupportFrame(round(support_switch_blend_s / dt_s))
-        self.walking_s = 0.0
-        """Wall time in the pattern, support frame, pelvis target and leg IK (s)."""
-        self.balance_s = 0.0
-        """Wall time in CP feedback, Algorithm 1, the ZMP controller, gravity compensation (s)."""
+        self.clock = StageClock("walking", "balance")
+        """Wall time (s) in walking (plan frame, pelvis target, leg IK) and in balance (CP
+        feedback, Algorithm 1, the ZMP controller, gravity compensation)."""
 
     def reset(self, state: RobotState) -> None:
         """Build the walking pattern from the first measured state."""
@@ -203,37 +224,54 @@ class WalkingController:
         self.pelvis_pitch_rad = 0.0
 
     def update(self, state: RobotState) -> JointCommand:
-        """One control tick."""
-        clock = time.perf_counter
-        t0 = clock()
+        """One control tick: the design's steps 3-9, each block timed by the stage clock."""
         pat = self.pattern
         assert pat is not None, "reset() builds the pattern before the first update"
-        k = min(self.tick, len(pat.support) - 1)
-        cmd = self.command
-        support = int(pat.support[k])
+        run = self.clock.run
+        frame = run("walking", self._plan_frame, state, min(self.tick, len(pat.support) - 1))
+        h_des_nms = run("balance", self._balance, state, frame)
+        run("walking", self._leg_targets, state, frame)
+        self.upper_body.update(state, h_des_nms, self.command)
+        if self.gravity is not None:
+            run("balance", self._gravity_torques, frame)
+        self.tick += 1
+        return self.command
+
+    def _plan_frame(self, state: RobotState, k: int) -> PlanFrame:
+        """Step 3: this tick's plan references and the measured CoM in plan coordinates.
+
+        Plan coordinates are the world translated by the support frame's offset (the measured
+        stance ankle against the planned one, ``walking/support_frame.py``).
+        """
+        pat = self.pattern
+        assert pat is not None
         stance = int(pat.step_support[k])
         feet = pat.feet_m[k]
-        # Measured positions in plan coordinates, relative to the real stance foot.
         offset = self.support_frame.update(
             stance, state.sole_pos_in_world_m[stance, :2], feet[stance, :2]
         )
         com = self._com_plan
         np.subtract(state.com_in_world_m[:2], offset, out=com)
-        cmd.cp_ref_in_world_m[:] = pat.cp_ref_m[k] + offset
+        self.command.cp_ref_in_world_m[:] = pat.cp_ref_m[k] + offset
+        return PlanFrame(k, int(pat.support[k]), stance, feet, offset, com)
 
-        t1 = clock()
-        # CP feedback and Algorithm 1. The damping limit takes the measured ZMP relative to the
-        # stance ankle in x (the authors' support frame) and to the reference ZMP in y, where in
-        # double support the reference lies between the feet, far from either ankle's box.
+    def _balance(self, state: RobotState, frame: PlanFrame) -> np.ndarray:
+        """Steps 4-6: CP feedback, Algorithm 1 and the ZMP controller; returns h_des (N m s).
+
+        The damping limit takes the measured ZMP relative to the stance ankle in x (the
+        authors' support frame) and to the reference ZMP in y, where in double support the
+        reference lies between the feet, far from either ankle's box. The ZMP controller reads
+        the measured ground-reaction moments about each sole point or F/T site
+        (``balance.zmp.admittance_moment_point``).
+        """
+        pat, k, feet, stance, com = self.pattern, frame.k, frame.feet, frame.stance, frame.com
+        assert pat is not None
         dp_c = self.cp.update(com, state.com_vel_in_world_m_s[:2], pat.cp_ref_m[k])
-        zmp_rel = state.zmp_in_world_m[:2] - offset
+        zmp_rel = state.zmp_in_world_m[:2] - frame.offset_m
         zmp_rel[0] -= feet[stance, 0]
         zmp_rel[1] -= pat.zmp_ref_plain_m[k, 1]
         out = self.cmp.update(dp_c, zmp_rel)
         self.zmp_des_m[:] = pat.zmp_ref_plain_m[k] + out.dp_z_m
-
-        # ZMP controller from the measured ground-reaction moments (about each sole point or
-        # F/T site, balance.zmp.admittance_moment_point).
         com_rel = self._com_rel
         com_rel[0] = com[0] - feet[stance, 0]
         com_rel[1] = com[1] - 0.5 * (feet[0, 1] + feet[1, 1])
@@ -241,7 +279,7 @@ class WalkingController:
             self.zmp_des_m,
             out.dp_z_m,
             float(pat.alpha[k]),
-            support,
+            frame.support,
             feet[:, :2],
             state.fz_n,
             state.moment_at_sole_nm if self._moment_at_sole else state.moment_at_ft_nm,
@@ -249,31 +287,35 @@ class WalkingController:
             pat.com_vel_ref_m_s[k],
             float(com[1]),
         )
+        return out.h_des_nms
 
-        t2 = clock()
-        # Pelvis target: per-tick kinematic CoM feedback, constant height, IMU pitch feedback.
+    def _leg_targets(self, state: RobotState, frame: PlanFrame) -> None:
+        """Step 7: the pelvis target and the leg joints from closed-form IK, ankle torques.
+
+        Pelvis: per-tick kinematic CoM feedback, constant height, IMU pitch feedback. IK on
+        Python floats: hip = pelvis + R_pelvis offset; foot orientation Ry(pitch) Rx(roll).
+        """
+        pat, zmp, cmd = self.pattern, self.zmp, self.command
+        assert pat is not None
         rot_base = state.base_rot_in_world
         pitch_meas = math.atan2(-rot_base[2, 0], rot_base[2, 2])
         pitch = self.pelvis_pitch_rad + self.dt * self.pelvis_pitch_gain * (-pitch_meas)
         pitch = min(max(pitch, -PELVIS_PITCH_LIMIT_RAD), PELVIS_PITCH_LIMIT_RAD)
         self.pelvis_pitch_rad = pitch
-        zmp = self.zmp
         pelvis_xy = (
             state.base_pos_in_world_m[:2]
-            - offset
-            + self.com_feedback_gain * (pat.com_ref_m[k] - zmp.com_shift_m - com)
+            - frame.offset_m
+            + self.com_feedback_gain * (pat.com_ref_m[frame.k] - zmp.com_shift_m - frame.com)
         )
         p_x, p_y = pelvis_xy.tolist()
         p_z = self.ground_ankle_z_m + self.pelvis_height_m
         c_p, s_p = math.cos(pitch), math.sin(pitch)
         rot_pelvis = ((c_p, 0.0, s_p), (0.0, 1.0, 0.0), (-s_p, 0.0, c_p))
-
-        # Leg IK on floats: hip = pelvis + R_pelvis offset; foot = Ry(pitch) Rx(roll).
         q_legs: list[float] = []
         lift = 0.5 * zmp.height_offset_m
         for (o_x, o_y, o_z), (a_x, a_y, a_z), sign, f_pitch, f_roll in zip(
             self.hip_offset,
-            feet.tolist(),
+            frame.feet.tolist(),
             (-1.0, 1.0),
             zmp.foot_pitch_rad.tolist(),
             zmp.foot_roll_rad.tolist(),
@@ -295,20 +337,16 @@ class WalkingController:
         cmd.tau_ff_nm[:] = 0.0
         cmd.tau_ff_nm[self.ankle_joints] = zmp.ankle_torque_nm.ravel()
 
-        t3 = clock()
-        self.upper_body.update(state, out.h_des_nms, cmd)
-        t4 = clock()
-        if self.gravity is not None:
-            share = self._share
-            share[0], share[1] = pat.alpha[k], 1.0 - pat.alpha[k]
-            if support != DOUBLE_SUPPORT:
-                share[:] = 0.0
-                share[support] = 1.0
-            cmd.tau_ff_nm += self.gravity.compute(self.sensors.pin_data, share)
-        self.walking_s += (t1 - t0) + (t3 - t2)
-        self.balance_s += (t2 - t1) + (clock() - t4)
-        self.tick += 1
-        return cmd
+    def _gravity_torques(self, frame: PlanFrame) -> None:
+        """Step 9: contact-consistent gravity torques, the weight shared as the plan says."""
+        pat = self.pattern
+        assert pat is not None and self.gravity is not None
+        share = self._share
+        share[0], share[1] = pat.alpha[frame.k], 1.0 - pat.alpha[frame.k]
+        if frame.support != DOUBLE_SUPPORT:
+            share[:] = 0.0
+            share[frame.support] = 1.0
+        self.command.tau_ff_nm += self.gravity.compute(self.sensors.pin_data, share)
 
     def log_values(self, out: np.ndarray) -> None:
         """The controller's time-series columns."""
@@ -333,8 +371,8 @@ class WalkingController:
     def metrics(self) -> dict[str, float]:
         """Wall time spent in walking and in balance over the trial (s), and the upper body's."""
         return {
-            "walking_s": self.walking_s,
-            "balance_s": self.balance_s,
+            "walking_s": self.clock.seconds["walking"],
+            "balance_s": self.clock.seconds["balance"],
             **self.upper_body.metrics(),
         }
 
