@@ -1,37 +1,33 @@
 """The CP-feedback walking controller of the paper's Fig. 2, with a pluggable upper body.
 
-One tick: CP feedback -> Algorithm 1 -> ZMP controller -> pelvis target -> leg IK, plus
-contact-consistent gravity compensation. The upper body (the CAM variant) is given by an
+One tick (``WalkingController.update``): plan frame -> CP feedback, Algorithm 1, ZMP controller
+-> pelvis target and leg IK (``balance/leg_targets.py``) -> upper body -> contact-consistent
+gravity compensation. The upper body (the CAM variant) is given by an
 ``UpperBody``; ``zmp_only`` holds the initial pose.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 
-from camctl.balance.cmp import CmpDecomposer, CmpOutput, CmpParams
-from camctl.balance.cp_feedback import CpFeedback
+from camctl.balance.balance_step import BalanceStep
 from camctl.balance.gravity import GravityCompensation
-from camctl.balance.leg_ik import leg_ik
-from camctl.balance.zmp_control import ZmpController, ZmpParams
+from camctl.balance.leg_targets import LegTargets
 from camctl.robot.model import Robot
 from camctl.sim.pd import JointCommand
 from camctl.sim.sensors import GRAVITY_MPS2, RobotState, Sensors
 from camctl.stage_clock import StageClock
 from camctl.walking.pattern import DOUBLE_SUPPORT, WalkingParams, WalkingPattern, build_pattern
-from camctl.walking.support_frame import SupportFrame
-from camctl.walking.swing import smoothstep
+from camctl.walking.support_frame import PlanFrame, SupportFrame
 
 if TYPE_CHECKING:
     from camctl.config import CamctlConfig
+    from camctl.schema import BalanceConfig
 
 LEG_NAMES = ("HipYaw", "HipRoll", "HipPitch", "Knee", "AnklePitch", "AnkleRoll")
-PELVIS_PITCH_LIMIT_RAD = math.radians(5.0)
-"""Clip of the integrated pelvis pitch target."""
 
 
 class UpperBody(Protocol):
@@ -69,27 +65,6 @@ class HoldPose:
         return {}
 
 
-@dataclass(frozen=True, slots=True)
-class PlanFrame:
-    """This tick's place in the walking plan.
-
-    Attributes:
-        k: Tick index into the pattern.
-        support: Support foot (0 left, 1 right) or DOUBLE_SUPPORT.
-        stance: Support foot of the current step.
-        feet: Planned ankle targets (2 feet x 3), plan coordinates (m).
-        offset_m: Plan coordinates -> world: world = plan + offset (m, x and y).
-        com: The measured CoM in plan coordinates (m, x and y).
-    """
-
-    k: int
-    support: int
-    stance: int
-    feet: np.ndarray
-    offset_m: np.ndarray
-    com: np.ndarray
-
-
 class WalkingController:
     """In-place walking with CP feedback, CMP decomposition and ZMP control.
 
@@ -97,22 +72,12 @@ class WalkingController:
         robot: The loaded robot.
         sensors: The trial's sensors (their Pinocchio state is reused for gravity compensation).
         walking: Walking-pattern parameters.
-        cmp: Algorithm 1 parameters.
-        zmp: ZMP-controller parameters.
+        balance: CP feedback, Algorithm 1, the ZMP controller, the pelvis target and leg IK.
         foot_scale: Scale of the soles, for the support margin.
-        cp_gain: CP feedback gain (1 - k_p / omega) for x and y.
-        cp_velocity_cutoff_hz: CoM-velocity low-pass for the measured CP.
-        com_feedback_gain: Pelvis target = measured pelvis + gain (c_ref - shift - c).
-        pelvis_height_m: Pelvis height above the support ankle.
-        pelvis_pitch_gain: IMU pitch feedback of the pelvis target (1/s).
         q_init_rad: Initial joint targets (actuator order).
         n_ticks: Ticks of the trial.
         dt_s: Tick.
-        thigh_m: Hip-to-knee length.
-        shank_m: Knee-to-ankle length.
         gravity_compensation: Add contact-consistent gravity torques.
-        leg_blend_s: Time over which the leg targets blend from the initial joints to the IK.
-        support_switch_blend_s: Blend of the support-frame offset when the stance foot changes.
         upper_body: The upper-body policy.
     """
 
@@ -144,22 +109,12 @@ class WalkingController:
         robot: Robot,
         sensors: Sensors,
         walking: WalkingParams,
-        cmp: CmpParams,
-        zmp: ZmpParams,
+        balance: BalanceConfig,
         foot_scale: float,
-        cp_gain: tuple[float, float],
-        cp_velocity_cutoff_hz: float,
-        com_feedback_gain: float,
-        pelvis_height_m: float,
-        pelvis_pitch_gain: float,
         q_init_rad: np.ndarray,
         n_ticks: int,
         dt_s: float,
-        thigh_m: float,
-        shank_m: float,
         gravity_compensation: bool,
-        leg_blend_s: float,
-        support_switch_blend_s: float,
         upper_body: UpperBody,
     ) -> None:
         self.robot = robot
@@ -172,36 +127,34 @@ class WalkingController:
         self.leg_joints = np.concatenate(legs)
         # Ankle pitch and roll of each foot, in the order of ZmpController.ankle_torque_nm.
         self.ankle_joints = np.array([legs[0][4], legs[0][5], legs[1][4], legs[1][5]])
-        m = robot.mj_model
-        self.hip_offset = [tuple(m.body(f"{s}_HipRoll_Link").pos.tolist()) for s in ("L", "R")]
-        self.thigh_m, self.shank_m = thigh_m, shank_m
-        self.cp = CpFeedback(np.array(cp_gain), 1.0, cp_velocity_cutoff_hz, dt_s)
-        self.cmp = CmpDecomposer(cmp, foot_scale, robot.mass_kg, GRAVITY_MPS2, dt_s)
-        self.zmp = ZmpController(zmp, robot.mass_kg, GRAVITY_MPS2, dt_s)
-        self._moment_at_sole = zmp.admittance_moment_point == "sole"
+        b = balance
+        self.balance = BalanceStep(b, foot_scale, robot.mass_kg, dt_s)
         self.gravity = (
             GravityCompensation(robot.pin_model, robot.sole_frames, jm.pin_v)
             if gravity_compensation
             else None
         )
-        self.com_feedback_gain = com_feedback_gain
-        self.pelvis_height_m = pelvis_height_m
-        self.pelvis_pitch_gain = pelvis_pitch_gain
-        self.leg_blend_ticks = max(1, round(leg_blend_s / dt_s))
+        m = robot.mj_model
+        self.legs = LegTargets(
+            [tuple(m.body(f"{s}_HipRoll_Link").pos.tolist()) for s in ("L", "R")],
+            b.thigh_m,
+            b.shank_m,
+            b.com_feedback_gain,
+            b.pelvis_height_m,
+            b.pelvis_pitch_gain_per_s,
+            dt_s,
+            max(1, round(b.leg_blend_s / dt_s)),
+        )
+        self.legs.reset(q_init_rad[self.leg_joints], 0.0)
         self.upper_body = upper_body
         self.log_columns = self.walker_columns + upper_body.log_columns
         self.command = JointCommand.zeros(jm.n)
         self.command.q_des_rad[:] = q_init_rad
-        self.q_start_legs = q_init_rad[self.leg_joints].copy()
         self.pattern: WalkingPattern | None = None
         self.tick = 0
-        self.pelvis_pitch_rad = 0.0
-        self.cmp_out: CmpOutput = self.cmp.out
-        self.zmp_des_m = np.zeros(2)
-        self._com_rel = np.zeros(2)
         self._share = np.zeros(2)
         self._com_plan = np.zeros(2)
-        self.support_frame = SupportFrame(round(support_switch_blend_s / dt_s))
+        self.support_frame = SupportFrame(round(b.support_switch_blend_s / dt_s))
         self.clock = StageClock("walking", "balance")
         """Wall time (s) in walking (plan frame, pelvis target, leg IK) and in balance (CP
         feedback, Algorithm 1, the ZMP controller, gravity compensation)."""
@@ -213,15 +166,10 @@ class WalkingController:
         com = state.com_in_world_m
         omega = math.sqrt(GRAVITY_MPS2 / (com[2] - ankles[:, 2].mean()))
         self.pattern = build_pattern(self.walking, self.n_ticks + 1, self.dt, ankles, com, omega)
-        self.cp.omega_rad_s = omega
-        self.cp.reset(state.com_vel_in_world_m_s[:2])
-        self.cmp.reset()
-        self.zmp.reset()
+        self.balance.reset(omega, state.com_vel_in_world_m_s[:2])
         self.support_frame.reset()
-        self.q_start_legs = state.q_rad[self.leg_joints].copy()
-        self.ground_ankle_z_m = float(ankles[:, 2].mean())
+        self.legs.reset(state.q_rad[self.leg_joints], float(ankles[:, 2].mean()))
         self.tick = 0
-        self.pelvis_pitch_rad = 0.0
 
     def update(self, state: RobotState) -> JointCommand:
         """One control tick: the design's steps 3-9, each block timed by the stage clock."""
@@ -229,7 +177,7 @@ class WalkingController:
         assert pat is not None, "reset() builds the pattern before the first update"
         run = self.clock.run
         frame = run("walking", self._plan_frame, state, min(self.tick, len(pat.support) - 1))
-        h_des_nms = run("balance", self._balance, state, frame)
+        h_des_nms = run("balance", self.balance.update, state, frame, pat)
         run("walking", self._leg_targets, state, frame)
         self.upper_body.update(state, h_des_nms, self.command)
         if self.gravity is not None:
@@ -255,87 +203,21 @@ class WalkingController:
         self.command.cp_ref_in_world_m[:] = pat.cp_ref_m[k] + offset
         return PlanFrame(k, int(pat.support[k]), stance, feet, offset, com)
 
-    def _balance(self, state: RobotState, frame: PlanFrame) -> np.ndarray:
-        """Steps 4-6: CP feedback, Algorithm 1 and the ZMP controller; returns h_des (N m s).
-
-        The damping limit takes the measured ZMP relative to the stance ankle in x (the
-        authors' support frame) and to the reference ZMP in y, where in double support the
-        reference lies between the feet, far from either ankle's box. The ZMP controller reads
-        the measured ground-reaction moments about each sole point or F/T site
-        (``balance.zmp.admittance_moment_point``).
-        """
-        pat, k, feet, stance, com = self.pattern, frame.k, frame.feet, frame.stance, frame.com
-        assert pat is not None
-        dp_c = self.cp.update(com, state.com_vel_in_world_m_s[:2], pat.cp_ref_m[k])
-        zmp_rel = state.zmp_in_world_m[:2] - frame.offset_m
-        zmp_rel[0] -= feet[stance, 0]
-        zmp_rel[1] -= pat.zmp_ref_plain_m[k, 1]
-        out = self.cmp.update(dp_c, zmp_rel)
-        self.zmp_des_m[:] = pat.zmp_ref_plain_m[k] + out.dp_z_m
-        com_rel = self._com_rel
-        com_rel[0] = com[0] - feet[stance, 0]
-        com_rel[1] = com[1] - 0.5 * (feet[0, 1] + feet[1, 1])
-        self.zmp.update(
-            self.zmp_des_m,
-            out.dp_z_m,
-            float(pat.alpha[k]),
-            frame.support,
-            feet[:, :2],
-            state.fz_n,
-            state.moment_at_sole_nm if self._moment_at_sole else state.moment_at_ft_nm,
-            com_rel,
-            pat.com_vel_ref_m_s[k],
-            float(com[1]),
-        )
-        return out.h_des_nms
-
     def _leg_targets(self, state: RobotState, frame: PlanFrame) -> None:
-        """Step 7: the pelvis target and the leg joints from closed-form IK, ankle torques.
-
-        Pelvis: per-tick kinematic CoM feedback, constant height, IMU pitch feedback. IK on
-        Python floats: hip = pelvis + R_pelvis offset; foot orientation Ry(pitch) Rx(roll).
-        """
-        pat, zmp, cmd = self.pattern, self.zmp, self.command
+        """Step 7: pelvis target, leg joints by IK (``LegTargets``), the ankle torques."""
+        pat, cmd = self.pattern, self.command
         assert pat is not None
-        rot_base = state.base_rot_in_world
-        pitch_meas = math.atan2(-rot_base[2, 0], rot_base[2, 2])
-        pitch = self.pelvis_pitch_rad + self.dt * self.pelvis_pitch_gain * (-pitch_meas)
-        pitch = min(max(pitch, -PELVIS_PITCH_LIMIT_RAD), PELVIS_PITCH_LIMIT_RAD)
-        self.pelvis_pitch_rad = pitch
-        pelvis_xy = (
-            state.base_pos_in_world_m[:2]
-            - frame.offset_m
-            + self.com_feedback_gain * (pat.com_ref_m[frame.k] - zmp.com_shift_m - frame.com)
+        cmd.q_des_rad[self.leg_joints] = self.legs.update(
+            state,
+            frame.offset_m,
+            frame.com,
+            pat.com_ref_m[frame.k],
+            frame.feet,
+            self.balance.zmp,
+            self.tick,
         )
-        p_x, p_y = pelvis_xy.tolist()
-        p_z = self.ground_ankle_z_m + self.pelvis_height_m
-        c_p, s_p = math.cos(pitch), math.sin(pitch)
-        rot_pelvis = ((c_p, 0.0, s_p), (0.0, 1.0, 0.0), (-s_p, 0.0, c_p))
-        q_legs: list[float] = []
-        lift = 0.5 * zmp.height_offset_m
-        for (o_x, o_y, o_z), (a_x, a_y, a_z), sign, f_pitch, f_roll in zip(
-            self.hip_offset,
-            frame.feet.tolist(),
-            (-1.0, 1.0),
-            zmp.foot_pitch_rad.tolist(),
-            zmp.foot_roll_rad.tolist(),
-            strict=True,
-        ):
-            hip = (p_x + c_p * o_x + s_p * o_z, p_y + o_y, p_z - s_p * o_x + c_p * o_z)
-            c_y, s_y, c_x, s_x = (
-                math.cos(f_pitch),
-                math.sin(f_pitch),
-                math.cos(f_roll),
-                math.sin(f_roll),
-            )
-            rot_foot = ((c_y, s_y * s_x, s_y * c_x), (0.0, c_x, -s_x), (-s_y, c_y * s_x, c_y * c_x))
-            ankle = (a_x, a_y, a_z + sign * lift)
-            q_legs += leg_ik(hip, rot_pelvis, ankle, rot_foot, self.thigh_m, self.shank_m)
-        blend = smoothstep(min(1.0, self.tick / self.leg_blend_ticks))
-        legs, q_start = self.leg_joints, self.q_start_legs
-        cmd.q_des_rad[legs] = q_start + blend * (np.array(q_legs) - q_start)
         cmd.tau_ff_nm[:] = 0.0
-        cmd.tau_ff_nm[self.ankle_joints] = zmp.ankle_torque_nm.ravel()
+        cmd.tau_ff_nm[self.ankle_joints] = self.balance.zmp.ankle_torque_nm.ravel()
 
     def _gravity_torques(self, frame: PlanFrame) -> None:
         """Step 9: contact-consistent gravity torques, the weight shared as the plan says."""
@@ -353,15 +235,15 @@ class WalkingController:
         pat = self.pattern
         assert pat is not None
         k = min(max(self.tick - 1, 0), len(pat.support) - 1)
-        cmp = self.cmp_out
+        cmp, cp = self.balance.cmp.out, self.balance.cp
         offset = self.support_frame.offset_m  # plan coordinates -> world
         out[0] = pat.support[k]
         out[1] = pat.step_index[k]
         out[2:4] = pat.zmp_ref_m[k] + offset
-        out[4:6] = self.zmp_des_m + offset
+        out[4:6] = self.balance.zmp_des_m + offset
         out[6:8] = pat.com_ref_m[k] + offset
-        out[8:10] = self.cp.cp_m + offset
-        out[10:12] = self.cp.dp_c_m
+        out[8:10] = cp.cp_m + offset
+        out[10:12] = cp.dp_c_m
         out[12:14] = cmp.h_des_nms
         out[14:16] = cmp.saturated
         out[16:18] = pat.feet_m[k, 0, :2] + offset
@@ -386,26 +268,15 @@ def make_walking_controller(
     upper_body: UpperBody,
 ) -> WalkingController:
     """The walking controller of a configuration."""
-    b = cfg.balance
     return WalkingController(
         robot,
         sensors,
         cfg.walking,
-        b.cmp,
-        b.zmp,
+        cfg.balance,
         cfg.robot.foot_scale,
-        (b.cp_gain_x, b.cp_gain_y),
-        b.cp_velocity_cutoff_hz,
-        b.com_feedback_gain,
-        b.pelvis_height_m,
-        b.pelvis_pitch_gain_per_s,
         q_init_rad,
         n_ticks,
         cfg.sim.dt_s,
-        b.thigh_m,
-        b.shank_m,
         cfg.controller.gravity_compensation,
-        b.leg_blend_s,
-        b.support_switch_blend_s,
         upper_body,
     )

@@ -10,6 +10,8 @@ resulting CoM jump over 0.05 s).
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from camctl.walking.swing import smoothstep
@@ -57,3 +59,24 @@ class SupportFrame:
         blend = smoothstep(self._since / self.blend_ticks)
         np.add(self._from, blend * (self._to - self._from), out=self.offset_m)
         return self.offset_m
+
+
+@dataclass(frozen=True, slots=True)
+class PlanFrame:
+    """This tick's place in the walking plan.
+
+    Attributes:
+        k: Tick index into the pattern.
+        support: Support foot (0 left, 1 right) or DOUBLE_SUPPORT.
+        stance: Support foot of the current step.
+        feet: Planned ankle targets (2 feet x 3), plan coordinates (m).
+        offset_m: Plan coordinates -> world: world = plan + offset (m, x and y).
+        com: The measured CoM in plan coordinates (m, x and y).
+    """
+
+    k: int
+    support: int
+    stance: int
+    feet: np.ndarray
+    offset_m: np.ndarray
+    com: np.ndarray

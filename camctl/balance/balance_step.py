@@ -1,0 +1,81 @@
+"""Steps 4-6 of the tick: CP feedback, Algorithm 1 (CMP decomposition) and the ZMP controller.
+
+Everything is in plan coordinates (``walking.support_frame.PlanFrame``). The damping limit of
+Algorithm 1 takes the measured ZMP relative to the stance ankle in x (the authors' support
+frame) and to the reference ZMP in y, where in double support the reference lies between the
+feet, far from either ankle's box. The ZMP controller reads the measured ground-reaction moments
+about each sole point or F/T site (``balance.zmp.admittance_moment_point``).
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from camctl.balance.cmp import CmpDecomposer
+from camctl.balance.cp_feedback import CpFeedback
+from camctl.balance.zmp_control import ZmpController
+from camctl.sim.sensors import GRAVITY_MPS2, RobotState
+from camctl.walking.pattern import WalkingPattern
+from camctl.walking.support_frame import PlanFrame
+
+if TYPE_CHECKING:
+    from camctl.schema import BalanceConfig
+
+
+class BalanceStep:
+    """CP feedback -> Algorithm 1 -> ZMP controller, each tick.
+
+    Args:
+        balance: Their parameters (``balance.*``).
+        foot_scale: Scale of the soles, for Algorithm 1's support margin.
+        mass_kg: The robot's mass.
+        dt_s: Tick.
+
+    Attributes:
+        zmp_des_m: This tick's desired ZMP p_z_des (plan coordinates, m).
+    """
+
+    def __init__(self, balance: BalanceConfig, foot_scale: float, mass_kg: float, dt_s: float):
+        b = balance
+        cp_gain = np.array([b.cp_gain_x, b.cp_gain_y])
+        self.cp = CpFeedback(cp_gain, 1.0, b.cp_velocity_cutoff_hz, dt_s)
+        self.cmp = CmpDecomposer(b.cmp, foot_scale, mass_kg, GRAVITY_MPS2, dt_s)
+        self.zmp = ZmpController(b.zmp, mass_kg, GRAVITY_MPS2, dt_s)
+        self._moment_at_sole = b.zmp.admittance_moment_point == "sole"
+        self.zmp_des_m = np.zeros(2)
+        self._com_rel = np.zeros(2)
+
+    def reset(self, omega_rad_s: float, com_vel_in_world_m_s: np.ndarray) -> None:
+        """Start from rest, with the pattern's LIPM frequency."""
+        self.cp.omega_rad_s = omega_rad_s
+        self.cp.reset(com_vel_in_world_m_s)
+        self.cmp.reset()
+        self.zmp.reset()
+
+    def update(self, state: RobotState, frame: PlanFrame, pat: WalkingPattern) -> np.ndarray:
+        """This tick's CP feedback, Algorithm 1 and ZMP control; returns h_des (N m s)."""
+        k, feet, stance, com = frame.k, frame.feet, frame.stance, frame.com
+        dp_c = self.cp.update(com, state.com_vel_in_world_m_s[:2], pat.cp_ref_m[k])
+        zmp_rel = state.zmp_in_world_m[:2] - frame.offset_m
+        zmp_rel[0] -= feet[stance, 0]
+        zmp_rel[1] -= pat.zmp_ref_plain_m[k, 1]
+        out = self.cmp.update(dp_c, zmp_rel)
+        self.zmp_des_m[:] = pat.zmp_ref_plain_m[k] + out.dp_z_m
+        com_rel = self._com_rel
+        com_rel[0] = com[0] - feet[stance, 0]
+        com_rel[1] = com[1] - 0.5 * (feet[0, 1] + feet[1, 1])
+        self.zmp.update(
+            self.zmp_des_m,
+            out.dp_z_m,
+            float(pat.alpha[k]),
+            frame.support,
+            feet[:, :2],
+            state.fz_n,
+            state.moment_at_sole_nm if self._moment_at_sole else state.moment_at_ft_nm,
+            com_rel,
+            pat.com_vel_ref_m_s[k],
+            float(com[1]),
+        )
+        return out.h_des_nms
