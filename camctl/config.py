@@ -8,7 +8,6 @@ becomes one ``ConfigError`` naming the key and what is allowed.
 from __future__ import annotations
 
 import dataclasses
-import re
 import types
 import typing
 from pathlib import Path
@@ -25,7 +24,7 @@ from hydra.errors import (
     OverrideParseException,
 )
 from omegaconf import DictConfig, OmegaConf
-from omegaconf.errors import OmegaConfBaseException
+from omegaconf.errors import ConfigAttributeError, ConfigKeyError, OmegaConfBaseException
 
 from camctl.cam.params import soft_limits_rad
 from camctl.errors import ConfigError
@@ -82,13 +81,11 @@ def _writable_schema() -> DictConfig:
     node = OmegaConf.structured(CamctlConfig)
 
     def clear(n: Any) -> None:
-        n._set_flag("readonly", None)
-        if OmegaConf.is_dict(n):
-            for key in n.keys():
-                clear(n._get_node(key))
-        elif OmegaConf.is_list(n):
-            for i in range(len(n)):
-                clear(n._get_node(i))
+        OmegaConf.set_readonly(n, None)
+        keys = list(n.keys()) if OmegaConf.is_dict(n) else range(len(n))
+        for key in keys:
+            if not OmegaConf.is_missing(n, key) and OmegaConf.is_config(child := n[key]):
+                clear(child)
 
     clear(node)
     return node
@@ -123,9 +120,8 @@ def _schema_keys(path: str) -> list[str] | None:
 def _translate(exc: Exception) -> ConfigError:
     """One clear ``ConfigError`` for a Hydra / OmegaConf composition error."""
     if isinstance(exc, MissingConfigException):
-        match = re.search(r"Could not find '([^/']+)/([^']+)'", str(exc))
-        if match:
-            group, option = match.groups()
+        group, _, option = (exc.missing_cfg_file or "").partition("/")
+        if option:
             return ConfigError(
                 group,
                 f"unknown option '{option}'; choose one of: {', '.join(group_options(group))}",
@@ -137,7 +133,7 @@ def _translate(exc: Exception) -> ConfigError:
     if isinstance(cause, OmegaConfBaseException):
         key = getattr(cause, "full_key", None) or "config"
         first = str(cause).splitlines()[0]
-        if re.match(r"Key '[^']+' (is )?not in", first):
+        if isinstance(cause, ConfigAttributeError | ConfigKeyError):  # an unknown key
             parent = key.rpartition(".")[0]
             allowed = _schema_keys(parent)
             listing = (
