@@ -26,7 +26,7 @@ from camctl.hqp import Task, solve_stack
 from camctl.hqp.daqp_level import DaqpLevel
 from camctl.hqp.stack import INSTALLED
 from camctl.robot.model import load_robot
-from camctl.trial import _gains, frozen_heap, run_trial
+from camctl.trial import _gains, frozen_heap, initial_data, run_trial
 
 BACKENDS = ("daqp", "daqp_qpsolvers", "quadprog", "piqp", "proxqp", "osqp")
 REPLAY_PASSES = 3
@@ -38,13 +38,10 @@ def physics_only_s(cfg: CamctlConfig, n_ticks: int) -> float:
     """Wall time of n_ticks MuJoCo steps of the same model under a joint PD hold (s)."""
     robot = load_robot(**dataclasses.asdict(cfg.robot))
     model = robot.mj_model
-    model.opt.timestep = cfg.sim.dt_s
-    data = mujoco.MjData(model)
-    data.qpos[:] = robot.q_keyframe
-    mujoco.mj_forward(model, data)
+    data = initial_data(cfg, robot)  # the trial's own start
     kp, kd = _gains(cfg, robot)
     qa, va = robot.joints.mj_qpos, robot.joints.mj_dof
-    q0 = robot.q_keyframe[qa]
+    q0 = data.qpos[qa].copy()
     limit = robot.torque_limit_nm
     start = time.perf_counter()
     for _ in range(n_ticks):

@@ -8,7 +8,7 @@ import dataclasses
 import gc
 import math
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 
 import mujoco
@@ -84,15 +84,20 @@ class TrialResult:
     ticks: int
 
 
+def _check_joint_names(key: str, names: Iterable[str], robot: Robot) -> None:
+    """Raise a ConfigError naming the first of ``names`` the model has no joint of."""
+    unknown = sorted(set(names) - set(robot.joints.names))
+    if unknown:
+        raise ConfigError(
+            f"{key}.{unknown[0]}",
+            f"not a joint of the model; joints: {', '.join(robot.joints.names)}",
+        )
+
+
 def _gains(cfg: CamctlConfig, robot: Robot) -> tuple[np.ndarray, np.ndarray]:
     """Kp and kd per actuated joint from ``gains.joints``."""
     given = cfg.gains.joints
-    unknown = sorted(set(given) - set(robot.joints.names))
-    if unknown:
-        raise ConfigError(
-            f"gains.joints.{unknown[0]}",
-            f"not a joint of the model; joints: {', '.join(robot.joints.names)}",
-        )
+    _check_joint_names("gains.joints", given, robot)
     missing = [n for n in robot.joints.names if n not in given]
     if missing:
         raise ConfigError("gains.joints", f"no gains for {', '.join(missing)}")
@@ -123,11 +128,7 @@ def initial_data(cfg: CamctlConfig, robot: Robot) -> mujoco.MjData:
     data = mujoco.MjData(model)
     data.qpos[:] = robot.q_keyframe
     init = cfg.controller.upper_body_init_deg
-    unknown = sorted(set(init) - set(robot.joints.names))
-    if unknown:
-        raise ConfigError(
-            f"controller.upper_body_init_deg.{unknown[0]}", "not a joint of the model"
-        )
+    _check_joint_names("controller.upper_body_init_deg", init, robot)
     for name, deg in init.items():
         data.qpos[robot.joints.mj_qpos[robot.joints.index([name])[0]]] = math.radians(deg)
     mujoco.mj_forward(model, data)
