@@ -1,5 +1,8 @@
 """camctl report: figures and report.md from run and sweep folders."""
 
+import subprocess
+import sys
+
 import pandas as pd
 import pytest
 from typer.testing import CliRunner
@@ -14,6 +17,19 @@ SHORT = [
     "walking.stand_s=0.2",
     "sim.snapshot_times_s=[0.1,0.25]",
 ]
+
+
+def _can_render() -> bool:
+    """Whether a process of this environment can make a MuJoCo renderer (an OpenGL context).
+
+    Asked of a separate process: a failed context can abort the process that tried.
+    """
+    probe = (
+        "import mujoco; m = mujoco.MjModel.from_xml_string('<mujoco><worldbody/></mujoco>'); "
+        "mujoco.Renderer(m, 8, 8).close()"
+    )
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, timeout=120)
+    return done.returncode == 0
 
 
 def test_report_draws_the_cam_figure_and_table_from_folders(tmp_path):
@@ -49,13 +65,15 @@ def test_report_draws_the_cam_figure_and_table_from_folders(tmp_path):
     pd.DataFrame(rows).to_csv(sweep / "table.csv", index=False)
     (sweep / "table.md").write_text("| table |\n")
     out = tmp_path / "report"
+    can_render = _can_render()
     result = runner.invoke(app, ["report", str(tmp_path / "runs"), str(sweep), "--out", str(out)])
     assert result.exit_code == 0, result.output
     names = sorted(p.name for p in out.iterdir())
     report = (out / "report.md").read_text()
-    # The snapshot strip needs an offscreen OpenGL context (MUJOCO_GL); without one it is skipped.
-    strip = ["snapshots_350n.pdf", "snapshots_350n.png"] if "snapshots_350n.png" in names else []
-    assert strip or "Snapshot strip skipped" in report
+    # The snapshot strip needs an OpenGL context: where one can be made it must be rendered,
+    # and only where none can is it skipped (with the reason).
+    strip = ["snapshots_350n.pdf", "snapshots_350n.png"] if can_render else []
+    assert bool(strip) != ("Snapshot strip skipped" in report)
     expected = sorted(
         ["cam_cp_350n.pdf", "cam_cp_350n.png", "report.md", "table1.pdf", "table1.png", *strip]
     )
