@@ -55,6 +55,13 @@ def _raise_terminated(signum: int, frame: object) -> None:
     raise Terminated
 
 
+def _nonempty_path(value: Path | None) -> Path | None:
+    """Refuse ``--out ''`` (typer would read it as the current folder)."""
+    if value is not None and str(value) in ("", "."):
+        raise _fail(ConfigError("--out", "is empty or '.'; give the folder to write"))
+    return value
+
+
 @app.callback()
 def main() -> None:
     """camctl: humanoid push-recovery experiments: run, sweep, report, bench."""
@@ -78,7 +85,9 @@ def run(
     out: Annotated[
         Path | None,
         typer.Option(
-            "--out", help="Run folder to create (default: outputs/run-<time>-<controller>)."
+            "--out",
+            callback=_nonempty_path,
+            help="Run folder to create (default: outputs/run-<time>-<controller>).",
         ),
     ] = None,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress.")] = False,
@@ -135,6 +144,7 @@ def sweep(
         Path | None,
         typer.Option(
             "--out",
+            callback=_nonempty_path,
             help="Sweep folder; an existing one is resumed (default: outputs/sweep-<time>).",
         ),
     ] = None,
@@ -297,7 +307,9 @@ def report(
         list[Path],
         typer.Argument(help="Run and sweep folders (searched recursively).", show_default=False),
     ],
-    out: Annotated[Path, typer.Option("--out", help="Report folder.")] = Path("outputs/report"),
+    out: Annotated[
+        Path, typer.Option("--out", help="Report folder.", callback=_nonempty_path)
+    ] = Path("outputs/report"),
 ) -> None:
     """Figures (PNG and PDF) and report.md from run and sweep folders, beside the paper's numbers.
 
@@ -323,6 +335,7 @@ def bench(
         Path | None,
         typer.Option(
             "--out",
+            callback=_nonempty_path,
             help="CSV to write (default: outputs/bench-<time>.csv); a second "
             "CSV with the backends is written beside it.",
         ),
@@ -436,6 +449,7 @@ def budget(
         Path | None,
         typer.Option(
             "--out",
+            callback=_nonempty_path,
             help="CSV of the per-joint table to write; the totals go beside it "
             "(NAME-totals.csv). Default: print only.",
         ),

@@ -131,10 +131,11 @@ SHORT = ["push=none", "sim.duration_s=0.05", "-q"]
         ("/proc/camctl-test", "cannot create it (No such file or directory)"),
         ("x" * 300, "cannot create it (File name too long)"),
         ("/dev/null", "is not a folder"),
+        ("", "--out: is empty or '.'"),
     ],
 )
 def test_an_output_that_cannot_be_made_is_one_line_exit_2(tmp_path, out, message):
-    target = out if out.startswith("/") else str(tmp_path / out)
+    target = out if out.startswith("/") or not out else str(tmp_path / out)
     result = runner.invoke(app, ["run", *SHORT, "--out", target])
     assert result.exit_code == 2
     assert message in result.output and "Traceback" not in result.output
