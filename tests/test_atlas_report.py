@@ -65,6 +65,9 @@ def test_the_atlas_frame_gives_onsets_gains_and_impulse_per_kg(atlas):
     df = atlas_frame(atlas)
     assert len(df) == 3 * 2 * 4
     assert sorted(df["onset_s"].unique()) == pytest.approx([6.54, 7.5], abs=1e-4)
+    # Step 3 stands on the left foot (the right foot swings first); 7.5 s is before step 4.
+    support = dict(zip(df["push.phase"], df["onset_support"], strict=True))
+    assert support == {0.1: "single support, left foot", 0.97273: "double support"}
     mass_kg = load_robot().mass_kg
     assert df["max_impulse_nskg"].to_numpy() == pytest.approx(0.1 * df["max_force_n"] / mass_kg)
     zmp = df[df["controller"] == "zmp_only"].set_index(["push.phase", "push.azimuth_deg"])

@@ -21,6 +21,7 @@ from matplotlib.figure import Figure
 from camctl.report.figures import COLORS, STYLE
 from camctl.sweep.runner import grid
 from camctl.sweep.table import PAPER_TABLE_I_N
+from camctl.walking.plan import in_place_plan
 
 AZIMUTH = "push.azimuth_deg"
 ONSETS = ("push.phase", "push.start_s")
@@ -56,6 +57,23 @@ def _onset_s(folder: Path, axes: dict[str, list]) -> np.ndarray:
     return trials["push_start_s"].reindex(names).to_numpy(dtype=float)
 
 
+def _support_at(onset_s: np.ndarray, walking: dict) -> list[str]:
+    """What supports the robot at each onset, from the walking plan's timing.
+
+    The stance foot in single support, or the double support before the next lift-off.
+    """
+    w = walking
+    stance = in_place_plan(np.zeros((2, 2)), int(w["n_steps"])).support
+    step = np.floor((onset_s - w["stand_s"]) / w["step_s"]).astype(int)
+    in_step_s = onset_s - w["stand_s"] - step * w["step_s"] - w["dsp_start_s"]
+    ssp_s = w["step_s"] - w["dsp_start_s"] - w["dsp_end_s"]
+    names = ("left", "right")
+    return [
+        f"single support, {names[stance[k]]} foot" if 0 <= t < ssp_s else "double support"
+        for k, t in zip(np.clip(step, 0, len(stance) - 1), in_step_s, strict=True)
+    ]
+
+
 def atlas_frame(folder: Path) -> pd.DataFrame:
     """The atlas table: one row per cell with its onset, max force, impulse and CAM gain.
 
@@ -70,10 +88,7 @@ def atlas_frame(folder: Path) -> pd.DataFrame:
     config, axes = _sweep_config(folder)
     onset = _onset_axis(df)
     df["onset_s"] = _onset_s(folder, axes).round(4)
-    w = config["walking"]
-    in_step_s = (df["onset_s"] - w["stand_s"]) % w["step_s"] - w["dsp_start_s"]
-    single = (in_step_s >= 0) & (in_step_s < w["step_s"] - w["dsp_start_s"] - w["dsp_end_s"])
-    df["onset_support"] = np.where(single, "single support", "double support")
+    df["onset_support"] = _support_at(df["onset_s"].to_numpy(), config["walking"])
     df["max_impulse_ns"] = df["push_impulse_ns"]
     df["max_impulse_nskg"] = df["max_impulse_ns"] / load_robot(**config["robot"]).mass_kg
     base = df[df["controller"] == "zmp_only"].set_index([onset, AZIMUTH])["max_force_n"]
