@@ -10,7 +10,9 @@ and the strip is skipped with that reason.
 from __future__ import annotations
 
 import ctypes.util
+import functools
 import os
+import subprocess
 import sys
 
 LIBRARIES = {"osmesa": ("OSMesa", "libosmesa6"), "egl": ("EGL", "libegl1")}
@@ -31,3 +33,30 @@ def guard_gl_backend() -> None:
     del os.environ["MUJOCO_GL"]
     os.environ[UNAVAILABLE] = reason
     print(f"camctl: {reason}; rendering is off", file=sys.stderr)
+
+
+PROBE = (
+    "import mujoco; m = mujoco.MjModel.from_xml_string('<mujoco><worldbody/></mujoco>'); "
+    "mujoco.Renderer(m, 8, 8).close()"
+)
+
+
+@functools.lru_cache(maxsize=1)
+def offscreen_problem() -> str:
+    """Why this environment cannot render (empty if it can), asked once of a child process.
+
+    A failed OpenGL context can abort the process that tried it (a second attempt does, with
+    MuJoCo's GLFW back-end and no display), so the report asks a child before rendering.
+    """
+    if os.environ.get(UNAVAILABLE):
+        return os.environ[UNAVAILABLE]
+    try:
+        done = subprocess.run(
+            [sys.executable, "-c", PROBE], capture_output=True, text=True, timeout=120
+        )
+    except (OSError, subprocess.SubprocessError) as exc:
+        return f"no OpenGL context ({exc})"
+    if done.returncode == 0:
+        return ""
+    last = (done.stderr.strip().splitlines() or ["no OpenGL context"])[-1]
+    return f"no OpenGL context ({last[:200]})"

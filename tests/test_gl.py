@@ -38,3 +38,13 @@ def test_every_command_imports_with_osmesa_named_and_missing():
     )
     assert done.returncode == 0, done.stderr
     assert "Traceback" not in done.stderr and "rendering is off" in done.stderr
+
+
+def test_the_offscreen_check_reports_a_dropped_backend_without_a_child(monkeypatch):
+    gl.offscreen_problem.cache_clear()
+    monkeypatch.setenv(gl.UNAVAILABLE, "MUJOCO_GL=osmesa but libOSMesa is not installed")
+    monkeypatch.setattr(subprocess, "run", lambda *a, **k: pytest.fail("no child needed"))
+    try:
+        assert gl.offscreen_problem().startswith("MUJOCO_GL=osmesa")
+    finally:
+        gl.offscreen_problem.cache_clear()

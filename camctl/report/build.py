@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 import math
-import os
 from collections import defaultdict
 from pathlib import Path
 
 import pandas as pd
 
-from camctl.gl import UNAVAILABLE as GL_UNAVAILABLE
+from camctl.gl import offscreen_problem
 from camctl.report.atlas import atlas_frame, atlas_markdown, gain_figure, is_atlas, polar_figure
 from camctl.report.factors import factor_figure, factor_markdown, factor_table
 from camctl.report.figures import ablation_figure, cam_and_cp_figure, save, table_figure
@@ -37,8 +36,8 @@ def _snapshot_section(runs: list[Run], out: Path, force: float, written: list[Pa
     from camctl.report.snapshots import snapshot_strip
 
     name = f"snapshots_{force:.0f}n"
-    if os.environ.get(GL_UNAVAILABLE):
-        return [f"Snapshot strip skipped: {os.environ[GL_UNAVAILABLE]}.", ""]
+    if problem := offscreen_problem():
+        return [f"Snapshot strip skipped: {problem}; set MUJOCO_GL=egl or osmesa.", ""]
     try:
         fig = snapshot_strip([(r, pd.read_csv(p)) for r, p in pairs])
     except Exception as exc:  # no OpenGL context: the rest of the report does not need one
