@@ -39,7 +39,7 @@ from camctl.robot.joints import CAM_JOINTS
 from camctl.robot.model import Robot, load_robot
 from camctl.robot.state import StateConverter
 from camctl.sim.sensors import GRAVITY_MPS2, Sensors
-from camctl.trial import initial_data, lipm_omega_rad_s
+from camctl.trial import initial_data
 
 QUADRATURE_POINTS = 41
 """Samples of A_j(q) along each joint's path to a range end (trapezoid rule)."""
@@ -179,8 +179,7 @@ def cam_budget(cfg: CamctlConfig) -> CamBudget:
     """The CAM budget of a configuration (validated by ``load_config``) at its initial state."""
     robot = load_robot(**dataclasses.asdict(cfg.robot))
     data = initial_data(cfg, robot)
-    state = Sensors(robot, omega_rad_s=1.0).read(data)
-    omega = lipm_omega_rad_s(robot, state)
+    omega = Sensors(robot, data).state.lipm_omega_rad_s
     c_z = GRAVITY_MPS2 / omega**2
     converter = StateConverter(robot.joints, robot.mj_model.nq, robot.mj_model.nv)
     q_pin = converter.to_pinocchio(data.qpos, data.qvel)[0].copy()

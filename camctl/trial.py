@@ -31,7 +31,7 @@ from camctl.robot.joints import CAM_JOINTS
 from camctl.robot.model import Robot, load_robot
 from camctl.sim.fall import FallDetector, route_mujoco_warnings
 from camctl.sim.pd import JointPD
-from camctl.sim.sensors import GRAVITY_MPS2, RobotState, Sensors
+from camctl.sim.sensors import GRAVITY_MPS2, Sensors
 from camctl.sim.slip import FootSlip
 
 BASE_COLUMNS = (
@@ -135,12 +135,6 @@ def initial_data(cfg: CamctlConfig, robot: Robot) -> mujoco.MjData:
     return data
 
 
-def lipm_omega_rad_s(robot: Robot, state: RobotState) -> float:
-    """LIPM natural frequency sqrt(g / z) of the CoM height z above the ankles (rad/s)."""
-    ankle_z_m = float(np.mean(state.sole_pos_in_world_m[:, 2])) + robot.ankle_height_m
-    return math.sqrt(GRAVITY_MPS2 / (state.com_in_world_m[2] - ankle_z_m))
-
-
 @contextlib.contextmanager
 def frozen_heap() -> Iterator[None]:
     """Exempt every object that exists now from garbage collection for the duration.
@@ -198,11 +192,10 @@ class Trial:
             cfg.sim.fall.max_trunk_tilt_deg,
             cfg.sim.fall.non_sole_contact,
         )
-        self.sensors = Sensors(robot, omega_rad_s=1.0)
-        self.sensors.omega_rad_s = lipm_omega_rad_s(robot, self.sensors.read(data))
-        state = self.sensors.read(data)
+        self.sensors = Sensors(robot, data)
+        state = self.sensors.state
         self.n_ticks = round(cfg.sim.duration_s / cfg.sim.dt_s)
-        self.controller = make_controller(cfg, robot, self.sensors, q_init, self.n_ticks)
+        self.controller = make_controller(cfg, robot, q_init, self.n_ticks)
         self.controller.reset(state)
         if inspect is not None:
             inspect(self.controller)
@@ -353,7 +346,7 @@ class Trial:
             )
         if "cam_cmd_y_nms" in timeseries:
             metrics.update(cam_metrics(timeseries, push_start_s))
-            omega = self.sensors.omega_rad_s
+            omega = self.sensors.state.lipm_omega_rad_s
             metrics.update(cam_integral_metrics(timeseries, push_start_s, omega, GRAVITY_MPS2))
             lo, hi = soft_limits_rad(cfg.controller.cam)
             limits = {n: (a, b) for n, a, b in zip(CAM_JOINTS, lo, hi, strict=True)}

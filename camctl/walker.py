@@ -8,7 +8,6 @@ gravity compensation. The upper body (the CAM variant) is given by an
 
 from __future__ import annotations
 
-import math
 from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
@@ -18,7 +17,7 @@ from camctl.balance.gravity import GravityCompensation
 from camctl.balance.leg_targets import LegTargets
 from camctl.robot.model import Robot
 from camctl.sim.pd import JointCommand
-from camctl.sim.sensors import GRAVITY_MPS2, RobotState, Sensors
+from camctl.sim.sensors import ModelState
 from camctl.stage_clock import StageClock
 from camctl.walking.pattern import DOUBLE_SUPPORT, WalkingParams, WalkingPattern, build_pattern
 from camctl.walking.support_frame import PlanFrame, SupportFrame
@@ -39,7 +38,7 @@ class UpperBody(Protocol):
 
     log_columns: tuple[str, ...]
 
-    def update(self, state: RobotState, h_des_nms: np.ndarray, command: JointCommand) -> None:
+    def update(self, state: ModelState, h_des_nms: np.ndarray, command: JointCommand) -> None:
         """Write upper-body targets into the command."""
 
     def log_values(self, out: np.ndarray) -> None:
@@ -54,7 +53,7 @@ class HoldPose:
 
     log_columns: tuple[str, ...] = ()
 
-    def update(self, state: RobotState, h_des_nms: np.ndarray, command: JointCommand) -> None:
+    def update(self, state: ModelState, h_des_nms: np.ndarray, command: JointCommand) -> None:
         """Nothing to do: the initial targets stay."""
 
     def log_values(self, out: np.ndarray) -> None:
@@ -70,7 +69,6 @@ class WalkingController:
 
     Args:
         robot: The loaded robot.
-        sensors: The trial's sensors (their Pinocchio state is reused for gravity compensation).
         walking: Walking-pattern parameters.
         balance: CP feedback, Algorithm 1, the ZMP controller, the pelvis target and leg IK.
         foot_scale: Scale of the soles, for the support margin.
@@ -107,7 +105,6 @@ class WalkingController:
     def __init__(
         self,
         robot: Robot,
-        sensors: Sensors,
         walking: WalkingParams,
         balance: BalanceConfig,
         foot_scale: float,
@@ -118,7 +115,6 @@ class WalkingController:
         upper_body: UpperBody,
     ) -> None:
         self.robot = robot
-        self.sensors = sensors
         self.walking = walking
         self.dt = dt_s
         self.n_ticks = n_ticks
@@ -130,9 +126,7 @@ class WalkingController:
         b = balance
         self.balance = BalanceStep(b, foot_scale, robot.mass_kg, dt_s)
         self.gravity = (
-            GravityCompensation(robot.pin_model, robot.sole_frames, jm.pin_v)
-            if gravity_compensation
-            else None
+            GravityCompensation(robot.pin_model, jm.pin_v) if gravity_compensation else None
         )
         m = robot.mj_model
         self.legs = LegTargets(
@@ -159,19 +153,18 @@ class WalkingController:
         """Wall time (s) in walking (plan frame, pelvis target, leg IK) and in balance (CP
         feedback, Algorithm 1, the ZMP controller, gravity compensation)."""
 
-    def reset(self, state: RobotState) -> None:
+    def reset(self, state: ModelState) -> None:
         """Build the walking pattern from the first measured state."""
         ankles = state.sole_pos_in_world_m.copy()
         ankles[:, 2] += self.robot.ankle_height_m
-        com = state.com_in_world_m
-        omega = math.sqrt(GRAVITY_MPS2 / (com[2] - ankles[:, 2].mean()))
+        com, omega = state.com_in_world_m, state.lipm_omega_rad_s
         self.pattern = build_pattern(self.walking, self.n_ticks + 1, self.dt, ankles, com, omega)
         self.balance.reset(omega, state.com_vel_in_world_m_s[:2])
         self.support_frame.reset()
         self.legs.reset(state.q_rad[self.leg_joints], float(ankles[:, 2].mean()))
         self.tick = 0
 
-    def update(self, state: RobotState) -> JointCommand:
+    def update(self, state: ModelState) -> JointCommand:
         """One control tick: the design's steps 3-9, each block timed by the stage clock."""
         pat = self.pattern
         assert pat is not None, "reset() builds the pattern before the first update"
@@ -181,11 +174,11 @@ class WalkingController:
         run("walking", self._leg_targets, state, frame)
         self.upper_body.update(state, h_des_nms, self.command)
         if self.gravity is not None:
-            run("balance", self._gravity_torques, frame)
+            run("balance", self._gravity_torques, state, frame)
         self.tick += 1
         return self.command
 
-    def _plan_frame(self, state: RobotState, k: int) -> PlanFrame:
+    def _plan_frame(self, state: ModelState, k: int) -> PlanFrame:
         """Step 3: this tick's plan references and the measured CoM in plan coordinates.
 
         Plan coordinates are the world translated by the support frame's offset (the measured
@@ -203,7 +196,7 @@ class WalkingController:
         self.command.cp_ref_in_world_m[:] = pat.cp_ref_m[k] + offset
         return PlanFrame(k, int(pat.support[k]), stance, feet, offset, com)
 
-    def _leg_targets(self, state: RobotState, frame: PlanFrame) -> None:
+    def _leg_targets(self, state: ModelState, frame: PlanFrame) -> None:
         """Step 7: pelvis target, leg joints by IK (``LegTargets``), the ankle torques."""
         pat, cmd = self.pattern, self.command
         assert pat is not None
@@ -219,7 +212,7 @@ class WalkingController:
         cmd.tau_ff_nm[:] = 0.0
         cmd.tau_ff_nm[self.ankle_joints] = self.balance.zmp.ankle_torque_nm.ravel()
 
-    def _gravity_torques(self, frame: PlanFrame) -> None:
+    def _gravity_torques(self, state: ModelState, frame: PlanFrame) -> None:
         """Step 9: contact-consistent gravity torques, the weight shared as the plan says."""
         pat = self.pattern
         assert pat is not None and self.gravity is not None
@@ -228,7 +221,7 @@ class WalkingController:
         if frame.support != DOUBLE_SUPPORT:
             share[:] = 0.0
             share[frame.support] = 1.0
-        self.command.tau_ff_nm += self.gravity.compute(self.sensors.pin_data, share)
+        self.command.tau_ff_nm += self.gravity.compute(state, share)
 
     def log_values(self, out: np.ndarray) -> None:
         """The controller's time-series columns."""
@@ -262,7 +255,6 @@ class WalkingController:
 def make_walking_controller(
     cfg: CamctlConfig,
     robot: Robot,
-    sensors: Sensors,
     q_init_rad: np.ndarray,
     n_ticks: int,
     upper_body: UpperBody,
@@ -270,7 +262,6 @@ def make_walking_controller(
     """The walking controller of a configuration."""
     return WalkingController(
         robot,
-        sensors,
         cfg.walking,
         cfg.balance,
         cfg.robot.foot_scale,

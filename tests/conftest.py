@@ -1,3 +1,4 @@
+import mujoco
 import numpy as np
 import pytest
 
@@ -32,3 +33,11 @@ def random_qpos(robot: Robot, rng: np.random.Generator) -> np.ndarray:
         lo, hi = m.jnt_range[m.actuator_trnid[i, 0]]
         qpos[adr] = rng.uniform(max(lo, -1.0), min(hi, 1.0))
     return qpos
+
+
+def standing_data(robot: Robot) -> mujoco.MjData:
+    """MuJoCo data of the robot standing in its keyframe, forwarded."""
+    data = mujoco.MjData(robot.mj_model)
+    data.qpos[:] = robot.q_keyframe
+    mujoco.mj_forward(robot.mj_model, data)
+    return data

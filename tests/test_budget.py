@@ -57,13 +57,13 @@ def test_the_budget_integral_is_what_a_trial_driving_one_joint_to_its_soft_limit
     q_min = math.radians(cfg.controller.cam.soft_ranges_deg[joint][0])
     row = 3 if axis == "x" else 4
     ramp_ticks = 0.6 * trial.n_ticks
-    a_prev, q_prev, h_integral = trial.sensors.pin_data.Ag[row, jm.pin_v[j]], q0, 0.0
+    a_prev, q_prev, h_integral = trial.sensors.state.cmm[row, jm.pin_v[j]], q0, 0.0
     for k in range(CHUNK_TICKS, trial.n_ticks, CHUNK_TICKS):
         trial.controller.command.q_des_rad[j] = q0 + smoothstep(min(1.0, k / ramp_ticks)) * (
             q_min - q0
         )
         trial.run(until_tick=k)
-        a, q = trial.sensors.pin_data.Ag[row, jm.pin_v[j]], trial.sensors.state.q_rad[j]
+        a, q = trial.sensors.state.cmm[row, jm.pin_v[j]], trial.sensors.state.q_rad[j]
         h_integral += 0.5 * (a + a_prev) * (q - q_prev)
         a_prev, q_prev = a, q
     assert abs(q_prev - q_min) < math.radians(0.5)

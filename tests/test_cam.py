@@ -5,7 +5,7 @@ import math
 import mujoco
 import numpy as np
 import pytest
-from conftest import random_qpos
+from conftest import random_qpos, standing_data
 
 from camctl.cam.controller import CamUpperBody
 from camctl.cam.params import CamParams
@@ -19,7 +19,7 @@ from camctl.sim.sensors import Sensors
 def test_a_cam_times_joint_velocity_is_mujocos_cam_when_only_cam_joints_move(robot, rng):
     m = robot.mj_model
     d = mujoco.MjData(m)
-    sensors = Sensors(robot, omega_rad_s=3.69)
+    sensors = Sensors(robot, standing_data(robot))
     cam = robot.joints.groups.cam
     for _ in range(20):
         d.qpos[:] = random_qpos(robot, rng)
@@ -29,7 +29,7 @@ def test_a_cam_times_joint_velocity_is_mujocos_cam_when_only_cam_joints_move(rob
         mujoco.mj_forward(m, d)
         mujoco.mj_subtreeVel(m, d)
         sensors.read(d)
-        A_cam = sensors.pin_data.Ag[3:5, robot.joints.pin_v[cam]]
+        A_cam = sensors.state.cmm[3:5, robot.joints.pin_v[cam]]
         h_mj = d.subtree_angmom[robot.pelvis_body][:2]
         np.testing.assert_allclose(A_cam @ qd, h_mj, rtol=1e-6, atol=1e-9)
 
@@ -49,7 +49,7 @@ def test_a_cam_is_the_finite_difference_of_the_bodies_motion(robot, rng):
     m = robot.mj_model
     d = mujoco.MjData(m)
     cam = robot.joints.groups.cam
-    sensors = Sensors(robot, omega_rad_s=3.69)
+    sensors = Sensors(robot, standing_data(robot))
     dt = 1e-6
     for _ in range(3):
         q0 = random_qpos(robot, rng)
@@ -71,7 +71,7 @@ def test_a_cam_is_the_finite_difference_of_the_bodies_motion(robot, rng):
         d.qvel[:] = 0.0
         mujoco.mj_forward(m, d)
         sensors.read(d)
-        a_cam = sensors.pin_data.Ag[3:5, robot.joints.pin_v[cam]]
+        a_cam = sensors.state.cmm[3:5, robot.joints.pin_v[cam]]
         np.testing.assert_allclose(a_cam @ qd, h[:2], rtol=1e-5, atol=1e-6)
 
 
@@ -107,12 +107,10 @@ def make_upper(robot, variant, **params):
     for name, deg in init.items():
         d.qpos[robot.mj_model.joint(name).qposadr[0]] = math.radians(deg)
     mujoco.mj_forward(robot.mj_model, d)
-    sensors = Sensors(robot, omega_rad_s=3.69)
+    sensors = Sensors(robot, standing_data(robot))
     state = sensors.read(d)
     q_init = d.qpos[robot.joints.mj_qpos].copy()
-    upper = CamUpperBody(
-        robot, sensors, CamParams(**params), variant.levels, "daqp", q_init, 0.0005
-    )
+    upper = CamUpperBody(robot, CamParams(**params), variant.levels, "daqp", q_init, 0.0005)
     return upper, state
 
 

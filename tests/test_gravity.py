@@ -1,40 +1,43 @@
 """Gravity compensation from the tick's one Pinocchio pass is contact-consistent and exact."""
 
+import mujoco
 import numpy as np
 import pinocchio as pin
 import pytest
-from conftest import random_qpos
+from conftest import random_qpos, standing_data
 
 from camctl.balance.gravity import GravityCompensation
-from camctl.robot.state import StateConverter
+from camctl.sim.sensors import Sensors
 
 
 def _pass(robot, rng):
-    """A random configuration and a data on which the sensors' ccrba pass has run."""
+    """A random configuration (Pinocchio q) and the sensors' state read at it."""
     m = robot.mj_model
-    conv = StateConverter(robot.joints, m.nq, m.nv)
-    q, v = conv.to_pinocchio(random_qpos(robot, rng), rng.normal(size=m.nv))
-    data = robot.pin_model.createData()
-    pin.ccrba(robot.pin_model, data, q, v)
-    return q.copy(), data
+    data = standing_data(robot)
+    sensors = Sensors(robot, data)
+    data.qpos[:] = random_qpos(robot, rng)
+    data.qvel[:] = rng.normal(size=m.nv)
+    mujoco.mj_forward(m, data)
+    state = sensors.read(data)
+    return sensors.converter.q_pin.copy(), state
 
 
 def test_generalised_gravity_from_the_momentum_matrix_equals_rnea(robot, rng):
-    comp = GravityCompensation(robot.pin_model, robot.sole_frames, robot.joints.pin_v)
+    comp = GravityCompensation(robot.pin_model, robot.joints.pin_v)
     for _ in range(10):
-        q, data = _pass(robot, rng)
+        q, state = _pass(robot, rng)
         reference = pin.computeGeneralizedGravity(robot.pin_model, robot.pin_model.createData(), q)
-        np.testing.assert_allclose(comp.gravity_mps2 * data.Ag[2], reference, atol=1e-9)
+        np.testing.assert_allclose(comp.gravity_mps2 * state.cmm[2], reference, atol=1e-9)
 
 
 @pytest.mark.parametrize("shares", [(1.0, 0.0), (0.0, 1.0), (0.3, 0.7)])
 def test_the_torques_leave_a_residual_the_loaded_feet_can_carry(robot, rng, shares):
     """g - S' tau = sum_i J_i' f_i for some wrenches of the loaded feet, and of no others."""
     model = robot.pin_model
-    comp = GravityCompensation(model, robot.sole_frames, robot.joints.pin_v)
+    comp = GravityCompensation(model, robot.joints.pin_v)
     for _ in range(10):
-        q, data = _pass(robot, rng)
-        tau = comp.compute(data, np.array(shares))
+        q, state = _pass(robot, rng)
+        tau = comp.compute(state, np.array(shares))
         full = np.zeros(model.nv)
         full[robot.joints.pin_v] = tau
         g = pin.computeGeneralizedGravity(model, model.createData(), q)

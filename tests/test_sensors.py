@@ -1,7 +1,10 @@
-"""The measured ZMP from the foot force/torque sensors matches the CoP of MuJoCo's contacts."""
+"""The sensors' state: the ZMP matches MuJoCo's contacts; CMM, Jacobians and omega are exact."""
+
+import math
 
 import mujoco
 import numpy as np
+import pinocchio as pin
 import pytest
 
 from camctl.sim.pd import JointPD
@@ -33,7 +36,7 @@ def stand(robot, push_x_n, ticks=2000):
     n = robot.joints.n
     pd = JointPD(np.full(n, 2000.0), np.full(n, 50.0), robot.torque_limit_nm)
     q_des = robot.q_keyframe[robot.joints.mj_qpos]
-    sensors = Sensors(robot, omega_rad_s=3.69)
+    sensors = Sensors(robot, d)
     d.xfrc_applied[robot.pelvis_body, 0] = push_x_n
     for _ in range(ticks):
         s = sensors.read(d)
@@ -76,3 +79,36 @@ def test_the_moment_at_the_sensor_is_the_raw_moment_and_differs_from_the_sole_by
             atol=1e-6,
         )
         assert abs(lever_m * f_x) > 0.5  # the two points do differ here
+
+
+def test_the_state_carries_the_cmm_and_sole_jacobians_of_its_configuration(robot, rng):
+    """ModelState.cmm and sole_jacobian_in_world equal Pinocchio's own, computed from scratch."""
+    from conftest import random_qpos, standing_data
+
+    data = standing_data(robot)
+    sensors = Sensors(robot, data)
+    model = robot.pin_model
+    for _ in range(5):
+        data.qpos[:] = random_qpos(robot, rng)
+        data.qvel[:] = rng.normal(size=robot.mj_model.nv)
+        mujoco.mj_forward(robot.mj_model, data)
+        state = sensors.read(data)
+        q = sensors.converter.q_pin.copy()
+        cmm = pin.computeCentroidalMap(model, model.createData(), q)
+        np.testing.assert_allclose(state.cmm, cmm, atol=1e-10)
+        for foot, frame in enumerate(robot.sole_frames):
+            J = pin.computeFrameJacobian(
+                model, model.createData(), q, frame, pin.LOCAL_WORLD_ALIGNED
+            )
+            np.testing.assert_allclose(state.sole_jacobian_in_world[foot], J, atol=1e-10)
+
+
+def test_omega_is_the_lipm_frequency_of_the_initial_com_height(robot):
+    data = mujoco.MjData(robot.mj_model)
+    data.qpos[:] = robot.q_keyframe
+    mujoco.mj_forward(robot.mj_model, data)
+    state = Sensors(robot, data).state
+    ankle_z_m = state.sole_pos_in_world_m[:, 2].mean() + robot.ankle_height_m
+    c_z = state.com_in_world_m[2] - ankle_z_m
+    assert state.lipm_omega_rad_s == pytest.approx(math.sqrt(GRAVITY_MPS2 / c_z), rel=1e-12)
+    assert 0.6 < c_z < 1.0

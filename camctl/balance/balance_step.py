@@ -16,7 +16,7 @@ import numpy as np
 from camctl.balance.cmp import CmpDecomposer
 from camctl.balance.cp_feedback import CpFeedback
 from camctl.balance.zmp_control import ZmpController
-from camctl.sim.sensors import GRAVITY_MPS2, RobotState
+from camctl.sim.sensors import GRAVITY_MPS2, ModelState
 from camctl.walking.pattern import WalkingPattern
 from camctl.walking.support_frame import PlanFrame
 
@@ -54,7 +54,7 @@ class BalanceStep:
         self.cmp.reset()
         self.zmp.reset()
 
-    def update(self, state: RobotState, frame: PlanFrame, pat: WalkingPattern) -> np.ndarray:
+    def update(self, state: ModelState, frame: PlanFrame, pat: WalkingPattern) -> np.ndarray:
         """This tick's CP feedback, Algorithm 1 and ZMP control; returns h_des (N m s)."""
         k, feet, stance, com = frame.k, frame.feet, frame.stance, frame.com
         dp_c = self.cp.update(com, state.com_vel_in_world_m_s[:2], pat.cp_ref_m[k])

@@ -15,7 +15,7 @@ import numpy as np
 
 from camctl.balance.leg_ik import leg_ik
 from camctl.balance.zmp_control import ZmpController
-from camctl.sim.sensors import RobotState
+from camctl.sim.sensors import ModelState
 from camctl.walking.swing import smoothstep
 
 PELVIS_PITCH_LIMIT_RAD = math.radians(5.0)
@@ -66,7 +66,7 @@ class LegTargets:
 
     def update(
         self,
-        state: RobotState,
+        state: ModelState,
         offset_m: np.ndarray,
         com_in_plan_m: np.ndarray,
         com_ref_in_plan_m: np.ndarray,

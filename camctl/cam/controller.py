@@ -27,7 +27,7 @@ from camctl.hqp.stack import check_solver
 from camctl.robot.joints import CAM_JOINTS
 from camctl.robot.model import Robot
 from camctl.sim.pd import JointCommand
-from camctl.sim.sensors import RobotState, Sensors
+from camctl.sim.sensors import ModelState
 
 CAM_LOG_COLUMNS: tuple[str, ...] = (
     "cam_des_x_nms",
@@ -73,7 +73,6 @@ class CamUpperBody:
 
     Args:
         robot: The loaded robot.
-        sensors: The trial's sensors; their Pinocchio pass provides the CMM.
         params: Weights, gains, bounds and tolerance.
         levels: The variant's level builder.
         solver: qpsolvers backend name.
@@ -89,7 +88,6 @@ class CamUpperBody:
     def __init__(
         self,
         robot: Robot,
-        sensors: Sensors,
         params: CamParams,
         levels: LevelBuilder,
         solver: str,
@@ -100,7 +98,6 @@ class CamUpperBody:
             check_solver(solver)
         except Exception as exc:
             raise ConfigError("solver.name", str(exc)) from exc
-        self.sensors = sensors
         self.params = params
         self.levels = levels
         self.solver = solver
@@ -138,13 +135,13 @@ class CamUpperBody:
         """Called with (levels, lb, ub) before each solve when set (benchmarks record the QPs).
         The arrays are rewritten in place every tick: a recorder that keeps them copies them."""
 
-    def update(self, state: RobotState, h_des_nms: np.ndarray, command: JointCommand) -> None:
+    def update(self, state: ModelState, h_des_nms: np.ndarray, command: JointCommand) -> None:
         """Solve this tick's QP or HQP and write q_cmd, q_dot* into the command."""
         start = time.perf_counter()
         p = self.params
         A, h, q_cmd = self._A, self.h_des, self.q_cmd
         if self._authors_cmm is None:
-            np.take(self.sensors.pin_data.Ag[3:5], self.pin_v, axis=1, out=A)
+            np.take(state.cmm[3:5], self.pin_v, axis=1, out=A)
         else:
             A[:] = self._authors_cmm.rows_xy(state.q_rad, state.base_rot_in_world)
         h[:] = h_des_nms

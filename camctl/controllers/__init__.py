@@ -15,7 +15,7 @@ import numpy as np
 from camctl.errors import ConfigError
 from camctl.robot.model import Robot
 from camctl.sim.pd import JointCommand
-from camctl.sim.sensors import RobotState, Sensors
+from camctl.sim.sensors import ModelState
 
 if TYPE_CHECKING:
     from camctl.config import CamctlConfig
@@ -30,10 +30,10 @@ class Controller(Protocol):
 
     log_columns: tuple[str, ...]
 
-    def reset(self, state: RobotState) -> None:
+    def reset(self, state: ModelState) -> None:
         """Initialise from the first measured state."""
 
-    def update(self, state: RobotState) -> JointCommand:
+    def update(self, state: ModelState) -> JointCommand:
         """The joint command for this tick."""
 
     def log_values(self, out: np.ndarray) -> None:
@@ -43,19 +43,18 @@ class Controller(Protocol):
         """Scalar outcomes of the controller for metrics.csv (QP statistics, ...)."""
 
 
-ControllerFactory = Callable[["CamctlConfig", Robot, Sensors, np.ndarray, int], Controller]
-"""build(cfg, robot, sensors, q_init_rad, n_ticks): a controller variant's constructor."""
+ControllerFactory = Callable[["CamctlConfig", Robot, np.ndarray, int], Controller]
+"""build(cfg, robot, q_init_rad, n_ticks): a controller variant's constructor."""
 
 
 def make_controller(
-    cfg: CamctlConfig, robot: Robot, sensors: Sensors, q_init_rad: np.ndarray, n_ticks: int
+    cfg: CamctlConfig, robot: Robot, q_init_rad: np.ndarray, n_ticks: int
 ) -> Controller:
     """Build the controller named by ``controller.name``.
 
     Args:
         cfg: The configuration.
         robot: The loaded robot.
-        sensors: The trial's sensors.
         q_init_rad: Initial joint positions and targets (actuator order).
         n_ticks: Ticks of the trial.
 
@@ -70,4 +69,4 @@ def make_controller(
             "controller.name",
             f"unknown controller '{cfg.controller.name}'; choose one of: {', '.join(REGISTRY)}",
         )
-    return factory(cfg, robot, sensors, q_init_rad, n_ticks)
+    return factory(cfg, robot, q_init_rad, n_ticks)

@@ -8,7 +8,6 @@ import numpy as np
 
 from camctl.cam.controller import CamUpperBody, LevelBuilder
 from camctl.robot.model import Robot
-from camctl.sim.sensors import Sensors
 from camctl.walker import WalkingController, make_walking_controller
 
 if TYPE_CHECKING:
@@ -19,11 +18,10 @@ def build_cam_walking(
     levels: LevelBuilder,
     cfg: CamctlConfig,
     robot: Robot,
-    sensors: Sensors,
     q_init_rad: np.ndarray,
     n_ticks: int,
 ) -> WalkingController:
     """Walking with the CAM upper body solving the stack ``levels`` lays out every tick."""
     c = cfg.controller
-    upper = CamUpperBody(robot, sensors, c.cam, levels, cfg.solver.name, q_init_rad, cfg.sim.dt_s)
-    return make_walking_controller(cfg, robot, sensors, q_init_rad, n_ticks, upper)
+    upper = CamUpperBody(robot, c.cam, levels, cfg.solver.name, q_init_rad, cfg.sim.dt_s)
+    return make_walking_controller(cfg, robot, q_init_rad, n_ticks, upper)

@@ -8,7 +8,7 @@ import numpy as np
 
 from camctl.robot.model import Robot
 from camctl.sim.pd import JointCommand
-from camctl.sim.sensors import RobotState, Sensors
+from camctl.sim.sensors import ModelState
 
 if TYPE_CHECKING:
     from camctl.config import CamctlConfig
@@ -31,11 +31,11 @@ class StandController:
         self.command = JointCommand.zeros(robot.joints.n)
         self.command.q_des_rad[:] = q_init_rad
 
-    def reset(self, state: RobotState) -> None:
+    def reset(self, state: ModelState) -> None:
         """Take the initial CoM position as the capture-point reference."""
         self.command.cp_ref_in_world_m[:] = state.com_in_world_m[:2]
 
-    def update(self, state: RobotState) -> JointCommand:
+    def update(self, state: ModelState) -> JointCommand:
         """The constant initial-pose command."""
         return self.command
 
@@ -47,8 +47,6 @@ class StandController:
         return {}
 
 
-def build(
-    cfg: CamctlConfig, robot: Robot, sensors: Sensors, q_init_rad: np.ndarray, n_ticks: int
-) -> StandController:
+def build(cfg: CamctlConfig, robot: Robot, q_init_rad: np.ndarray, n_ticks: int) -> StandController:
     """The stand controller (``controller=stand``)."""
     return StandController(robot, q_init_rad)

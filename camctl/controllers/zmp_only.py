@@ -7,7 +7,6 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from camctl.robot.model import Robot
-from camctl.sim.sensors import Sensors
 from camctl.walker import HoldPose, WalkingController, make_walking_controller
 
 if TYPE_CHECKING:
@@ -15,7 +14,7 @@ if TYPE_CHECKING:
 
 
 def build(
-    cfg: CamctlConfig, robot: Robot, sensors: Sensors, q_init_rad: np.ndarray, n_ticks: int
+    cfg: CamctlConfig, robot: Robot, q_init_rad: np.ndarray, n_ticks: int
 ) -> WalkingController:
     """The walking controller without CAM (``controller=zmp_only``)."""
-    return make_walking_controller(cfg, robot, sensors, q_init_rad, n_ticks, HoldPose())
+    return make_walking_controller(cfg, robot, q_init_rad, n_ticks, HoldPose())

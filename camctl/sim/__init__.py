@@ -2,6 +2,6 @@
 
 from camctl.sim.fall import FallDetector
 from camctl.sim.pd import JointPD
-from camctl.sim.sensors import RobotState, Sensors
+from camctl.sim.sensors import ModelState, Sensors
 
-__all__ = ["FallDetector", "JointPD", "RobotState", "Sensors"]
+__all__ = ["FallDetector", "JointPD", "ModelState", "Sensors"]

@@ -1,4 +1,4 @@
-"""Everything the controllers read each tick, from one Pinocchio pass and MuJoCo's sensors.
+"""The one computed state of a tick (``ModelState``), from one Pinocchio pass and MuJoCo's sensors.
 
 Foot wrenches come from MuJoCo's force/torque sensors at ``LF_FT``/``RF_FT``. MuJoCo reports the
 force and torque that the sensor's body (the foot) receives from its parent (the leg), in the site
@@ -7,6 +7,7 @@ frame, so in stance ``F_z`` is negative. The ground reaction seen at the sensor 
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import mujoco
@@ -17,6 +18,7 @@ from camctl.robot.model import Robot
 from camctl.robot.state import StateConverter
 
 GRAVITY_MPS2 = 9.80665
+_WORLD_ALIGNED = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 CONTACT_FORCE_MIN_N = 5.0
 """A foot with less vertical ground reaction than this does not enter the measured ZMP."""
 
@@ -25,9 +27,18 @@ def _zeros(*shape: int) -> np.ndarray:
     return np.zeros(shape)
 
 
+def lipm_omega_rad_s(com_z_m: float, sole_z_m: np.ndarray, ankle_height_m: float) -> float:
+    """LIPM natural frequency sqrt(g / z), z the CoM height above the mean ankle height (rad/s)."""
+    ankle_z_m = float(np.mean(sole_z_m)) + ankle_height_m
+    return math.sqrt(GRAVITY_MPS2 / (com_z_m - ankle_z_m))
+
+
 @dataclass(slots=True)
-class RobotState:
-    """The measured state of one tick. Arrays are overwritten in place every tick.
+class ModelState:
+    """Everything the blocks of a tick read: measured state, centroidal quantities, feet.
+
+    Built by ``Sensors`` once per tick and handed to every block. ``Sensors`` owns it: its
+    arrays are overwritten in place every tick, and no block writes into them.
 
     World frame: z up, origin on the floor. Foot index 0 is left, 1 right.
 
@@ -49,6 +60,12 @@ class RobotState:
         cop_in_world_m: Centre of pressure per foot on its sole plane (2x3).
         zmp_in_world_m: Measured ZMP, the fz-weighted mean of the feet's CoPs (NaN in flight).
         sole_pos_in_world_m: Sole frame origin (ankle projected on the sole) per foot (2x3).
+        cmm: Centroidal momentum matrix A_g (6 x nv, Pinocchio's v order): [linear (N s per
+            unit of v); angular about the CoM (N m s per unit of v)], world axes.
+        sole_jacobian_in_world: Each sole frame's Jacobian (2 x 6 x nv), LOCAL_WORLD_ALIGNED:
+            the sole's linear (m/s) and angular (rad/s) velocity in world axes per unit of v.
+        lipm_omega_rad_s: LIPM natural frequency of the trial, fixed from its initial state
+            (``lipm_omega_rad_s``); the capture point uses it.
     """
 
     t_s: float = 0.0
@@ -66,29 +83,36 @@ class RobotState:
     cop_in_world_m: np.ndarray = field(default_factory=lambda: _zeros(2, 3))
     zmp_in_world_m: np.ndarray = field(default_factory=lambda: _zeros(3))
     sole_pos_in_world_m: np.ndarray = field(default_factory=lambda: _zeros(2, 3))
+    cmm: np.ndarray = field(default_factory=lambda: _zeros(6, 0))
+    sole_jacobian_in_world: np.ndarray = field(default_factory=lambda: _zeros(2, 6, 0))
+    lipm_omega_rad_s: float = math.nan
 
 
 class Sensors:
-    """Fill a ``RobotState`` from MuJoCo data with one Pinocchio pass per tick.
+    """Fill the ``ModelState`` from MuJoCo data with one Pinocchio pass per tick.
 
-    The Pinocchio pass (``ccrba`` plus the two sole frames' placements) leaves the centroidal
-    momentum matrix in ``pin_data.Ag`` for the CAM controllers and the gravity compensation, and
-    the joint placements for the gravity compensation's sole Jacobians. The few-element
-    quantities (feet, CoP, ZMP, CP) are computed on Python floats: on 2- and 3-vectors that is
-    several times cheaper than a NumPy call per operation.
+    The Pinocchio pass is ``ccrba`` (CoM, centroidal momentum and its matrix, the joint
+    placements), the two sole frames' placements and, from the same placements, the joint
+    Jacobians for the two sole Jacobians. The few-element quantities (feet, CoP, ZMP, CP) are
+    computed on Python floats: on 2- and 3-vectors that is several times cheaper than a NumPy
+    call per operation.
 
     Args:
         robot: The loaded robot.
-        omega_rad_s: LIPM natural frequency used for the capture point.
+        initial: MuJoCo data at the trial's start; fixes the LIPM omega of the capture point.
     """
 
-    def __init__(self, robot: Robot, omega_rad_s: float) -> None:
+    def __init__(self, robot: Robot, initial: mujoco.MjData) -> None:
         self.robot = robot
-        self.omega_rad_s = omega_rad_s
-        self.pin_data = robot.pin_model.createData()
+        self._pin_data = robot.pin_model.createData()
         self.converter = StateConverter(robot.joints, robot.mj_model.nq, robot.mj_model.nv)
-        jm = robot.joints
-        self.state = RobotState(q_rad=np.zeros(jm.n), qd_rad_s=np.zeros(jm.n))
+        jm, nv = robot.joints, robot.pin_model.nv
+        self.state = ModelState(
+            q_rad=np.zeros(jm.n),
+            qd_rad_s=np.zeros(jm.n),
+            cmm=np.zeros((6, nv)),
+            sole_jacobian_in_world=np.zeros((2, 6, nv)),
+        )
         m = robot.mj_model
         # Height of each F/T site above its sole plane, in the foot frame (m).
         self.ft_height_m = np.array(
@@ -101,8 +125,13 @@ class Sensors:
             (foot, robot.ft_sites[foot], robot.ft_force_adr[foot], robot.ft_torque_adr[foot], d)
             for foot, d in enumerate(self.ft_height_m.tolist())
         ]
+        first = self.read(initial)
+        self.state.lipm_omega_rad_s = lipm_omega_rad_s(
+            first.com_in_world_m[2], first.sole_pos_in_world_m[:, 2], robot.ankle_height_m
+        )
+        self.read(initial)
 
-    def read(self, data: mujoco.MjData) -> RobotState:
+    def read(self, data: mujoco.MjData) -> ModelState:
         """Update and return the state (the same object every call)."""
         robot, s = self.robot, self.state
         s.t_s = data.time
@@ -113,8 +142,9 @@ class Sensors:
         s.base_pos_in_world_m[:] = qpos[0:3]
 
         q, v = converter.to_pinocchio(qpos, data.qvel)
-        pm, pd = robot.pin_model, self.pin_data
+        pm, pd = robot.pin_model, self._pin_data
         pin.ccrba(pm, pd, q, v)
+        s.cmm[:] = pd.Ag
         s.base_rot_in_world[:] = converter.base_rot_in_world
         com = pd.com[0]
         s.com_in_world_m[:] = com
@@ -122,9 +152,11 @@ class Sensors:
         vel = s.com_vel_in_world_m_s
         np.multiply(hg.linear, 1.0 / robot.mass_kg, out=vel)
         s.cam_in_world_nms[:] = hg.angular
-        s.cp_in_world_m[:] = com[:2] + vel[:2] / self.omega_rad_s
+        s.cp_in_world_m[:] = com[:2] + vel[:2] / s.lipm_omega_rad_s
+        pin.computeJointJacobians(pm, pd)  # from the placements ccrba computed
         for foot, frame in enumerate(robot.sole_frames):  # only the two frames read, not all
             s.sole_pos_in_world_m[foot] = pin.updateFramePlacement(pm, pd, frame).translation
+            s.sole_jacobian_in_world[foot] = pin.getFrameJacobian(pm, pd, frame, _WORLD_ALIGNED)
         self._read_feet(data)
         return s
 
