@@ -22,7 +22,7 @@ import pandas as pd
 from camctl.cam.controller import CamUpperBody
 from camctl.config import CamctlConfig, load_config
 from camctl.controllers import Controller
-from camctl.hqp import Task, solve_stack
+from camctl.hqp import Item, solve_stack
 from camctl.hqp.daqp_level import DaqpLevel
 from camctl.hqp.stack import INSTALLED
 from camctl.robot.model import load_robot
@@ -31,7 +31,7 @@ from camctl.trial import _gains, frozen_heap, initial_data, run_trial
 BACKENDS = ("daqp", "daqp_qpsolvers", "quadprog", "piqp", "proxqp", "osqp")
 REPLAY_PASSES = 3
 """Passes over the recorded QPs per backend; p50/p99 of the first, and of each problem's best."""
-Problem = tuple[list[list[Task]], np.ndarray, np.ndarray]
+Problem = list[list[Item]]
 
 
 def physics_only_s(cfg: CamctlConfig, n_ticks: int) -> float:
@@ -59,16 +59,9 @@ def _recorder(problems: list[Problem], every: int) -> Callable[[Controller], Non
             return
         seen = [0]
 
-        def record(levels: list[list[Task]], lb: np.ndarray, ub: np.ndarray) -> None:
+        def record(levels: list[list[Item]]) -> None:
             if seen[0] % every == 0:
-                copied = [
-                    [
-                        Task(None if t.A is None else t.A.copy(), t.b.copy(), t.weight, t.tolerance)
-                        for t in tasks
-                    ]
-                    for tasks in levels
-                ]
-                problems.append((copied, lb.copy(), ub.copy()))
+                problems.append([[item.copy() for item in level] for level in levels])
             seen[0] += 1
 
         upper.recorder = record
@@ -83,8 +76,7 @@ def _replay(problems: Sequence[Problem], backend: str) -> list[float]:
     """
     workspace: list[DaqpLevel] = []
     return [
-        solve_stack(levels, lb, ub, solver=backend, workspace=workspace).solve_time_s
-        for levels, lb, ub in problems
+        solve_stack(levels, solver=backend, workspace=workspace).solve_time_s for levels in problems
     ]
 
 
@@ -121,7 +113,7 @@ def bench(
         us = {k: 1e6 * v / n for k, v in result.stage_s.items()}
         per_tick = {  # us per tick spent in each part of the controller
             key: 1e6 * float(result.metrics.get(f"{key}_s", 0.0)) / n
-            for key in ("walking", "balance", "cam_update")
+            for key in ("walking", "balance", "upper_body")
         }
         rows.append(
             {
@@ -134,7 +126,7 @@ def bench(
                 "state_us": us["state"],
                 "walking_us": per_tick["walking"],
                 "balance_us": per_tick["balance"],
-                "cam_qp_us": per_tick["cam_update"],
+                "upper_body_us": per_tick["upper_body"],
                 "pd_log_us": us["pd"],
                 "physics_us": us["physics"],
                 "total_us": 1e6 * wall / n,

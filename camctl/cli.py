@@ -15,7 +15,7 @@ import yaml
 from rich.console import Console
 from rich.table import Table
 
-from camctl.config import load_config, reject_repeats, to_yaml
+from camctl.config import load_config, parse_overrides, reject_repeats, to_yaml
 from camctl.errors import CamctlError, ConfigError
 from camctl.progress_display import ProgressDisplay
 from camctl.run_folder import default_run_dir, run_meta, staged_dir, write_json
@@ -274,7 +274,7 @@ def _parse_axes(axes: list[str], overrides: list[str]) -> dict[str, list[object]
             override), or a value listed twice.
     """
     parsed: dict[str, list[object]] = {}
-    given = {o.split("=", 1)[0] for o in overrides}
+    given = {o.key_or_group for o in parse_overrides(overrides)}
     for text in axes:
         key, values = _parse_axis(text)
         if key in parsed or key in given:
@@ -409,7 +409,11 @@ def config(
         raise _fail(exc) from None
     defaults = yaml.safe_load((CONF_DIR / "config.yaml").read_text())["defaults"]
     chosen = {k: v for entry in defaults if isinstance(entry, dict) for k, v in entry.items()}
-    chosen.update(o.split("=", 1) for o in overrides or [] if "." not in o.split("=", 1)[0])
+    chosen.update(
+        (o.key_or_group, o.value())
+        for o in parse_overrides(overrides or [])
+        if "." not in o.key_or_group
+    )
     table = Table(title="Config groups (group=option)")
     for column in ("group", "options", "chosen"):
         table.add_column(column)

@@ -17,6 +17,7 @@ from hydra import compose, initialize_config_dir
 from hydra.core.config_store import ConfigStore
 from hydra.core.global_hydra import GlobalHydra
 from hydra.core.override_parser.overrides_parser import OverridesParser
+from hydra.core.override_parser.types import Override
 from hydra.errors import (
     ConfigCompositionException,
     HydraException,
@@ -150,7 +151,7 @@ TOP_KEYS = tuple(f.name for f in dataclasses.fields(CamctlConfig))
 """The top-level keys (and config groups) of the configuration."""
 
 
-def check_overrides(overrides: list[str] | tuple[str, ...]) -> None:
+def parse_overrides(overrides: list[str] | tuple[str, ...]) -> list[Override]:
     """Parse the overrides with Hydra's parser and refuse what composition would get wrong.
 
     Refused: a malformed override, adding or deleting keys, an unknown top-level key, and a
@@ -162,6 +163,7 @@ def check_overrides(overrides: list[str] | tuple[str, ...]) -> None:
         ConfigError: Naming the override and what is allowed.
     """
     parser = OverridesParser.create()
+    parsed = []
     for text in overrides:
         if "=" not in text or text.startswith("="):
             shown = text if text else "''"
@@ -182,6 +184,8 @@ def check_overrides(overrides: list[str] | tuple[str, ...]) -> None:
             raise ConfigError(key, f"unknown key; top-level keys: {', '.join(TOP_KEYS)}")
         if _schema_type(key) is bool and not isinstance(override.value(), bool):
             raise ConfigError(key, f"must be true or false, got {override.value()!r}")
+        parsed.append(override)
+    return parsed
 
 
 def reject_repeats(overrides: list[str] | tuple[str, ...]) -> None:
@@ -191,8 +195,8 @@ def reject_repeats(overrides: list[str] | tuple[str, ...]) -> None:
         ConfigError: Naming the repeated key.
     """
     seen: set[str] = set()
-    for text in overrides:
-        key = text.split("=", 1)[0].lstrip("+~")
+    for override in parse_overrides(overrides):
+        key = override.key_or_group
         if key in seen:
             raise ConfigError(key, "given twice; give each key or group once")
         seen.add(key)
@@ -204,7 +208,7 @@ def compose_config(overrides: list[str] | tuple[str, ...] = ()) -> DictConfig:
     Raises:
         ConfigError: An unknown key or group option, a wrong type or a malformed override.
     """
-    check_overrides(overrides)
+    parse_overrides(overrides)
     GlobalHydra.instance().clear()
     try:
         with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):

@@ -149,9 +149,9 @@ class WalkingController:
         self._share = np.zeros(2)
         self._com_plan = np.zeros(2)
         self.support_frame = SupportFrame(round(b.support_switch_blend_s / dt_s))
-        self.clock = StageClock("walking", "balance")
-        """Wall time (s) in walking (plan frame, pelvis target, leg IK) and in balance (CP
-        feedback, Algorithm 1, the ZMP controller, gravity compensation)."""
+        self.clock = StageClock("walking", "balance", "upper_body")
+        """Wall time (s) in walking (plan frame, pelvis target, leg IK), in balance (CP
+        feedback, Algorithm 1, the ZMP controller, gravity compensation) and in the upper body."""
 
     def reset(self, state: ModelState) -> None:
         """Build the walking pattern from the first measured state."""
@@ -172,7 +172,7 @@ class WalkingController:
         frame = run("walking", self._plan_frame, state, min(self.tick, len(pat.support) - 1))
         h_des_nms = run("balance", self.balance.update, state, frame, pat)
         run("walking", self._leg_targets, state, frame)
-        self.upper_body.update(state, h_des_nms, self.command)
+        run("upper_body", self.upper_body.update, state, h_des_nms, self.command)
         if self.gravity is not None:
             run("balance", self._gravity_torques, state, frame)
         self.tick += 1
@@ -244,10 +244,11 @@ class WalkingController:
         self.upper_body.log_values(out[len(self.walker_columns) :])
 
     def metrics(self) -> dict[str, float]:
-        """Wall time spent in walking and in balance over the trial (s), and the upper body's."""
+        """Wall time in walking, balance and the upper body over the trial (s); the upper body's."""
         return {
             "walking_s": self.clock.seconds["walking"],
             "balance_s": self.clock.seconds["balance"],
+            "upper_body_s": self.clock.seconds["upper_body"],
             **self.upper_body.metrics(),
         }
 

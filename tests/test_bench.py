@@ -18,15 +18,15 @@ def test_bench_splits_the_loop_by_stage_and_replays_recorded_qps_on_every_backen
             row["state_us"]
             + row["walking_us"]
             + row["balance_us"]
-            + row["cam_qp_us"]
+            + row["upper_body_us"]
             + row["pd_log_us"]
             + row["physics_us"]
         )
         assert stages <= row["total_us"] * 1.001  # the stages are inside the loop's wall time
         assert row["wall_over_physics"] > 0
         assert row["walking_us"] > 0 and row["balance_us"] > 0
-    assert table.loc[0, "cam_qp_us"] == 0.0  # zmp_only solves no QP
-    assert table.loc[1, "cam_qp_us"] > 0.0
+    # zmp_only's upper body holds its pose: a call per tick, against hqp_cam's QP solves.
+    assert table.loc[0, "upper_body_us"] < 0.1 * table.loc[1, "upper_body_us"]
     expected = [
         b
         for b in ("daqp", "daqp_qpsolvers", "quadprog", "piqp", "proxqp", "osqp")

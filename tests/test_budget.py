@@ -26,7 +26,7 @@ def test_the_budget_columns_are_the_a_cam_a_trial_computes_at_the_initial_pose(b
     def hook(controller) -> None:
         upper = controller.upper_body
         assert isinstance(upper, CamUpperBody)
-        upper.recorder = lambda levels, lb, ub: first_a.append(levels[0][0].A.copy())
+        upper.recorder = lambda levels: first_a.append(levels[0][0].A.copy())
 
     trial = Trial(load_config(["sim.duration_s=0.01", "push=none"]), inspect=hook)
     trial.run(until_tick=1)

@@ -133,11 +133,11 @@ def test_the_position_bounds_keep_q_cmd_inside_the_soft_ranges(robot):
     cmd = JointCommand.zeros(robot.joints.n)
     for _ in range(4000):  # 2 s of a large constant h_des: the joints run into their ranges
         upper.update(state, np.array([0.0, -15.0]), cmd)
-    assert np.all(upper.q_cmd >= upper.q_min - 1e-6)
-    assert np.all(upper.q_cmd <= upper.q_max + 1e-6)
+    assert np.all(upper.q_cmd >= upper.parts["velocity_limit"].q_min_rad - 1e-6)
+    assert np.all(upper.q_cmd <= upper.parts["velocity_limit"].q_max_rad + 1e-6)
     assert np.any(
-        np.isclose(upper.q_cmd, upper.q_min, atol=1e-3)
-        | np.isclose(upper.q_cmd, upper.q_max, atol=1e-3)
+        np.isclose(upper.q_cmd, upper.parts["velocity_limit"].q_min_rad, atol=1e-3)
+        | np.isclose(upper.q_cmd, upper.parts["velocity_limit"].q_max_rad, atol=1e-3)
     )
 
 
@@ -147,7 +147,9 @@ def test_with_small_h_des_the_hqp_returns_to_the_initial_pose(robot):
     upper.q_cmd += 0.1  # displaced from the initial pose
     for _ in range(8000):  # 4 s
         upper.update(state, np.zeros(2), cmd)
-    np.testing.assert_allclose(upper.q_cmd, upper.q_init, atol=math.radians(1.0))
+    np.testing.assert_allclose(
+        upper.q_cmd, upper.parts["pose_return"].q_init_rad, atol=math.radians(1.0)
+    )
 
 
 def test_the_authors_a_cam_is_their_mass_matrix_formula_on_pinocchios_centroidal_terms(robot, rng):
@@ -184,17 +186,26 @@ def test_the_authors_a_cam_is_larger_in_the_waist_pitch_column_as_the_fact_sheet
     upper.update(state, h_des, command)
     authors.update(state, h_des, command)
     waist = list(CAM_JOINTS).index("Waist2_Joint")
-    assert upper._A[1, waist] == pytest.approx(4.31, abs=0.01)  # exact CMM
-    assert authors._A[1, waist] == pytest.approx(4.50, abs=0.01)  # fact sheet: 4.50 vs 4.31
-    carries = np.abs(upper._A[1]) > 1e-3  # every column but waist roll's, which is ~0 in y
-    np.testing.assert_allclose(authors._A[1, carries] / upper._A[1, carries], 1.045, atol=0.002)
+    assert upper.parts["cam"].a_cam[1, waist] == pytest.approx(4.31, abs=0.01)  # exact CMM
+    assert authors.parts["cam"].a_cam[1, waist] == pytest.approx(
+        4.50, abs=0.01
+    )  # fact sheet: 4.50 vs 4.31
+    carries = (
+        np.abs(upper.parts["cam"].a_cam[1]) > 1e-3
+    )  # every column but waist roll's, which is ~0 in y
+    np.testing.assert_allclose(
+        authors.parts["cam"].a_cam[1, carries] / upper.parts["cam"].a_cam[1, carries],
+        1.045,
+        atol=0.002,
+    )
 
 
 def test_a_new_variant_is_a_level_builder_as_the_readme_shows(robot):
     """The README's HQP-CAM without the posture regulariser: a function, nothing else."""
 
-    def levels(tasks, params):
-        return [[tasks.cam(params.w_cam, params.eps_max_nms)], [tasks.pose_return]]
+    def levels(parts, params):
+        cam = parts.task("cam").relaxed(params.eps_max_nms)
+        return [[cam, parts.limit("velocity_limit")], [parts.task("pose_return")]]
 
     variant = type("Variant", (), {"levels": staticmethod(levels)})
     upper, state = make_upper(robot, variant)
@@ -204,3 +215,32 @@ def test_a_new_variant_is_a_level_builder_as_the_readme_shows(robot):
     assert upper.tolerance == upper.params.eps_max_nms == 0.4
     assert np.all(np.abs(upper.cam_cmd - h_des) <= 0.4 + 1e-9)
     assert np.abs(upper.cam_cmd - h_des).max() > 0.1  # and it does use it
+
+
+def test_each_part_computes_the_papers_formula_from_the_tick(robot, rng):
+    """The parts' tasks and limits against the plain formulas, at a random q_cmd."""
+    from camctl.cam.tasks import CamTick
+
+    upper, state = make_upper(robot, hqp_cam)
+    p = upper.params
+    parts = upper.parts
+    q_init = parts["pose_return"].q_init_rad
+    for _ in range(5):
+        q_cmd = q_init + rng.normal(scale=0.5, size=len(q_init))
+        h_des = rng.normal(size=2)
+        tick = CamTick(state, h_des, q_cmd)
+        cam = parts["cam"].compute(tick)
+        a_cam = state.cmm[3:5][:, robot.joints.pin_v[upper.idx]]
+        np.testing.assert_array_equal(cam.A, a_cam)
+        np.testing.assert_array_equal(cam.b, h_des)
+        assert (cam.weight, cam.tolerance) == (p.w_cam, 0.0)
+        ret = parts["pose_return"].compute(tick)
+        np.testing.assert_allclose(ret.b, p.k_init_per_s * (q_init - q_cmd), rtol=1e-15)
+        assert ret.A is None and ret.weight == p.w_init
+        limit = parts["velocity_limit"].compute(tick)
+        v = p.velocity_limit_rad_s
+        lo, hi = parts["velocity_limit"].q_min_rad, parts["velocity_limit"].q_max_rad
+        np.testing.assert_allclose(limit.lb, np.clip(p.k_q_per_s * (lo - q_cmd), -v, v))
+        np.testing.assert_allclose(limit.ub, np.clip(p.k_q_per_s * (hi - q_cmd), -v, v))
+        posture = parts["posture"].compute(tick)
+        assert posture.tolerance is None and not posture.b.any() and posture.weight == p.w_q

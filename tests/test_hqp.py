@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import qpsolvers
 
-from camctl.hqp import Task, solve_stack
+from camctl.hqp import Bounds, Inequality, Task, solve_stack
 from camctl.hqp.stack import INSTALLED, SolverError
 
 N = 8
@@ -148,3 +148,43 @@ def test_an_infeasible_level_is_reported_not_raised():
     result = solve_stack([[Task(np.eye(2), np.zeros(2))]], lb, ub, solver="daqp")
     assert not result.success
     assert np.all(np.isnan(result.x))
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_bounds_listed_in_the_first_level_are_the_bounds_given_to_the_stack(rng, backend):
+    for _ in range(10):
+        A1, b1, b2, lb, ub = random_problem(rng)
+        level_1 = [Task(A1, b1, tolerance=0.05), Task(None, np.zeros(N), 0.02, None)]
+        given = solve_stack([level_1, [Task(None, b2)]], lb, ub, solver=backend)
+        listed = solve_stack([[*level_1, Bounds(lb, ub)], [Task(None, b2)]], solver=backend)
+        assert listed.success
+        np.testing.assert_allclose(listed.x, given.x, atol=1e-9)
+
+
+def test_a_limit_holds_from_its_level_down_and_not_above(rng):
+    """Bounds stated in level 2 leave level 1 free and bind level 2; two bounds intersect."""
+    for _ in range(10):
+        A1, b1, b2, lb, ub = random_problem(rng, bound=0.1)
+        loose = Bounds(-10 * np.ones(N), 10 * np.ones(N))
+        stack = solve_stack(
+            [[Task(A1, b1, tolerance=None), loose], [Task(None, b2), Bounds(lb, ub), loose]]
+        )
+        assert stack.success
+        x1, x2 = stack.levels[0].x, stack.levels[1].x
+        np.testing.assert_allclose(A1 @ x1, b1, atol=1e-7)  # unconstrained at level 1
+        assert np.abs(x1).max() > 0.1  # ... where the tight bounds would have bound it
+        assert np.all(x2 >= lb - 1e-9) and np.all(x2 <= ub + 1e-9)
+        np.testing.assert_array_equal(stack.levels[1].lb, lb)
+
+
+def test_an_inequality_of_level_1_holds_in_level_2(rng):
+    for _ in range(10):
+        A1, b1, b2, lb, ub = random_problem(rng)
+        G, h = rng.normal(size=(3, N)), np.full(3, 0.05)
+        stack = solve_stack(
+            [[Task(A1, b1, tolerance=0.2), Bounds(lb, ub), Inequality(G, h)], [Task(None, b2)]]
+        )
+        assert stack.success
+        for level in stack.levels:
+            assert np.all(G @ level.x <= h + 1e-9)
+        assert np.abs(G @ stack.x - h).min() < 1e-7  # binding: the limit did something

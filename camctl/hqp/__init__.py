@@ -1,5 +1,23 @@
-"""A generic strict-priority QP stack over qpsolvers (hierarchical least squares)."""
+"""A generic strict-priority QP stack (hierarchical least squares) of tasks and limits."""
 
-from camctl.hqp.stack import LevelResult, StackResult, Task, solve_stack
+from camctl.hqp.stack import (
+    Bounds,
+    Inequality,
+    Item,
+    LevelResult,
+    Limit,
+    StackResult,
+    Task,
+    solve_stack,
+)
 
-__all__ = ["LevelResult", "StackResult", "Task", "solve_stack"]
+__all__ = [
+    "Bounds",
+    "Inequality",
+    "Item",
+    "LevelResult",
+    "Limit",
+    "StackResult",
+    "Task",
+    "solve_stack",
+]

@@ -1,12 +1,13 @@
 """Hierarchical quadratic programming: levels of weighted least-squares tasks, solved in order.
 
-Level k minimises sum_i w_i |A_i x - b_i|^2 over its tasks, subject to the shared bounds and
-inequalities, and to every task of a higher level staying within +-tolerance of the value it
-had at that level's optimum (eq. 14 of the paper generalised to N levels; a tolerance of 0 is a
-strict hierarchy, enforced as a band of +-1e-9 rather than an equality, because equalities
-that coincide with active bounds make quadprog and piqp report failure). A task whose
-tolerance is None is a regulariser: lower levels do not preserve it. One level is the plain
-weighted QP.
+A level is a list of tasks (``Task``) and limits (``Bounds``, ``Inequality``). Level k minimises
+sum_i w_i |A_i x - b_i|^2 over its tasks, subject to the limits of its own and every higher
+level (a limit is a hard constraint from the level that states it down), and to every task of a
+higher level staying within +-tolerance of the value it had at that level's optimum (eq. 14 of
+the paper generalised to N levels; a tolerance of 0 is a strict hierarchy, enforced as a band
+of +-1e-9 rather than an equality, because equalities that coincide with active bounds make
+quadprog and piqp report failure). A task whose tolerance is None is a regulariser: lower
+levels do not preserve it. One level is the plain weighted QP.
 
 Each level is a ``qpsolvers.Problem`` handed to the backend named by ``solver``, except for the
 default ``daqp``: DAQP's own API with buffers kept from tick to tick (``daqp_level``);
@@ -56,6 +57,46 @@ class Task:
     def values(self, x: np.ndarray) -> np.ndarray:
         """A x."""
         return x if self.A is None else self.A @ x
+
+    def relaxed(self, tolerance: float | None) -> Task:
+        """The same task (arrays shared) with another tolerance."""
+        return Task(self.A, self.b, self.weight, tolerance)
+
+    def copy(self) -> Task:
+        """A copy with its own arrays."""
+        return Task(
+            None if self.A is None else self.A.copy(), self.b.copy(), self.weight, self.tolerance
+        )
+
+
+@dataclass(frozen=True, slots=True)
+class Bounds:
+    """The limit lb <= x <= ub (per variable, units of x), in its level and every lower one."""
+
+    lb: np.ndarray
+    ub: np.ndarray
+
+    def copy(self) -> Bounds:
+        """A copy with its own arrays."""
+        return Bounds(self.lb.copy(), self.ub.copy())
+
+
+@dataclass(frozen=True, slots=True)
+class Inequality:
+    """The limit G x <= h (G: m x n), in its level and every lower one."""
+
+    G: np.ndarray
+    h: np.ndarray
+
+    def copy(self) -> Inequality:
+        """A copy with its own arrays."""
+        return Inequality(self.G.copy(), self.h.copy())
+
+
+Limit = Bounds | Inequality
+"""A hard constraint of a level."""
+Item = Task | Limit
+"""What a level lists."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -231,8 +272,26 @@ def _bands(
     return G_out, h_out
 
 
+def _with_limits(
+    level: Sequence[Item],
+    lb: np.ndarray | None,
+    ub: np.ndarray | None,
+    G: np.ndarray | None,
+    h: np.ndarray | None,
+) -> tuple[np.ndarray | None, np.ndarray | None, np.ndarray | None, np.ndarray | None]:
+    """The constraints (lb, ub, G, h) tightened by a level's limits (the arrays kept if none)."""
+    for limit in level:
+        if isinstance(limit, Bounds):
+            lb = limit.lb if lb is None else np.maximum(lb, limit.lb)
+            ub = limit.ub if ub is None else np.minimum(ub, limit.ub)
+        elif isinstance(limit, Inequality):
+            G = limit.G if G is None else np.vstack([G, limit.G])
+            h = limit.h if h is None else np.concatenate([h, limit.h])
+    return lb, ub, G, h
+
+
 def solve_stack(
-    levels: Sequence[Sequence[Task]],
+    levels: Sequence[Sequence[Item]],
     lb: np.ndarray | None = None,
     ub: np.ndarray | None = None,
     G: np.ndarray | None = None,
@@ -245,10 +304,10 @@ def solve_stack(
     """Solve a stack of levels in priority order.
 
     Args:
-        levels: Levels, highest priority first; each a sequence of tasks.
-        lb: Lower bounds on x (shared by every level).
-        ub: Upper bounds on x.
-        G: Shared linear inequalities G x <= h.
+        levels: Levels, highest priority first; each a sequence of tasks and limits.
+        lb: Lower bounds on x in every level (a ``Bounds`` in the first level, given apart).
+        ub: Upper bounds on x in every level.
+        G: Linear inequalities G x <= h in every level.
         h: Their right-hand side.
         solver: Backend name (``INSTALLED``).
         regularization: Tiny weight on |x|^2 that keeps every level's Hessian positive definite.
@@ -261,7 +320,7 @@ def solve_stack(
         SolverError: The backend is not installed.
     """
     check_solver(solver)
-    first = levels[0][0]
+    first = next(t for t in levels[0] if isinstance(t, Task))
     n = len(first.b) if first.A is None else first.A.shape[1]
     options = SOLVER_OPTIONS.get(solver, {})
     native = solver == NATIVE
@@ -271,7 +330,10 @@ def solve_stack(
     x_last = None
     warm = initvals
     last = len(levels) - 1
-    for k, tasks in enumerate(levels):
+    for k, level in enumerate(levels):
+        tasks = [t for t in level if isinstance(t, Task)]
+        if len(tasks) < len(level):
+            lb, ub, G, h = _with_limits(level, lb, ub, G, h)
         P, q = _cost(tasks, n, regularization)
         start = time.perf_counter()
         if native:

@@ -1,0 +1,39 @@
+"""CAM tracking: A_cam q_dot ~ h_des, weight w_cam (eqs. 12-13).
+
+A_cam is the x, y angular rows of the centroidal momentum matrix at the CAM joints' columns
+(N m s per rad/s): the state's CMM, or the authors' mass-matrix formula
+(``controller.cam.a_cam=authors``, ``camctl.cam.a_cam``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from camctl.cam.a_cam import AuthorsCmm
+from camctl.cam.tasks import CamSetup, CamTick
+from camctl.hqp import Task
+
+
+class CamTracking:
+    """The CAM task; its tolerance is 0 (a level builder relaxes it, ``Task.relaxed``)."""
+
+    def __init__(self, setup: CamSetup) -> None:
+        robot, self.pin_v = setup.robot, setup.pin_v
+        self._authors = (
+            AuthorsCmm(robot.pin_model, robot.joints.pin_q, self.pin_v)
+            if setup.params.a_cam == "authors"
+            else None
+        )
+        self.a_cam = np.zeros((2, len(self.pin_v)))
+        """A_cam (N m s per rad/s), rewritten every tick."""
+        self.task = Task(self.a_cam, np.zeros(2), setup.params.w_cam, 0.0)
+
+    def compute(self, tick: CamTick) -> Task:
+        """A_cam of this tick's state and b = h_des."""
+        A, state = self.a_cam, tick.state
+        if self._authors is None:
+            np.take(state.cmm[3:5], self.pin_v, axis=1, out=A)
+        else:
+            A[:] = self._authors.rows_xy(state.q_rad, state.base_rot_in_world)
+        self.task.b[:] = tick.h_des_nms
+        return self.task
