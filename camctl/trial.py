@@ -10,6 +10,7 @@ import math
 import time
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import mujoco
 import numpy as np
@@ -19,6 +20,7 @@ from camctl.cam.params import soft_limits_rad
 from camctl.config import CamctlConfig
 from camctl.controllers import Controller, make_controller
 from camctl.errors import ConfigError
+from camctl.log_spec import Column, LogSpec, xy, xyz
 from camctl.metrics import (
     cam_integral_metrics,
     cam_metrics,
@@ -30,34 +32,36 @@ from camctl.push import Push
 from camctl.robot.joints import CAM_JOINTS
 from camctl.robot.model import Robot, load_robot
 from camctl.sim.fall import FallDetector, route_mujoco_warnings
-from camctl.sim.pd import JointPD
-from camctl.sim.sensors import GRAVITY_MPS2, Sensors
+from camctl.sim.pd import JointCommand, JointPD
+from camctl.sim.sensors import GRAVITY_MPS2, ModelState, Sensors
 from camctl.sim.slip import FootSlip
 
-BASE_COLUMNS = (
-    "t_s",
-    "pelvis_z_m",
-    "com_x_m",
-    "com_y_m",
-    "com_z_m",
-    "com_vel_x_m_s",
-    "com_vel_y_m_s",
-    "cp_x_m",
-    "cp_y_m",
-    "cp_ref_x_m",
-    "cp_ref_y_m",
-    "zmp_x_m",
-    "zmp_y_m",
-    "cam_x_nms",
-    "cam_y_nms",
-    "cam_z_nms",
-    "fz_left_n",
-    "fz_right_n",
-    "push_fx_n",
-    "push_fy_n",
-    "push_fz_n",
+
+class LoggedTick(NamedTuple):
+    """What the base columns of one row are read from."""
+
+    t_s: float
+    state: ModelState
+    command: JointCommand
+    push_in_world_n: np.ndarray
+
+
+BASE_LOG: LogSpec[LoggedTick] = LogSpec(
+    [
+        Column(("t",), "s", lambda r: r.t_s),
+        Column(("pelvis_z",), "m", lambda r: r.state.base_pos_in_world_m[2]),
+        Column(xyz("com"), "m", lambda r: r.state.com_in_world_m),
+        Column(xy("com_vel"), "m_s", lambda r: r.state.com_vel_in_world_m_s[:2]),
+        Column(xy("cp"), "m", lambda r: r.state.cp_in_world_m),
+        Column(xy("cp_ref"), "m", lambda r: r.command.cp_ref_in_world_m),
+        Column(xy("zmp"), "m", lambda r: r.state.zmp_in_world_m[:2]),
+        Column(xyz("cam"), "nms", lambda r: r.state.cam_in_world_nms),
+        Column(("fz_left", "fz_right"), "n", lambda r: r.state.fz_n),
+        Column(("push_fx", "push_fy", "push_fz"), "n", lambda r: r.push_in_world_n),
+    ]
 )
 """Time-series columns every trial logs; positions and momenta in the world frame."""
+BASE_COLUMNS = BASE_LOG.headers
 
 
 @dataclass(frozen=True, slots=True)
@@ -290,16 +294,7 @@ class Trial:
                 self.snapshots.append(np.concatenate([[tick * dt], data.qpos]))
             if tick % log_every == 0:
                 row = log[self.n_rows]
-                row[0] = tick * dt
-                row[1] = state.base_pos_in_world_m[2]
-                row[2:5] = state.com_in_world_m
-                row[5:7] = state.com_vel_in_world_m_s[:2]
-                row[7:9] = state.cp_in_world_m
-                row[9:11] = command.cp_ref_in_world_m
-                row[11:13] = state.zmp_in_world_m[:2]
-                row[13:16] = state.cam_in_world_nms
-                row[16:18] = state.fz_n
-                row[18:21] = push_n
+                BASE_LOG.write(LoggedTick(tick * dt, state, command, push_n), row)
                 controller.log_values(row[n_base:])
                 self.n_rows += 1
             t3 = clock()

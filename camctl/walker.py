@@ -15,6 +15,7 @@ import numpy as np
 from camctl.balance.balance_step import BalanceStep
 from camctl.balance.gravity import GravityCompensation
 from camctl.balance.leg_targets import LegTargets
+from camctl.log_spec import Column, LogSpec, xy
 from camctl.robot.model import Robot
 from camctl.sim.pd import JointCommand
 from camctl.sim.sensors import ModelState
@@ -79,29 +80,6 @@ class WalkingController:
         upper_body: The upper-body policy.
     """
 
-    walker_columns: tuple[str, ...] = (
-        "support",
-        "step",
-        "zmp_ref_x_m",
-        "zmp_ref_y_m",
-        "zmp_des_x_m",
-        "zmp_des_y_m",
-        "com_ref_x_m",
-        "com_ref_y_m",
-        "cp_fb_x_m",
-        "cp_fb_y_m",
-        "dp_c_x_m",
-        "dp_c_y_m",
-        "h_des_x_nms",
-        "h_des_y_nms",
-        "zmp_saturated_x",
-        "zmp_saturated_y",
-        "left_foot_x_m",
-        "left_foot_y_m",
-        "right_foot_x_m",
-        "right_foot_y_m",
-    )
-
     def __init__(
         self,
         robot: Robot,
@@ -141,7 +119,7 @@ class WalkingController:
         )
         self.legs.reset(q_init_rad[self.leg_joints], 0.0)
         self.upper_body = upper_body
-        self.log_columns = self.walker_columns + upper_body.log_columns
+        self.log_columns = WALKER_LOG.headers + upper_body.log_columns
         self.command = JointCommand.zeros(jm.n)
         self.command.q_des_rad[:] = q_init_rad
         self.pattern: WalkingPattern | None = None
@@ -223,25 +201,20 @@ class WalkingController:
             share[frame.support] = 1.0
         self.command.tau_ff_nm += self.gravity.compute(state, share)
 
+    @property
+    def logged_k(self) -> int:
+        """The plan tick of the last update (what a log row shows)."""
+        assert self.pattern is not None
+        return min(max(self.tick - 1, 0), len(self.pattern.support) - 1)
+
+    def _world(self, plan_m: np.ndarray) -> np.ndarray:
+        """Plan coordinates (x, y) in the world, with the support frame's current offset."""
+        return plan_m + self.support_frame.offset_m
+
     def log_values(self, out: np.ndarray) -> None:
-        """The controller's time-series columns."""
-        pat = self.pattern
-        assert pat is not None
-        k = min(max(self.tick - 1, 0), len(pat.support) - 1)
-        cmp, cp = self.balance.cmp.out, self.balance.cp
-        offset = self.support_frame.offset_m  # plan coordinates -> world
-        out[0] = pat.support[k]
-        out[1] = pat.step_index[k]
-        out[2:4] = pat.zmp_ref_m[k] + offset
-        out[4:6] = self.balance.zmp_des_m + offset
-        out[6:8] = pat.com_ref_m[k] + offset
-        out[8:10] = cp.cp_m + offset
-        out[10:12] = cp.dp_c_m
-        out[12:14] = cmp.h_des_nms
-        out[14:16] = cmp.saturated
-        out[16:18] = pat.feet_m[k, 0, :2] + offset
-        out[18:20] = pat.feet_m[k, 1, :2] + offset
-        self.upper_body.log_values(out[len(self.walker_columns) :])
+        """The controller's time-series columns (``WALKER_LOG``, then the upper body's)."""
+        WALKER_LOG.write(self, out)
+        self.upper_body.log_values(out[len(WALKER_LOG) :])
 
     def metrics(self) -> dict[str, float]:
         """Wall time in walking, balance and the upper body over the trial (s); the upper body's."""
@@ -251,6 +224,31 @@ class WalkingController:
             "upper_body_s": self.clock.seconds["upper_body"],
             **self.upper_body.metrics(),
         }
+
+
+def _plan(w: WalkingController) -> WalkingPattern:
+    assert w.pattern is not None
+    return w.pattern
+
+
+WALKER_LOG: LogSpec[WalkingController] = LogSpec(
+    [
+        Column(("support",), "", lambda w: _plan(w).support[w.logged_k]),
+        Column(("step",), "", lambda w: _plan(w).step_index[w.logged_k]),
+        Column(xy("zmp_ref"), "m", lambda w: w._world(_plan(w).zmp_ref_m[w.logged_k])),
+        Column(xy("zmp_des"), "m", lambda w: w._world(w.balance.zmp_des_m)),
+        Column(xy("com_ref"), "m", lambda w: w._world(_plan(w).com_ref_m[w.logged_k])),
+        Column(xy("cp_fb"), "m", lambda w: w._world(w.balance.cp.cp_m)),
+        Column(xy("dp_c"), "m", lambda w: w.balance.cp.dp_c_m),
+        Column(xy("h_des"), "nms", lambda w: w.balance.cmp.out.h_des_nms),
+        Column(xy("zmp_saturated"), "", lambda w: w.balance.cmp.out.saturated),
+        Column(xy("left_foot"), "m", lambda w: w._world(_plan(w).feet_m[w.logged_k, 0, :2])),
+        Column(xy("right_foot"), "m", lambda w: w._world(_plan(w).feet_m[w.logged_k, 1, :2])),
+    ]
+)
+"""The walking controller's time-series columns: plan and balance quantities, world frame
+(positions translated from plan coordinates by the support frame's offset); dp_c is the CP
+feedback's ZMP offset (m) and h_des the desired CAM (N m s)."""
 
 
 def make_walking_controller(

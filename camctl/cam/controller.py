@@ -21,19 +21,11 @@ from camctl.errors import ConfigError
 from camctl.hqp import Bounds, Inequality, Item, Task, solve_stack
 from camctl.hqp.daqp_level import DaqpLevel
 from camctl.hqp.stack import check_solver
+from camctl.log_spec import Column, LogSpec, xy
 from camctl.robot.joints import CAM_JOINTS
 from camctl.robot.model import Robot
 from camctl.sim.pd import JointCommand
 from camctl.sim.sensors import ModelState
-
-CAM_LOG_COLUMNS: tuple[str, ...] = (
-    "cam_des_x_nms",
-    "cam_des_y_nms",
-    "cam_cmd_x_nms",
-    "cam_cmd_y_nms",
-    "cam_tolerance_nms",
-    *(f"q_cmd_{name.removesuffix('_Joint')}_rad" for name in CAM_JOINTS),
-)
 
 
 class CamParts:
@@ -77,8 +69,6 @@ class CamUpperBody:
         ConfigError: A soft range missing or reversed, or a backend that is not installed.
     """
 
-    log_columns = CAM_LOG_COLUMNS
-
     def __init__(
         self,
         robot: Robot,
@@ -104,6 +94,7 @@ class CamUpperBody:
         self._workspace: list[DaqpLevel] = []  # the native backend's buffers, one per level
         self.failures = 0
         self.solve_times_s: list[float] = []
+        self.log_columns = CAM_LOG.headers
         self.recorder: Callable[[list[list[Item]]], None] | None = None
         """Called with the levels before each solve when set (benchmarks record the QPs). Their
         arrays are rewritten in place every tick: a recorder that keeps them copies them."""
@@ -133,11 +124,8 @@ class CamUpperBody:
         command.qd_des_rad_s[self.idx] = self.qd_cmd
 
     def log_values(self, out: np.ndarray) -> None:
-        """Desired and commanded CAM, the tolerance and the 8 joint commands."""
-        out[0:2] = self.h_des
-        out[2:4] = self.cam_cmd
-        out[4] = self.tolerance
-        out[5:13] = self.q_cmd
+        """The upper body's time-series columns (``CAM_LOG``)."""
+        CAM_LOG.write(self, out)
 
     def metrics(self) -> dict[str, float]:
         """QP failures and solve-time statistics (us)."""
@@ -147,3 +135,19 @@ class CamUpperBody:
             "qp_solve_us_mean": float(times.mean()) if len(times) else math.nan,
             "qp_solve_us_p99": float(np.percentile(times, 99)) if len(times) else math.nan,
         }
+
+
+CAM_LOG: LogSpec[CamUpperBody] = LogSpec(
+    [
+        Column(xy("cam_des"), "nms", lambda u: u.h_des),
+        Column(xy("cam_cmd"), "nms", lambda u: u.cam_cmd),
+        Column(("cam_tolerance",), "nms", lambda u: u.tolerance),
+        Column(
+            tuple(f"q_cmd_{name.removesuffix('_Joint')}" for name in CAM_JOINTS),
+            "rad",
+            lambda u: u.q_cmd,
+        ),
+    ]
+)
+"""The CAM upper body's columns: desired and commanded CAM (N m s, world axes), the HQP
+tolerance (N m s) and the CAM joints' commanded positions (rad)."""
