@@ -35,6 +35,7 @@ from camctl.sim.fall import FallDetector, route_mujoco_warnings
 from camctl.sim.pd import JointCommand, JointPD
 from camctl.sim.sensors import GRAVITY_MPS2, ModelState, Sensors
 from camctl.sim.slip import FootSlip
+from camctl.timeseries import TimeSeriesLog
 
 
 class LoggedTick(NamedTuple):
@@ -177,25 +178,14 @@ class Trial:
     ) -> None:
         self.cfg = cfg
         route_mujoco_warnings()
-        robot = load_robot(**dataclasses.asdict(cfg.robot))
-        self.robot = robot
-        model = robot.mj_model
-        data = initial_data(cfg, robot)
-        self.data = data
+        self.robot = robot = load_robot(**dataclasses.asdict(cfg.robot))
+        self.data = data = initial_data(cfg, robot)
         q_init = data.qpos[robot.joints.mj_qpos].copy()
 
         kp, kd = _gains(cfg, robot)
         self.pd = JointPD(kp, kd, robot.torque_limit_nm)
         self.push = _push(cfg, robot)
-        self.fall = FallDetector(
-            model,
-            robot.floor_geom,
-            robot.sole_geoms,
-            robot.pelvis_body,
-            cfg.sim.fall.min_pelvis_height_m,
-            cfg.sim.fall.max_trunk_tilt_deg,
-            cfg.sim.fall.non_sole_contact,
-        )
+        self.fall = _fall_detector(cfg, robot)
         self.sensors = Sensors(robot, data)
         state = self.sensors.state
         self.n_ticks = round(cfg.sim.duration_s / cfg.sim.dt_s)
@@ -204,16 +194,15 @@ class Trial:
         if inspect is not None:
             inspect(self.controller)
 
-        self.columns = BASE_COLUMNS + self.controller.log_columns
-        self.log = np.full((self.n_ticks // cfg.sim.log_every + 1, len(self.columns)), np.nan)
-        self.n_rows = 0
+        snapshot_ticks = {round(t / cfg.sim.dt_s) for t in cfg.sim.snapshot_times_s}
+        self.log = TimeSeriesLog(
+            BASE_LOG, self.controller, self.n_ticks, cfg.sim.log_every, snapshot_ticks
+        )
         self.tick = 0
         self.fall_time_s = math.nan
         self.done = False
         self.slip = FootSlip()
         self.stage_s = {"state": 0.0, "controller": 0.0, "pd": 0.0, "physics": 0.0}
-        self.snapshot_ticks = {round(t / cfg.sim.dt_s) for t in cfg.sim.snapshot_times_s}
-        self.snapshots: list[np.ndarray] = []
         self.wall_s = 0.0
 
     def branch(self, cfg: CamctlConfig) -> Trial:
@@ -258,9 +247,7 @@ class Trial:
     def _advance(self, end: int, progress: Callable[[float], None] | None) -> None:
         """The loop of ``run``: one iteration per tick."""
         cfg, data, sensors, controller = self.cfg, self.data, self.sensors, self.controller
-        model = self.robot.mj_model
-        log, log_every, dt = self.log, cfg.sim.log_every, cfg.sim.dt_s
-        n_base = len(BASE_COLUMNS)
+        model, log, dt = self.robot.mj_model, self.log, cfg.sim.dt_s
         progress_every = max(1, self.n_ticks // 100)
         clock = time.perf_counter
         t_state = t_controller = t_pd = t_physics = 0.0
@@ -282,21 +269,9 @@ class Trial:
             t1 = clock()
             command = controller.update(state)
             t2 = clock()
-            data.ctrl[:] = self.pd.compute(
-                command.q_des_rad,
-                command.qd_des_rad_s,
-                state.q_rad,
-                state.qd_rad_s,
-                command.tau_ff_nm,
-            )
+            data.ctrl[:] = self.pd.torques(command, state)
             push_n = self.push.apply(data.xfrc_applied, tick)
-            if tick in self.snapshot_ticks:
-                self.snapshots.append(np.concatenate([[tick * dt], data.qpos]))
-            if tick % log_every == 0:
-                row = log[self.n_rows]
-                BASE_LOG.write(LoggedTick(tick * dt, state, command, push_n), row)
-                controller.log_values(row[n_base:])
-                self.n_rows += 1
+            log.record(tick, tick * dt, LoggedTick(tick * dt, state, command, push_n), data.qpos)
             t3 = clock()
             mujoco.mj_step(model, data)
             t4 = clock()
@@ -308,59 +283,73 @@ class Trial:
             if progress is not None and tick % progress_every == 0:
                 progress(tick / self.n_ticks)
         self.wall_s += clock() - wall_start
-        for key, value in (
-            ("state", t_state),
-            ("controller", t_controller),
-            ("pd", t_pd),
-            ("physics", t_physics),
-        ):
+        for key, value in zip(self.stage_s, (t_state, t_controller, t_pd, t_physics), strict=True):
             self.stage_s[key] += value
 
     def result(self) -> TrialResult:
         """The time series and metrics of the trial so far."""
-        cfg = self.cfg
-        push_start_s = self.push.start_s
-        timeseries = pd.DataFrame(self.log[: self.n_rows], columns=list(self.columns))
+        timeseries = self.log.timeseries()
         metrics = trial_metrics(
             timeseries,
             fall_time_s=self.fall_time_s,
-            push_start_s=push_start_s,
+            push_start_s=self.push.start_s,
             simulated_s=float(self.data.time),
             wall_time_s=self.wall_s,
         )
-        if "zmp_des_x_m" in timeseries:
-            w = cfg.walking
-            metrics.update(
-                walking_metrics(
-                    timeseries,
-                    w.stand_s,
-                    w.stand_s + w.n_steps * w.step_s,
-                    push_start_s,
-                    cfg.sim.dt_s * cfg.sim.log_every,
-                )
-            )
-        if "cam_cmd_y_nms" in timeseries:
-            metrics.update(cam_metrics(timeseries, push_start_s))
-            omega = self.sensors.state.lipm_omega_rad_s
-            metrics.update(cam_integral_metrics(timeseries, push_start_s, omega, GRAVITY_MPS2))
-            lo, hi = soft_limits_rad(cfg.controller.cam)
-            limits = {n: (a, b) for n, a, b in zip(CAM_JOINTS, lo, hi, strict=True)}
-            metrics.update(soft_limit_times(timeseries, push_start_s, limits))
-        metrics["push_start_s"] = push_start_s
-        metrics["push_peak_n"] = self.push.peak_n
-        metrics["push_impulse_ns"] = float(np.linalg.norm(self.push.impulse_in_world_ns))
+        omega_rad_s = self.sensors.state.lipm_omega_rad_s
+        metrics.update(_series_metrics(self.cfg, timeseries, self.push.start_s, omega_rad_s))
+        metrics.update(self.push.metrics())
         metrics["foot_slip_max_m"] = self.slip.max_slip_m
         metrics.update(self.controller.metrics())
         metrics["fall_reason"] = self.fall.reason if math.isfinite(self.fall_time_s) else ""
-        qpos_columns = ["t_s", *(f"qpos_{i}" for i in range(self.robot.mj_model.nq))]
         return TrialResult(
             timeseries=timeseries,
             metrics=metrics,
             fall_reason=str(metrics["fall_reason"]),
-            snapshots=pd.DataFrame(self.snapshots, columns=qpos_columns),
+            snapshots=self.log.snapshot_frame(self.robot.mj_model.nq),
             stage_s=dict(self.stage_s),
             ticks=self.tick,
         )
+
+
+def _series_metrics(
+    cfg: CamctlConfig, ts: pd.DataFrame, push_start_s: float, omega_rad_s: float
+) -> dict[str, float]:
+    """The walking and the CAM metrics of a time series that has their columns.
+
+    Args:
+        cfg: The trial's configuration.
+        ts: Its time series.
+        push_start_s: The push onset (s).
+        omega_rad_s: The trial's LIPM frequency.
+    """
+    metrics: dict[str, float] = {}
+    if "zmp_des_x_m" in ts:
+        w = cfg.walking
+        walk_end_s = w.stand_s + w.n_steps * w.step_s
+        row_s = cfg.sim.dt_s * cfg.sim.log_every
+        metrics.update(walking_metrics(ts, w.stand_s, walk_end_s, push_start_s, row_s))
+    if "cam_cmd_y_nms" in ts:
+        metrics.update(cam_metrics(ts, push_start_s))
+        metrics.update(cam_integral_metrics(ts, push_start_s, omega_rad_s, GRAVITY_MPS2))
+        lo, hi = soft_limits_rad(cfg.controller.cam)
+        limits = {n: (a, b) for n, a, b in zip(CAM_JOINTS, lo, hi, strict=True)}
+        metrics.update(soft_limit_times(ts, push_start_s, limits))
+    return metrics
+
+
+def _fall_detector(cfg: CamctlConfig, robot: Robot) -> FallDetector:
+    """The fall detector of ``sim.fall``."""
+    f = cfg.sim.fall
+    return FallDetector(
+        robot.mj_model,
+        robot.floor_geom,
+        robot.sole_geoms,
+        robot.pelvis_body,
+        f.min_pelvis_height_m,
+        f.max_trunk_tilt_deg,
+        f.non_sole_contact,
+    )
 
 
 def run_trial(

@@ -27,8 +27,6 @@ if TYPE_CHECKING:
     from camctl.config import CamctlConfig
     from camctl.schema import BalanceConfig
 
-LEG_NAMES = ("HipYaw", "HipRoll", "HipPitch", "Knee", "AnklePitch", "AnkleRoll")
-
 
 class UpperBody(Protocol):
     """The upper-body policy: joint targets of the CAM joints from the desired CAM.
@@ -97,27 +95,12 @@ class WalkingController:
         self.dt = dt_s
         self.n_ticks = n_ticks
         jm = robot.joints
-        legs = [jm.index([f"{s}_{n}_Joint" for n in LEG_NAMES]) for s in ("L", "R")]
-        self.leg_joints = np.concatenate(legs)
-        # Ankle pitch and roll of each foot, in the order of ZmpController.ankle_torque_nm.
-        self.ankle_joints = np.array([legs[0][4], legs[0][5], legs[1][4], legs[1][5]])
-        b = balance
-        self.balance = BalanceStep(b, foot_scale, robot.mass_kg, dt_s)
+        self.balance = BalanceStep(balance, foot_scale, robot.mass_kg, dt_s)
         self.gravity = (
             GravityCompensation(robot.pin_model, jm.pin_v) if gravity_compensation else None
         )
-        m = robot.mj_model
-        self.legs = LegTargets(
-            [tuple(m.body(f"{s}_HipRoll_Link").pos.tolist()) for s in ("L", "R")],
-            b.thigh_m,
-            b.shank_m,
-            b.com_feedback_gain,
-            b.pelvis_height_m,
-            b.pelvis_pitch_gain_per_s,
-            dt_s,
-            max(1, round(b.leg_blend_s / dt_s)),
-        )
-        self.legs.reset(q_init_rad[self.leg_joints], 0.0)
+        self.legs = LegTargets(robot, balance, dt_s)
+        self.legs.reset(q_init_rad[self.legs.joints], 0.0)
         self.upper_body = upper_body
         self.log_columns = WALKER_LOG.headers + upper_body.log_columns
         self.command = JointCommand.zeros(jm.n)
@@ -126,7 +109,7 @@ class WalkingController:
         self.tick = 0
         self._share = np.zeros(2)
         self._com_plan = np.zeros(2)
-        self.support_frame = SupportFrame(round(b.support_switch_blend_s / dt_s))
+        self.support_frame = SupportFrame(round(balance.support_switch_blend_s / dt_s))
         self.clock = StageClock("walking", "balance", "upper_body")
         """Wall time (s) in walking (plan frame, pelvis target, leg IK), in balance (CP
         feedback, Algorithm 1, the ZMP controller, gravity compensation) and in the upper body."""
@@ -139,7 +122,7 @@ class WalkingController:
         self.pattern = build_pattern(self.walking, self.n_ticks + 1, self.dt, ankles, com, omega)
         self.balance.reset(omega, state.com_vel_in_world_m_s[:2])
         self.support_frame.reset()
-        self.legs.reset(state.q_rad[self.leg_joints], float(ankles[:, 2].mean()))
+        self.legs.reset(state.q_rad[self.legs.joints], float(ankles[:, 2].mean()))
         self.tick = 0
 
     def update(self, state: ModelState) -> JointCommand:
@@ -178,17 +161,11 @@ class WalkingController:
         """Step 7: pelvis target, leg joints by IK (``LegTargets``), the ankle torques."""
         pat, cmd = self.pattern, self.command
         assert pat is not None
-        cmd.q_des_rad[self.leg_joints] = self.legs.update(
-            state,
-            frame.offset_m,
-            frame.com,
-            pat.com_ref_m[frame.k],
-            frame.feet,
-            self.balance.zmp,
-            self.tick,
-        )
+        legs = self.legs
+        com_ref = pat.com_ref_m[frame.k]
+        cmd.q_des_rad[legs.joints] = legs.update(state, frame, com_ref, self.balance.zmp, self.tick)
         cmd.tau_ff_nm[:] = 0.0
-        cmd.tau_ff_nm[self.ankle_joints] = self.balance.zmp.ankle_torque_nm.ravel()
+        cmd.tau_ff_nm[legs.ankle_joints] = self.balance.zmp.ankle_torque_nm.ravel()
 
     def _gravity_torques(self, state: ModelState, frame: PlanFrame) -> None:
         """Step 9: contact-consistent gravity torques, the weight shared as the plan says."""

@@ -15,7 +15,7 @@ import numpy as np
 
 from camctl.balance.cmp import CmpDecomposer
 from camctl.balance.cp_feedback import CpFeedback
-from camctl.balance.zmp_control import ZmpController
+from camctl.balance.zmp_control import ZmpController, ZmpInput
 from camctl.sim.sensors import GRAVITY_MPS2, ModelState
 from camctl.walking.pattern import WalkingPattern
 from camctl.walking.support_frame import PlanFrame
@@ -66,16 +66,19 @@ class BalanceStep:
         com_rel = self._com_rel
         com_rel[0] = com[0] - feet[stance, 0]
         com_rel[1] = com[1] - 0.5 * (feet[0, 1] + feet[1, 1])
+        moment = state.moment_at_sole_nm if self._moment_at_sole else state.moment_at_ft_nm
         self.zmp.update(
-            self.zmp_des_m,
-            out.dp_z_m,
-            float(pat.alpha[k]),
-            frame.support,
-            feet[:, :2],
-            state.fz_n,
-            state.moment_at_sole_nm if self._moment_at_sole else state.moment_at_ft_nm,
-            com_rel,
-            pat.com_vel_ref_m_s[k],
-            float(com[1]),
+            ZmpInput(
+                zmp_des_in_plan_m=self.zmp_des_m,
+                dp_z_m=out.dp_z_m,
+                alpha=float(pat.alpha[k]),
+                support=frame.support,
+                feet_in_plan_m=feet[:, :2],
+                fz_n=state.fz_n,
+                moment_nm=moment,
+                com_rel_m=com_rel,
+                com_vel_ref_m_s=pat.com_vel_ref_m_s[k],
+                com_y_in_plan_m=float(com[1]),
+            )
         )
         return out.h_des_nms

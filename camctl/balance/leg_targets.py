@@ -10,50 +10,68 @@ than the arithmetic). Over the first ``leg_blend_s`` the targets blend from the 
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from camctl.balance.leg_ik import leg_ik
 from camctl.balance.zmp_control import ZmpController
+from camctl.robot.model import Robot
 from camctl.sim.sensors import ModelState
+from camctl.walking.support_frame import PlanFrame
 from camctl.walking.swing import smoothstep
+
+if TYPE_CHECKING:
+    from camctl.schema import BalanceConfig
 
 PELVIS_PITCH_LIMIT_RAD = math.radians(5.0)
 """Clip of the integrated pelvis pitch target."""
+
+
+LEG_NAMES = ("HipYaw", "HipRoll", "HipPitch", "Knee", "AnklePitch", "AnkleRoll")
+"""The six joints of each leg, hip to ankle (``L_<name>_Joint``, ``R_<name>_Joint``)."""
+
+
+def foot_rotation(pitch_rad: float, roll_rad: float) -> tuple[tuple[float, float, float], ...]:
+    """R_y(pitch) R_x(roll) as nested tuples (the foot's orientation in the world)."""
+    c_y, s_y, c_x, s_x = (
+        math.cos(pitch_rad),
+        math.sin(pitch_rad),
+        math.cos(roll_rad),
+        math.sin(roll_rad),
+    )
+    return ((c_y, s_y * s_x, s_y * c_x), (0.0, c_x, -s_x), (-s_y, c_y * s_x, c_y * c_x))
 
 
 class LegTargets:
     """The pelvis target and the 12 leg joint targets of each tick.
 
     Args:
-        hip_offsets_m: Each hip's position in the pelvis frame (left, right), (m).
-        thigh_m: Hip-to-knee length.
-        shank_m: Knee-to-ankle length.
-        com_feedback_gain: Pelvis target = measured pelvis + gain (c_ref - shift - c).
-        pelvis_height_m: Pelvis height above the ground ankles.
-        pelvis_pitch_gain_per_s: IMU pitch feedback of the pelvis target (1/s).
+        robot: The loaded robot (leg joints, hip positions in the pelvis frame).
+        balance: ``balance``: thigh and shank lengths (m), the CoM feedback gain, the pelvis
+            height above the ground ankles (m), the IMU pitch feedback gain (1/s), the blend
+            time from the initial joints (s).
         dt_s: Tick.
-        blend_ticks: Ticks over which the targets blend from the initial joints.
+
+    Attributes:
+        joints: The 12 leg joints' actuator indices (left then right, ``LEG_NAMES`` order).
+        ankle_joints: Ankle pitch and roll of each foot (the order of
+            ``ZmpController.ankle_torque_nm``).
     """
 
-    def __init__(
-        self,
-        hip_offsets_m: list[tuple[float, float, float]],
-        thigh_m: float,
-        shank_m: float,
-        com_feedback_gain: float,
-        pelvis_height_m: float,
-        pelvis_pitch_gain_per_s: float,
-        dt_s: float,
-        blend_ticks: int,
-    ) -> None:
-        self.hip_offsets_m = hip_offsets_m
-        self.thigh_m, self.shank_m = thigh_m, shank_m
-        self.com_feedback_gain = com_feedback_gain
-        self.pelvis_height_m = pelvis_height_m
-        self.pitch_gain_per_s = pelvis_pitch_gain_per_s
+    def __init__(self, robot: Robot, balance: BalanceConfig, dt_s: float) -> None:
+        legs = [robot.joints.index([f"{s}_{n}_Joint" for n in LEG_NAMES]) for s in ("L", "R")]
+        self.joints = np.concatenate(legs)
+        self.ankle_joints = np.array([legs[0][4], legs[0][5], legs[1][4], legs[1][5]])
+        m = robot.mj_model
+        self.hip_offsets_m = [tuple(m.body(f"{s}_HipRoll_Link").pos.tolist()) for s in ("L", "R")]
+        b = balance
+        self.thigh_m, self.shank_m = b.thigh_m, b.shank_m
+        self.com_feedback_gain = b.com_feedback_gain
+        self.pelvis_height_m = b.pelvis_height_m
+        self.pitch_gain_per_s = b.pelvis_pitch_gain_per_s
         self.dt_s = dt_s
-        self.blend_ticks = blend_ticks
+        self.blend_ticks = max(1, round(b.leg_blend_s / dt_s))
         self.pelvis_pitch_rad = 0.0
         self.q_start_rad = np.zeros(12)
         self.ground_ankle_z_m = 0.0
@@ -67,10 +85,8 @@ class LegTargets:
     def update(
         self,
         state: ModelState,
-        offset_m: np.ndarray,
-        com_in_plan_m: np.ndarray,
+        frame: PlanFrame,
         com_ref_in_plan_m: np.ndarray,
-        feet_in_plan_m: np.ndarray,
         zmp: ZmpController,
         tick: int,
     ) -> np.ndarray:
@@ -78,12 +94,43 @@ class LegTargets:
 
         Args:
             state: The measured state (world frame).
-            offset_m: Plan coordinates -> world (x, y).
-            com_in_plan_m: The measured CoM, plan coordinates (x, y).
+            frame: This tick's plan frame (offset, measured CoM and planned ankles, plan
+                coordinates).
             com_ref_in_plan_m: The preview CoM reference, plan coordinates (x, y).
-            feet_in_plan_m: The planned ankles, plan coordinates (2 x 3).
             zmp: The ZMP controller of this tick (CoM shift, ankle height offset, foot angles).
             tick: Ticks since the start.
+        """
+        pelvis_m, rot_pelvis = self._pelvis_target(state, frame, com_ref_in_plan_m, zmp)
+        p_x, p_y, p_z = pelvis_m
+        c_p, s_p = rot_pelvis[0][0], rot_pelvis[0][2]
+        q_legs: list[float] = []
+        lift = 0.5 * zmp.height_offset_m
+        for (o_x, o_y, o_z), (a_x, a_y, a_z), sign, f_pitch, f_roll in zip(
+            self.hip_offsets_m,
+            frame.feet.tolist(),
+            (-1.0, 1.0),
+            zmp.foot_pitch_rad.tolist(),
+            zmp.foot_roll_rad.tolist(),
+            strict=True,
+        ):
+            hip = (p_x + c_p * o_x + s_p * o_z, p_y + o_y, p_z - s_p * o_x + c_p * o_z)
+            ankle = (a_x, a_y, a_z + sign * lift)
+            rot_foot = foot_rotation(f_pitch, f_roll)
+            q_legs += leg_ik(hip, rot_pelvis, ankle, rot_foot, self.thigh_m, self.shank_m)
+        blend = smoothstep(min(1.0, tick / self.blend_ticks))
+        q_start = self.q_start_rad
+        return q_start + blend * (np.array(q_legs) - q_start)
+
+    def _pelvis_target(
+        self,
+        state: ModelState,
+        frame: PlanFrame,
+        com_ref_in_plan_m: np.ndarray,
+        zmp: ZmpController,
+    ) -> tuple[tuple[float, float, float], tuple[tuple[float, float, float], ...]]:
+        """The pelvis target position (plan coordinates, m) and orientation (pitch only).
+
+        The pitch integrates the IMU pitch feedback, clipped to +-5 deg.
         """
         rot_base = state.base_rot_in_world
         pitch_meas = math.atan2(-rot_base[2, 0], rot_base[2, 2])
@@ -92,33 +139,10 @@ class LegTargets:
         self.pelvis_pitch_rad = pitch
         pelvis_xy = (
             state.base_pos_in_world_m[:2]
-            - offset_m
-            + self.com_feedback_gain * (com_ref_in_plan_m - zmp.com_shift_m - com_in_plan_m)
+            - frame.offset_m
+            + self.com_feedback_gain * (com_ref_in_plan_m - zmp.com_shift_m - frame.com)
         )
         p_x, p_y = pelvis_xy.tolist()
-        p_z = self.ground_ankle_z_m + self.pelvis_height_m
         c_p, s_p = math.cos(pitch), math.sin(pitch)
         rot_pelvis = ((c_p, 0.0, s_p), (0.0, 1.0, 0.0), (-s_p, 0.0, c_p))
-        q_legs: list[float] = []
-        lift = 0.5 * zmp.height_offset_m
-        for (o_x, o_y, o_z), (a_x, a_y, a_z), sign, f_pitch, f_roll in zip(
-            self.hip_offsets_m,
-            feet_in_plan_m.tolist(),
-            (-1.0, 1.0),
-            zmp.foot_pitch_rad.tolist(),
-            zmp.foot_roll_rad.tolist(),
-            strict=True,
-        ):
-            hip = (p_x + c_p * o_x + s_p * o_z, p_y + o_y, p_z - s_p * o_x + c_p * o_z)
-            c_y, s_y, c_x, s_x = (
-                math.cos(f_pitch),
-                math.sin(f_pitch),
-                math.cos(f_roll),
-                math.sin(f_roll),
-            )
-            rot_foot = ((c_y, s_y * s_x, s_y * c_x), (0.0, c_x, -s_x), (-s_y, c_y * s_x, c_y * c_x))
-            ankle = (a_x, a_y, a_z + sign * lift)
-            q_legs += leg_ik(hip, rot_pelvis, ankle, rot_foot, self.thigh_m, self.shank_m)
-        blend = smoothstep(min(1.0, tick / self.blend_ticks))
-        q_start = self.q_start_rad
-        return q_start + blend * (np.array(q_legs) - q_start)
+        return (p_x, p_y, self.ground_ankle_z_m + self.pelvis_height_m), rot_pelvis

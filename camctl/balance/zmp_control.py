@@ -79,6 +79,36 @@ class ZmpParams:
     )
 
 
+@dataclass(frozen=True, slots=True)
+class ZmpInput:
+    """What the ZMP controller reads each tick; positions in plan coordinates.
+
+    Attributes:
+        zmp_des_in_plan_m: Desired ZMP p_z_des (x, y).
+        dp_z_m: ZMP correction from Algorithm 1 (x, y).
+        alpha: Share of the weight on the left foot, in [0, 1].
+        support: 0 or 1 in single support, -1 in double support.
+        feet_in_plan_m: Planned ankle positions (2 feet x [x, y]).
+        fz_n: Measured vertical ground reaction per foot (N, world z, up).
+        moment_nm: Measured ground-reaction moment per foot, [m_x, m_y] in the F/T-sensor
+            axes, about the point ``admittance_moment_point`` names (2x2).
+        com_rel_m: CoM x relative to the stance ankle, CoM y relative to the feet midpoint.
+        com_vel_ref_m_s: Preview CoM velocity (x, y).
+        com_y_in_plan_m: Measured CoM y (for the feed-forward split).
+    """
+
+    zmp_des_in_plan_m: np.ndarray
+    dp_z_m: np.ndarray
+    alpha: float
+    support: int
+    feet_in_plan_m: np.ndarray
+    fz_n: np.ndarray
+    moment_nm: np.ndarray
+    com_rel_m: np.ndarray
+    com_vel_ref_m_s: np.ndarray
+    com_y_in_plan_m: float
+
+
 class ZmpController:
     """State and per-tick update of the four ZMP mechanisms.
 
@@ -112,58 +142,47 @@ class ZmpController:
         self.foot_pitch_rad[:] = 0.0
         self.com_shift_m[:] = 0.0
 
-    def update(
-        self,
-        p_des_m: np.ndarray,
-        dp_z_m: np.ndarray,
-        alpha: float,
-        support: int,
-        feet_xy_m: np.ndarray,
-        fz_n: np.ndarray,
-        moment_at_ankle_nm: np.ndarray,
-        com_rel_m: np.ndarray,
-        com_vel_ref_m_s: np.ndarray,
-        com_y_m: float,
-    ) -> None:
-        """One tick of all four mechanisms; results in the attributes.
-
-        Args:
-            p_des_m: Desired ZMP (x, y), world.
-            dp_z_m: ZMP correction from Algorithm 1 (x, y).
-            alpha: Share of the weight on the left foot, in [0, 1].
-            support: 0 or 1 in single support, -1 in double support.
-            feet_xy_m: Ankle positions (2 feet, x y), world.
-            fz_n: Measured vertical ground reaction per foot.
-            moment_at_ankle_nm: Measured ground-reaction moment per foot, [m_x, m_y] in the
-                F/T-sensor axes, about the point ``admittance_moment_point`` names (2x2).
-            com_rel_m: CoM x relative to the support ankle, CoM y relative to the feet midpoint.
-            com_vel_ref_m_s: Preview CoM velocity (x, y).
-            com_y_m: Measured CoM y, world (for the feed-forward split).
-        """
-        p, dt, mg = self.p, self.dt, self.mg
-        share = (alpha, 1.0 - alpha)
+    def update(self, tick: ZmpInput) -> None:
+        """One tick of all four mechanisms; results in the attributes."""
+        p, mg, alpha = self.p, self.mg, tick.alpha
         f_des = (alpha * mg, (1.0 - alpha) * mg)
-        (x_l, y_l), (x_r, y_r) = feet_xy_m.tolist()
-        fz_l, fz_r = fz_n.tolist()
-        p_x, p_y = p_des_m.tolist()
-        dp_x, dp_y = dp_z_m.tolist()
+        feet = tick.feet_in_plan_m.tolist()
+        self._force_difference(tick.fz_n.tolist(), f_des)
+        self._admittance(tick, feet, f_des)
+        dp_x, dp_y = tick.dp_z_m.tolist()
+        if p.ankle_feedforward:
+            self._ankle_feedforward(tick.com_y_in_plan_m, feet[0][1], feet[1][1], dp_x, dp_y)
+        else:
+            self.ankle_torque_nm[:] = 0.0
+        if p.com_shift:
+            self._com_shift(tick.com_rel_m, tick.com_vel_ref_m_s, dp_x, dp_y)
 
-        # (b) Foot force-difference control: lower the leg that carries too little.
-        err = (fz_l - fz_r) - (f_des[0] - f_des[1])
+    def _force_difference(self, fz_n: list[float], f_des_n: tuple[float, float]) -> None:
+        """(b) Foot force-difference control: lower the leg that carries too little (m)."""
+        p = self.p
+        err = (fz_n[0] - fz_n[1]) - (f_des_n[0] - f_des_n[1])
         z = self.height_offset_m
-        z += dt * (-p.force_gain_m_per_ns * err - p.force_leak_per_s * z)
+        z += self.dt * (-p.force_gain_m_per_ns * err - p.force_leak_per_s * z)
         self.height_offset_m = min(max(z, -p.force_limit_m), p.force_limit_m)
 
-        # (c) Ankle-torque admittance around the desired ZMP.
-        m_x_all = -((y_l - p_y) * f_des[0] + (y_r - p_y) * f_des[1])
-        m_y_all = (x_l - p_x) * f_des[0] + (x_r - p_x) * f_des[1]
+    def _admittance(
+        self, tick: ZmpInput, feet: list[list[float]], f_des_n: tuple[float, float]
+    ) -> None:
+        """(c) Ankle-torque admittance of the feet angles around the desired ZMP (rad)."""
+        p, dt = self.p, self.dt
+        (x_l, y_l), (x_r, y_r) = feet
+        p_x, p_y = tick.zmp_des_in_plan_m.tolist()
+        share = (tick.alpha, 1.0 - tick.alpha)
+        m_x_all = -((y_l - p_y) * f_des_n[0] + (y_r - p_y) * f_des_n[1])
+        m_y_all = (x_l - p_x) * f_des_n[0] + (x_r - p_x) * f_des_n[1]
         m_x_all = min(max(m_x_all, -p.moment_limit_nm), p.moment_limit_nm)
         m_y_all = min(max(m_y_all, -p.moment_limit_nm), p.moment_limit_nm)
-        measured = self._moment.update(moment_at_ankle_nm.ravel()).tolist()
+        measured = self._moment.update(tick.moment_nm.ravel()).tolist()
         lim, gain = p.admittance_limit_rad, p.admittance_gain
         rolls, pitches = self.foot_roll_rad.tolist(), self.foot_pitch_rad.tolist()
         for foot in range(2):
-            leak = p.admittance_leak_swing_per_s if support == 1 - foot else p.admittance_leak_per_s
+            swing = tick.support == 1 - foot
+            leak = p.admittance_leak_swing_per_s if swing else p.admittance_leak_per_s
             roll, pitch = rolls[foot], pitches[foot]
             roll += dt * (-gain * (share[foot] * m_x_all - measured[2 * foot]) - leak * roll)
             pitch += dt * (-gain * (share[foot] * m_y_all - measured[2 * foot + 1]) - leak * pitch)
@@ -172,28 +191,31 @@ class ZmpController:
         self.foot_roll_rad[:] = rolls
         self.foot_pitch_rad[:] = pitches
 
-        # (d) Direct ankle feed-forward torque, split by the CoM's lateral position.
-        if p.ankle_feedforward:
-            alpha_c = min(max((com_y_m - y_r) / (y_l - y_r), 0.0), 1.0)
-            force_l, force_r = alpha_c * mg, (1.0 - alpha_c) * mg
-            self.ankle_torque_nm[:] = (
-                (force_l * dp_x, -force_l * dp_y),
-                (force_r * dp_x, -force_r * dp_y),
-            )
-        else:
-            self.ankle_torque_nm[:] = 0.0
+    def _ankle_feedforward(
+        self, com_y_m: float, y_left_m: float, y_right_m: float, dp_x_m: float, dp_y_m: float
+    ) -> None:
+        """(d) The direct ankle torque F dp_z (N m), F split by the CoM's lateral position."""
+        alpha_c = min(max((com_y_m - y_right_m) / (y_left_m - y_right_m), 0.0), 1.0)
+        force_l, force_r = alpha_c * self.mg, (1.0 - alpha_c) * self.mg
+        self.ankle_torque_nm[:] = (
+            (force_l * dp_x_m, -force_l * dp_y_m),
+            (force_r * dp_x_m, -force_r * dp_y_m),
+        )
 
-        # (a) Small CoM-reference shift from a CoM-servo model.
-        if p.com_shift:
-            gx, gy = p.com_shift_gain_x, p.com_shift_gain_y
-            rel_x, rel_y = com_rel_m.tolist()
-            vel_x, vel_y = com_vel_ref_m_s.tolist()
-            u_x = -(gx[0] * rel_x + gx[1] * vel_x) + p.com_shift_ff[0] * dp_x
-            u_y = -(gy[0] * rel_y + gy[1] * vel_y) + p.com_shift_ff[1] * dp_y
-            sx = self._shift_x.update(u_x)
-            sy = self._shift_y.update(u_y)
-            lx, ly = p.com_shift_limit_m
-            self.com_shift_m[:] = (
-                p.com_shift_scale[0] * min(max(sx, -lx), lx),
-                p.com_shift_scale[1] * min(max(sy, -ly), ly),
-            )
+    def _com_shift(
+        self, com_rel_m: np.ndarray, com_vel_ref_m_s: np.ndarray, dp_x_m: float, dp_y_m: float
+    ) -> None:
+        """(a) The small CoM-reference shift (m) from a CoM-servo model."""
+        p = self.p
+        gx, gy = p.com_shift_gain_x, p.com_shift_gain_y
+        rel_x, rel_y = com_rel_m.tolist()
+        vel_x, vel_y = com_vel_ref_m_s.tolist()
+        u_x = -(gx[0] * rel_x + gx[1] * vel_x) + p.com_shift_ff[0] * dp_x_m
+        u_y = -(gy[0] * rel_y + gy[1] * vel_y) + p.com_shift_ff[1] * dp_y_m
+        sx = self._shift_x.update(u_x)
+        sy = self._shift_y.update(u_y)
+        lx, ly = p.com_shift_limit_m
+        self.com_shift_m[:] = (
+            p.com_shift_scale[0] * min(max(sx, -lx), lx),
+            p.com_shift_scale[1] * min(max(sy, -ly), ly),
+        )

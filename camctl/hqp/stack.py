@@ -290,6 +290,31 @@ def _with_limits(
     return lb, ub, G, h
 
 
+def _solve_level(
+    P: np.ndarray,
+    q: np.ndarray,
+    G: np.ndarray | None,
+    h: np.ndarray | None,
+    lb: np.ndarray | None,
+    ub: np.ndarray | None,
+    warm: np.ndarray | None,
+    solver: str,
+    workspace: DaqpLevel | None,
+) -> tuple[np.ndarray | None, bool]:
+    """One level's QP with the native workspace when given, else through qpsolvers.
+
+    Returns:
+        The solution (None or non-finite if none was found) and whether one was found.
+    """
+    if workspace is not None:
+        return workspace.solve(P, q, G, h, lb, ub, warm)
+    problem = qpsolvers.Problem(P, q, G, h, None, None, lb, ub)
+    backend = THROUGH_QPSOLVERS.get(solver, solver)
+    options = SOLVER_OPTIONS.get(solver, {})
+    solution = qpsolvers.solve_problem(problem, solver=backend, initvals=warm, **options)
+    return solution.x, bool(solution.found)
+
+
 def solve_stack(
     levels: Sequence[Sequence[Item]],
     lb: np.ndarray | None = None,
@@ -322,7 +347,6 @@ def solve_stack(
     check_solver(solver)
     first = next(t for t in levels[0] if isinstance(t, Task))
     n = len(first.b) if first.A is None else first.A.shape[1]
-    options = SOLVER_OPTIONS.get(solver, {})
     native = solver == NATIVE
     if native and workspace is None:
         workspace = []
@@ -335,16 +359,11 @@ def solve_stack(
         if len(tasks) < len(level):
             lb, ub, G, h = _with_limits(level, lb, ub, G, h)
         P, q = _cost(tasks, n, regularization)
+        if native and len(workspace) <= k:  # type: ignore[arg-type]
+            workspace.append(DaqpLevel())  # type: ignore[union-attr]
+        level_workspace = workspace[k] if native else None  # type: ignore[index]
         start = time.perf_counter()
-        if native:
-            if len(workspace) <= k:  # type: ignore[arg-type]
-                workspace.append(DaqpLevel())  # type: ignore[union-attr]
-            x, found = workspace[k].solve(P, q, G, h, lb, ub, warm)  # type: ignore[index]
-        else:
-            problem = qpsolvers.Problem(P, q, G, h, None, None, lb, ub)
-            backend = THROUGH_QPSOLVERS.get(solver, solver)
-            solution = qpsolvers.solve_problem(problem, solver=backend, initvals=warm, **options)
-            x, found = solution.x, solution.found
+        x, found = _solve_level(P, q, G, h, lb, ub, warm, solver, level_workspace)
         elapsed = time.perf_counter() - start
         # A sum is finite only if every term is: one reduction instead of isfinite + all.
         if not found or x is None or not math.isfinite(x.sum()):

@@ -71,6 +71,14 @@ class Push:
             return 0.0
         return float(np.linalg.norm(self.force_per_tick_in_world_n, axis=1).max())
 
+    def metrics(self) -> dict[str, float]:
+        """The push as resolved: onset (s), peak force (N), impulse magnitude (N s)."""
+        return {
+            "push_start_s": self.start_s,
+            "push_peak_n": self.peak_n,
+            "push_impulse_ns": float(np.linalg.norm(self.impulse_in_world_ns)),
+        }
+
     def apply(self, xfrc_applied: np.ndarray, tick: int) -> np.ndarray:
         """Write the push into MuJoCo's ``xfrc_applied`` for this tick.
 

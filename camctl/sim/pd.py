@@ -3,8 +3,12 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from camctl.sim.sensors import ModelState
 
 
 @dataclass(slots=True)
@@ -49,6 +53,12 @@ class JointPD:
         self._neg_limit = -self.limit
         self.tau_nm = np.zeros_like(self.kp)
         self._damping = np.zeros_like(self.kp)
+
+    def torques(self, command: JointCommand, state: ModelState) -> np.ndarray:
+        """``compute`` of a command against the measured joint state (N m)."""
+        return self.compute(
+            command.q_des_rad, command.qd_des_rad_s, state.q_rad, state.qd_rad_s, command.tau_ff_nm
+        )
 
     def compute(
         self,
