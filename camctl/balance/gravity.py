@@ -18,6 +18,20 @@ from scipy.linalg import lapack
 from camctl.sim.sensors import ModelState
 
 
+def lu_solve(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    """The solution of matrix x = rhs by LAPACK's LU solve (dgesv), as ``numpy.linalg.solve`` computes it.
+
+    Without NumPy's per-call checks and wrapping: about 5x faster on the 6x6 systems here.
+
+    Raises:
+        numpy.linalg.LinAlgError: The matrix is singular.
+    """
+    _, _, x, info = lapack.dgesv(matrix, rhs)
+    if info != 0:
+        raise np.linalg.LinAlgError("singular matrix")
+    return x
+
+
 class GravityCompensation:
     """tau = g_joints - sum_i J_joints,i' f_i with sum_i J_base,i' f_i = g_base.
 
@@ -54,10 +68,7 @@ class GravityCompensation:
         normal = feet[0][0] * feet[0][1][:, :6].T @ feet[0][1][:, :6]
         for w, J in feet[1:]:
             normal += w * J[:, :6].T @ J[:, :6]
-        # LAPACK's LU solve as numpy.linalg.solve does, without its per-call checks (5x faster).
-        _, _, lam, info = lapack.dgesv(normal, g[:6])
-        if info != 0:
-            raise np.linalg.LinAlgError("the feet's base Jacobians are singular")
+        lam = lu_solve(normal, g[:6])
         for w, J in feet:
             g -= J.T @ (w * (J[:, :6] @ lam))
         self.tau_nm[:] = g[self.joint_v]

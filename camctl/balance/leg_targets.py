@@ -17,6 +17,7 @@ import numpy as np
 from camctl.balance.leg_ik import leg_ik
 from camctl.balance.zmp_control import ZmpController
 from camctl.robot.model import Robot
+from camctl.robot.rotations import Matrix3, Vector3, pitch_of, rot_y, rot_y_x
 from camctl.sim.sensors import ModelState
 from camctl.walking.support_frame import PlanFrame
 from camctl.walking.swing import smoothstep
@@ -30,17 +31,6 @@ PELVIS_PITCH_LIMIT_RAD = math.radians(5.0)
 
 LEG_NAMES = ("HipYaw", "HipRoll", "HipPitch", "Knee", "AnklePitch", "AnkleRoll")
 """The six joints of each leg, hip to ankle (``L_<name>_Joint``, ``R_<name>_Joint``)."""
-
-
-def foot_rotation(pitch_rad: float, roll_rad: float) -> tuple[tuple[float, float, float], ...]:
-    """R_y(pitch) R_x(roll) as nested tuples (the foot's orientation in the world)."""
-    c_y, s_y, c_x, s_x = (
-        math.cos(pitch_rad),
-        math.sin(pitch_rad),
-        math.cos(roll_rad),
-        math.sin(roll_rad),
-    )
-    return ((c_y, s_y * s_x, s_y * c_x), (0.0, c_x, -s_x), (-s_y, c_y * s_x, c_y * c_x))
 
 
 class LegTargets:
@@ -115,7 +105,7 @@ class LegTargets:
         ):
             hip = (p_x + c_p * o_x + s_p * o_z, p_y + o_y, p_z - s_p * o_x + c_p * o_z)
             ankle = (a_x, a_y, a_z + sign * lift)
-            rot_foot = foot_rotation(f_pitch, f_roll)
+            rot_foot = rot_y_x(f_pitch, f_roll)
             q_legs += leg_ik(hip, rot_pelvis, ankle, rot_foot, self.thigh_m, self.shank_m)
         blend = smoothstep(min(1.0, tick / self.blend_ticks))
         q_start = self.q_start_rad
@@ -127,13 +117,12 @@ class LegTargets:
         frame: PlanFrame,
         com_ref_in_plan_m: np.ndarray,
         zmp: ZmpController,
-    ) -> tuple[tuple[float, float, float], tuple[tuple[float, float, float], ...]]:
+    ) -> tuple[Vector3, Matrix3]:
         """The pelvis target position (plan coordinates, m) and orientation (pitch only).
 
         The pitch integrates the IMU pitch feedback, clipped to +-5 deg.
         """
-        rot_base = state.base_rot_in_world
-        pitch_meas = math.atan2(-rot_base[2, 0], rot_base[2, 2])
+        pitch_meas = pitch_of(state.base_rot_in_world)
         pitch = self.pelvis_pitch_rad + self.dt_s * self.pitch_gain_per_s * (-pitch_meas)
         pitch = min(max(pitch, -PELVIS_PITCH_LIMIT_RAD), PELVIS_PITCH_LIMIT_RAD)
         self.pelvis_pitch_rad = pitch
@@ -143,6 +132,4 @@ class LegTargets:
             + self.com_feedback_gain * (com_ref_in_plan_m - zmp.com_shift_m - frame.com)
         )
         p_x, p_y = pelvis_xy.tolist()
-        c_p, s_p = math.cos(pitch), math.sin(pitch)
-        rot_pelvis = ((c_p, 0.0, s_p), (0.0, 1.0, 0.0), (-s_p, 0.0, c_p))
-        return (p_x, p_y, self.ground_ankle_z_m + self.pelvis_height_m), rot_pelvis
+        return (p_x, p_y, self.ground_ankle_z_m + self.pelvis_height_m), rot_y(pitch)

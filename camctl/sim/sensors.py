@@ -15,6 +15,7 @@ import numpy as np
 import pinocchio as pin
 
 from camctl.robot.model import Robot
+from camctl.robot.rotations import point_in_world
 from camctl.robot.state import StateConverter
 
 GRAVITY_MPS2 = 9.80665
@@ -188,10 +189,7 @@ class Sensors:
                 cx, cy = -m_y / fz, m_x / fz
             else:
                 cx = cy = 0.0
-            px, py, pz = xpos[site].tolist()
-            x = px + (r[0] * cx + r[1] * cy - r[2] * d)
-            y = py + (r[3] * cx + r[4] * cy - r[5] * d)
-            z = pz + (r[6] * cx + r[7] * cy - r[8] * d)
+            x, y, z = point_in_world(r, xpos[site].tolist(), (cx, cy, -d))
             cop_w[foot] = (x, y, z)
             if fz_world > CONTACT_FORCE_MIN_N:
                 total += fz_world
