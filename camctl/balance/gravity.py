@@ -19,7 +19,7 @@ from camctl.sim.sensors import ModelState
 
 
 def lu_solve(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
-    """The solution of matrix x = rhs by LAPACK's LU solve (dgesv), as ``numpy.linalg.solve`` computes it.
+    """The solution x of matrix x = rhs by LAPACK's LU (dgesv), as ``numpy.linalg.solve`` does.
 
     Without NumPy's per-call checks and wrapping: about 5x faster on the 6x6 systems here.
 
