@@ -1,66 +1,46 @@
-"""A trial's recording: the time-series rows (base columns, then the controller's) and snapshots."""
+"""A trial's recording: preallocated time-series rows and full-state snapshots."""
 
 from __future__ import annotations
-
-from typing import Protocol
 
 import numpy as np
 import pandas as pd
 
-from camctl.log_spec import LogSpec
-
-
-class LoggingBlock(Protocol):
-    """A block that writes its own columns after the base ones (the controller)."""
-
-    log_columns: tuple[str, ...]
-
-    def log_values(self, out: np.ndarray) -> None:
-        """Write the values of ``log_columns``."""
-
 
 class TimeSeriesLog:
-    """Preallocated rows, one every ``log_every`` ticks, and full-state snapshots.
+    """One row every ``log_every`` ticks, and the full MuJoCo qpos at chosen ticks.
+
+    The log holds values only (no getters), so a trial that holds it pickles; the blocks'
+    ``LogSpec`` write the rows.
 
     Args:
-        base: The base columns' spec (what every trial logs).
-        block: The controller, whose columns follow the base ones.
+        columns: The column names of a row.
         n_ticks: Ticks of the trial.
         log_every: Ticks between rows.
-        snapshot_ticks: Ticks at which the full MuJoCo qpos is kept.
+        snapshot_ticks: Ticks at which the full qpos is kept.
     """
 
     def __init__(
-        self,
-        base: LogSpec,
-        block: LoggingBlock,
-        n_ticks: int,
-        log_every: int,
-        snapshot_ticks: set[int],
+        self, columns: tuple[str, ...], n_ticks: int, log_every: int, snapshot_ticks: set[int]
     ) -> None:
-        self.base, self.block, self.log_every = base, block, log_every
-        self.columns = base.headers + block.log_columns
-        self.rows = np.full((n_ticks // log_every + 1, len(self.columns)), np.nan)
+        self.columns = columns
+        self.log_every = log_every
+        self.rows = np.full((n_ticks // log_every + 1, len(columns)), np.nan)
         self.n_rows = 0
         self.snapshot_ticks = snapshot_ticks
         self.snapshots: list[np.ndarray] = []
 
-    def record(self, tick: int, t_s: float, base_source: object, qpos: np.ndarray) -> None:
-        """Keep this tick's row (every ``log_every`` ticks) and snapshot (at the given ticks).
+    def row_for(self, tick: int) -> np.ndarray | None:
+        """The row to fill at this tick (every ``log_every`` ticks), else None."""
+        if tick % self.log_every:
+            return None
+        row = self.rows[self.n_rows]
+        self.n_rows += 1
+        return row
 
-        Args:
-            tick: The tick.
-            t_s: Its time (s).
-            base_source: What the base columns' getters read.
-            qpos: MuJoCo's qpos at this tick.
-        """
+    def snapshot(self, tick: int, t_s: float, qpos: np.ndarray) -> None:
+        """Keep qpos with its time (s) if this is a snapshot tick."""
         if tick in self.snapshot_ticks:
             self.snapshots.append(np.concatenate([[t_s], qpos]))
-        if tick % self.log_every == 0:
-            row = self.rows[self.n_rows]
-            self.base.write(base_source, row)
-            self.block.log_values(row[len(self.base) :])
-            self.n_rows += 1
 
     def timeseries(self) -> pd.DataFrame:
         """The rows so far."""

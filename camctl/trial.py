@@ -195,9 +195,8 @@ class Trial:
             inspect(self.controller)
 
         snapshot_ticks = {round(t / cfg.sim.dt_s) for t in cfg.sim.snapshot_times_s}
-        self.log = TimeSeriesLog(
-            BASE_LOG, self.controller, self.n_ticks, cfg.sim.log_every, snapshot_ticks
-        )
+        columns = BASE_LOG.headers + self.controller.log_columns
+        self.log = TimeSeriesLog(columns, self.n_ticks, cfg.sim.log_every, snapshot_ticks)
         self.tick = 0
         self.fall_time_s = math.nan
         self.done = False
@@ -248,6 +247,7 @@ class Trial:
         """The loop of ``run``: one iteration per tick."""
         cfg, data, sensors, controller = self.cfg, self.data, self.sensors, self.controller
         model, log, dt = self.robot.mj_model, self.log, cfg.sim.dt_s
+        n_base = len(BASE_LOG)
         progress_every = max(1, self.n_ticks // 100)
         clock = time.perf_counter
         t_state = t_controller = t_pd = t_physics = 0.0
@@ -271,7 +271,11 @@ class Trial:
             t2 = clock()
             data.ctrl[:] = self.pd.torques(command, state)
             push_n = self.push.apply(data.xfrc_applied, tick)
-            log.record(tick, tick * dt, LoggedTick(tick * dt, state, command, push_n), data.qpos)
+            log.snapshot(tick, tick * dt, data.qpos)
+            row = log.row_for(tick)
+            if row is not None:
+                BASE_LOG.write(LoggedTick(tick * dt, state, command, push_n), row)
+                controller.log_values(row[n_base:])
             t3 = clock()
             mujoco.mj_step(model, data)
             t4 = clock()

@@ -51,3 +51,14 @@ def test_a_copied_trial_logs_its_own_state_not_the_original_s():
     np.testing.assert_array_equal(a.to_numpy(), b.iloc[: len(a)].to_numpy())
     assert list(a.columns[: len(BASE_LOG)]) == list(BASE_LOG.headers)
     assert {"zmp_des_x_m", "h_des_y_nms", "left_foot_y_m"} <= set(a.columns)
+
+
+def test_a_trial_with_its_log_pickles_and_resumes_identically():
+    """Sweeps send trials (checkpoints) to worker processes: the log must hold no getters."""
+    import pickle
+
+    trial = Trial(load_config(["controller=hqp_cam", "push=none", "sim.duration_s=0.1"]))
+    trial.run(until_tick=60)
+    clone = pickle.loads(pickle.dumps(trial))
+    a, b = trial.run().result().timeseries, clone.run().result().timeseries
+    np.testing.assert_array_equal(a.to_numpy(), b.to_numpy())
