@@ -26,7 +26,7 @@ from camctl.hqp import Item, solve_stack
 from camctl.hqp.daqp_level import DaqpLevel
 from camctl.hqp.stack import INSTALLED
 from camctl.robot.model import load_robot
-from camctl.trial import _gains, frozen_heap, initial_data, run_trial
+from camctl.trial import TrialResult, _gains, frozen_heap, initial_data, run_trial
 
 BACKENDS = ("daqp", "daqp_qpsolvers", "quadprog", "piqp", "proxqp", "osqp")
 REPLAY_PASSES = 3
@@ -80,6 +80,82 @@ def _replay(problems: Sequence[Problem], backend: str) -> list[float]:
     ]
 
 
+def _controller_row(name: str, result: TrialResult, physics_s: float) -> dict[str, object]:
+    """A controller's row: wall times (s), their ratios, and the cost of each stage per tick (us).
+
+    Args:
+        name: The controller.
+        result: Its trial.
+        physics_s: Wall time of as many MuJoCo steps under a PD hold (s).
+    """
+    n = result.ticks
+    wall = float(result.metrics["wall_time_s"])
+    us = {k: 1e6 * v / n for k, v in result.stage_s.items()}
+    per_tick = {  # us per tick spent in each part of the controller
+        key: 1e6 * float(result.metrics.get(f"{key}_s", 0.0)) / n
+        for key in ("walking", "balance", "upper_body")
+    }
+    return {
+        "controller": name,
+        "ticks": n,
+        "wall_s": wall,
+        "real_time_factor": float(result.metrics["real_time_factor"]),
+        "physics_only_s": physics_s,
+        "wall_over_physics": wall / physics_s,
+        "state_us": us["state"],
+        "walking_us": per_tick["walking"],
+        "balance_us": per_tick["balance"],
+        "upper_body_us": per_tick["upper_body"],
+        "pd_log_us": us["pd"],
+        "physics_us": us["physics"],
+        "total_us": 1e6 * wall / n,
+        "physics_in_loop_over_physics_only": us["physics"] * n / (1e6 * physics_s),
+        "survived": bool(result.metrics["survived"]),
+    }
+
+
+def _bench_controller(
+    name: str,
+    overrides: Sequence[str],
+    problems: list[Problem],
+    record_every: int,
+    progress: Callable[[str], None] | None,
+) -> dict[str, object]:
+    """Time a controller's trial and as many physics-only steps; its row of the table.
+
+    The hqp_cam trial appends one QP every ``record_every`` ticks to ``problems``.
+    """
+    cfg = load_config([*overrides, f"controller={name}"])
+    if progress is not None:
+        progress(f"trial {name}")
+    hook = _recorder(problems, record_every) if name == "hqp_cam" else None
+    result = run_trial(cfg, inspect=hook)
+    if progress is not None:
+        progress(f"physics only, {result.ticks} steps")
+    physics = physics_only_s(dataclasses.replace(cfg), result.ticks)
+    return _controller_row(name, result, physics)
+
+
+def _bench_backend(problems: Sequence[Problem], backend: str) -> dict[str, object]:
+    """A backend's row: mean, p50 and p99 of its first pass, p50 and p99 of the best (us).
+
+    Several passes over the problems: the first as a loop would see it, machine jitter
+    included; the per-problem minimum over the passes is the solver's own latency.
+    """
+    with frozen_heap():  # as in the trial loop
+        passes = 1e6 * np.array([_replay(problems, backend) for _ in range(REPLAY_PASSES)])
+    first, best = passes[0], passes.min(axis=0)
+    return {
+        "backend": backend,
+        "problems": len(first),
+        "mean_us": float(first.mean()),
+        "p50_us": float(np.percentile(first, 50)),
+        "p99_us": float(np.percentile(first, 99)),
+        f"p50_best_of_{REPLAY_PASSES}_us": float(np.percentile(best, 50)),
+        f"p99_best_of_{REPLAY_PASSES}_us": float(np.percentile(best, 99)),
+    }
+
+
 def bench(
     overrides: Sequence[str] = (),
     controllers: Sequence[str] = ("zmp_only", "qp_cam", "hqp_cam"),
@@ -97,63 +173,15 @@ def bench(
     Returns:
         (per-controller table, per-backend table); times per tick in microseconds.
     """
-    rows = []
     problems: list[Problem] = []
-    for name in controllers:
-        cfg = load_config([*overrides, f"controller={name}"])
-        if progress is not None:
-            progress(f"trial {name}")
-        hook = _recorder(problems, record_every) if name == "hqp_cam" else None
-        result = run_trial(cfg, inspect=hook)
-        n = result.ticks
-        if progress is not None:
-            progress(f"physics only, {n} steps")
-        physics = physics_only_s(dataclasses.replace(cfg), n)
-        wall = float(result.metrics["wall_time_s"])
-        us = {k: 1e6 * v / n for k, v in result.stage_s.items()}
-        per_tick = {  # us per tick spent in each part of the controller
-            key: 1e6 * float(result.metrics.get(f"{key}_s", 0.0)) / n
-            for key in ("walking", "balance", "upper_body")
-        }
-        rows.append(
-            {
-                "controller": name,
-                "ticks": n,
-                "wall_s": wall,
-                "real_time_factor": float(result.metrics["real_time_factor"]),
-                "physics_only_s": physics,
-                "wall_over_physics": wall / physics,
-                "state_us": us["state"],
-                "walking_us": per_tick["walking"],
-                "balance_us": per_tick["balance"],
-                "upper_body_us": per_tick["upper_body"],
-                "pd_log_us": us["pd"],
-                "physics_us": us["physics"],
-                "total_us": 1e6 * wall / n,
-                "physics_in_loop_over_physics_only": us["physics"] * n / (1e6 * physics),
-                "survived": bool(result.metrics["survived"]),
-            }
-        )
+    rows = [
+        _bench_controller(name, overrides, problems, record_every, progress) for name in controllers
+    ]
     backends = []
     for backend in [b for b in BACKENDS if b in INSTALLED]:
         if not problems:
             break
         if progress is not None:
             progress(f"QP latency, {backend}, {len(problems)} problems")
-        # Several passes over the problems: the first as a loop would see it, machine jitter
-        # included; the per-problem minimum over the passes is the solver's own latency.
-        with frozen_heap():  # as in the trial loop
-            passes = 1e6 * np.array([_replay(problems, backend) for _ in range(REPLAY_PASSES)])
-        first, best = passes[0], passes.min(axis=0)
-        backends.append(
-            {
-                "backend": backend,
-                "problems": len(first),
-                "mean_us": float(first.mean()),
-                "p50_us": float(np.percentile(first, 50)),
-                "p99_us": float(np.percentile(first, 99)),
-                f"p50_best_of_{REPLAY_PASSES}_us": float(np.percentile(best, 50)),
-                f"p99_best_of_{REPLAY_PASSES}_us": float(np.percentile(best, 99)),
-            }
-        )
+        backends.append(_bench_backend(problems, backend))
     return pd.DataFrame(rows), pd.DataFrame(backends)

@@ -45,6 +45,18 @@ OverridesArg = Annotated[
         show_default=False,
     ),
 ]
+JobsOption = Annotated[
+    int | None, typer.Option("--jobs", help="Local worker processes (default: cores).")
+]
+ExecutorOption = Annotated[str | None, typer.Option("--executor", help="local (default) or dask.")]
+SchedulerOption = Annotated[
+    str | None,
+    typer.Option("--scheduler", help="Dask scheduler address; none starts a LocalCluster."),
+]
+AxisOption = Annotated[
+    list[str] | None,
+    typer.Option("--axis", help="KEY=V1,V2,... ; repeat for more axes; replaces sweep.axes."),
+]
 
 
 class Terminated(BaseException):
@@ -53,6 +65,11 @@ class Terminated(BaseException):
 
 def _raise_terminated(signum: int, frame: object) -> None:
     raise Terminated
+
+
+def _timestamped_output(prefix: str, suffix: str = "") -> Path:
+    """outputs/<prefix>-<local time as YYYYmmdd-HHMMSS><suffix>: a command's default output."""
+    return Path("outputs") / f"{prefix}-{time.strftime('%Y%m%d-%H%M%S')}{suffix}"
 
 
 def _nonempty_path(value: Path | None) -> Path | None:
@@ -148,20 +165,10 @@ def sweep(
             help="Sweep folder; an existing one is resumed (default: outputs/sweep-<time>).",
         ),
     ] = None,
-    jobs: Annotated[
-        int | None, typer.Option("--jobs", help="Local worker processes (default: cores).")
-    ] = None,
-    executor: Annotated[
-        str | None, typer.Option("--executor", help="local (default) or dask.")
-    ] = None,
-    scheduler: Annotated[
-        str | None,
-        typer.Option("--scheduler", help="Dask scheduler address; none starts a LocalCluster."),
-    ] = None,
-    axis: Annotated[
-        list[str] | None,
-        typer.Option("--axis", help="KEY=V1,V2,... ; repeat for more axes; replaces sweep.axes."),
-    ] = None,
+    jobs: JobsOption = None,
+    executor: ExecutorOption = None,
+    scheduler: SchedulerOption = None,
+    axis: AxisOption = None,
     quiet: Annotated[
         bool, typer.Option("--quiet", "-q", help="No progress (the table is still printed).")
     ] = False,
@@ -179,41 +186,53 @@ def sweep(
     """
     from camctl.sweep.table import is_papers_push, write_tables
 
-    extra = [
-        f"sweep.{key}={value}"
-        for key, value in (("jobs", jobs), ("executor", executor), ("scheduler", scheduler))
-        if value is not None
-    ]
-    args = [*(overrides or []), *extra]
+    args = _sweep_args(overrides or [], jobs, executor, scheduler)
     try:
         reject_repeats(args)
         axes = _parse_axes(axis, args) if axis else None
         cfg = load_config(args)
-        folder = (
-            out if out is not None else Path("outputs") / f"sweep-{time.strftime('%Y%m%d-%H%M%S')}"
-        )
+        folder = out if out is not None else _timestamped_output("sweep")
         resumed = (folder / "trials.csv").is_file()
         grid_axes = axes if axes is not None else cfg.sweep.axes
         started = time.perf_counter()
-        study = {"overrides": args, "axes": grid_axes}
+        study: dict[str, object] = {"overrides": args, "axes": grid_axes}
         results = _sweep_with_bar(args, folder, grid_axes, study, quiet)
-        _write_sweep_meta(
-            folder / "meta.json",
-            time.perf_counter() - started,
-            resumed,
-            {"overrides": args, "axes": grid_axes},
-        )
+        _write_sweep_meta(folder / "meta.json", time.perf_counter() - started, resumed, study)
         table = write_tables(results, folder, cfg.sweep.key, is_papers_push(cfg))
     except (KeyboardInterrupt, Terminated) as exc:
         raise _interrupted("sweep interrupted; rerun the same command to resume", exc) from None
     except CamctlError as exc:
         raise _fail(exc) from None
+    _print_sweep_summary(folder, len(table), resumed, started)
+
+
+def _print_sweep_summary(folder: Path, cells: int, resumed: bool, started: float) -> None:
+    """Print a finished sweep's table.md and one line: its cells, time taken and folder.
+
+    Args:
+        folder: The sweep folder.
+        cells: Cells in its table.
+        resumed: Whether the sweep resumed an earlier attempt.
+        started: ``time.perf_counter()`` when this attempt started (s).
+    """
     note = " (resumed)" if resumed else ""
     console.print((folder / "table.md").read_text(), highlight=False, markup=False)
     console.print(
-        f"{len(table)} cells{note} in {time.perf_counter() - started:.0f} s -> {folder}",
+        f"{cells} cells{note} in {time.perf_counter() - started:.0f} s -> {folder}",
         highlight=False,
     )
+
+
+def _sweep_args(
+    overrides: list[str], jobs: int | None, executor: str | None, scheduler: str | None
+) -> list[str]:
+    """The overrides, then the --jobs, --executor and --scheduler given as sweep.* overrides."""
+    extra = [
+        f"sweep.{key}={value}"
+        for key, value in (("jobs", jobs), ("executor", executor), ("scheduler", scheduler))
+        if value is not None
+    ]
+    return [*overrides, *extra]
 
 
 def _sweep_with_bar(
@@ -359,11 +378,7 @@ def bench(
         reject_repeats([*(overrides or []), "controller=--controllers"])
         for name in names:
             load_config([*(overrides or []), f"controller={name}"])
-        target = (
-            out
-            if out is not None
-            else Path("outputs") / f"bench-{time.strftime('%Y%m%d-%H%M%S')}.csv"
-        )
+        target = out if out is not None else _timestamped_output("bench", ".csv")
         # Plain lines, not a live spinner: a spinner redraws from a thread that takes the GIL
         # every 80 ms, which lands inside about 1 % of the timed QP solves (their p99).
         table, backends = run_bench(
@@ -376,6 +391,12 @@ def bench(
         backends.to_csv(target.with_name(target.stem + "-backends.csv"), index=False)
     except CamctlError as exc:
         raise _fail(exc) from None
+    _print_bench_tables(table, backends)
+    console.print(f"-> {target}", highlight=False)
+
+
+def _print_bench_tables(table: pd.DataFrame, backends: pd.DataFrame) -> None:
+    """Print the per-controller table (a column per controller) and the backends' (times: us)."""
     console.print(
         _rich_table(
             "Per tick (us) and against physics alone",
@@ -386,7 +407,6 @@ def bench(
         console.print(
             _rich_table("QP latency per tick (us), problems recorded from hqp_cam", backends)
         )
-    console.print(f"-> {target}", highlight=False)
 
 
 @app.command()

@@ -99,6 +99,115 @@ def _atlas_section(folder: Path, out: Path, suffix: str, written: list[Path]) ->
     ]
 
 
+def _min_cp_margin_cm(run: Run) -> float:
+    """Least CP x minus its reference over the second from the push onset (cm; NaN if no rows)."""
+    ts = run.timeseries
+    t0 = run.push_start_s
+    window = ts[(ts["t_s"] >= t0) & (ts["t_s"] < t0 + 1.0)]
+    if not len(window):
+        return math.nan
+    return 100 * float((window["cp_x_m"] - window["cp_ref_x_m"]).min())
+
+
+def _paper_row(run: Run, force: float) -> str:
+    """A run's row of the CAM and CP table at ``force`` (N), beside the paper's numbers."""
+    m = run.metrics
+    outcome = "survives" if bool(m["survived"]) else f"falls at {m['fall_time_s']:.2f} s"
+    paper = PAPER_FIG.get(force, {}).get(run.controller)
+    paper_s = (
+        f"{paper[0]} / {paper[1]}" if paper else ("falls" if run.controller == "zmp_only" else "-")
+    )
+    return (
+        f"| {run.label} | {outcome} | {_fmt(m.get('peak_cam_cmd_y_nms'))} | "
+        f"{_fmt(m.get('rms_cam_error_nms'), 3)} | {paper_s} | "
+        f"{_fmt(_min_cp_margin_cm(run), 1)} | `{run.path}` |"
+    )
+
+
+def _paper_section(group: list[Run], out: Path, force: float, written: list[Path]) -> list[str]:
+    """The CAM and CP figure, table and snapshot strip of the paper's controllers at ``force`` (N).
+
+    The report.md lines; none when the group has none of the paper's three controllers.
+    """
+    order = {"hqp_cam": 0, "qp_cam": 1, "zmp_only": 2}
+    paper_runs = sorted((r for r in group if r.label in order), key=lambda r: order[r.label])
+    if not paper_runs:
+        return []
+    name = f"cam_cp_{force:.0f}n"
+    peaks = {c: v[0] for c, v in PAPER_FIG.get(force, {}).items()}
+    written += save(cam_and_cp_figure(paper_runs, peaks), out, name)
+    return [
+        f"## {force:.0f} N push{FIGURE_OF_FORCE.get(force, '')}",
+        "",
+        f"![]({name}.png)",
+        "",
+        "| controller | outcome | peak commanded CAM y (N m s) | RMS CAM error, 0.5 s "
+        "(N m s) | paper peak / RMS | min CP x - ref (cm) | run folder |",
+        "|---|---|---|---|---|---|---|",
+        *(_paper_row(r, force) for r in paper_runs),
+        "",
+        *_snapshot_section(paper_runs, out, force, written),
+    ]
+
+
+def _ablation_section(group: list[Run], out: Path, force: float, written: list[Path]) -> list[str]:
+    """The QP weight-ratio figure and table at ``force`` (N); the report.md lines.
+
+    None unless the group holds three or more HQP and QP variants.
+    """
+    ablation = sorted(
+        (r for r in group if r.controller in ("qp_cam", "hqp_cam")),
+        key=lambda r: (r.controller != "hqp_cam", r.weight_ratio),
+    )
+    if len({r.label for r in ablation}) < 3:
+        return []
+    name = f"weight_ratio_{force:.0f}n"
+    written += save(ablation_figure(ablation, PAPER_ABLATION), out, name)
+    md = [
+        f"## QP weight ratio, {force:.0f} N",
+        "",
+        f"![]({name}.png)",
+        "",
+        "| controller | outcome | peak commanded CAM y (N m s) | paper | pose return (s) |",
+        "|---|---|---|---|---|",
+    ]
+    for r in ablation:
+        m = r.metrics
+        md.append(
+            f"| {r.label} | {'survives' if bool(m['survived']) else 'falls'} | "
+            f"{_fmt(m.get('peak_cam_cmd_y_nms'))} | {PAPER_ABLATION.get(r.label, '-')} | "
+            f"{_fmt(m.get('pose_return_time_s'))} |"
+        )
+    return [*md, ""]
+
+
+def _sweep_section(folder: Path, i: int, out: Path, written: list[Path]) -> list[str]:
+    """The ``i``-th lone sweep's table.md, with its Table I figure when it has the columns."""
+    table = pd.read_csv(folder / "table.csv")
+    md = [f"## Sweep `{folder}`", ""]
+    if {"controller", "robot.foot_scale"} <= set(table.columns):
+        name = "table1" if i == 0 else f"table1_{i}"
+        written += save(table_figure(table), out, name)
+        md += [f"![]({name}.png)", ""]
+    return [*md, (folder / "table.md").read_text(), ""]
+
+
+def _sweeps_sections(sweeps: list[Path], out: Path, written: list[Path]) -> list[str]:
+    """The atlases, then the factor studies, then the other sweeps; the report.md lines."""
+    md: list[str] = []
+    atlases = [f for f in sweeps if is_atlas(pd.read_csv(f / "table.csv"))]
+    for i, folder in enumerate(atlases):
+        md += _atlas_section(folder, out, "" if i == 0 else f"_{i}", written)
+    sweeps = [f for f in sweeps if f not in atlases]
+    studies = _studies(sweeps)
+    for parent, rows in studies.items():
+        md += _factor_section(parent, rows, out, len(studies) == 1, written)
+    single = [f for f in sweeps if not any(f in rows for rows in studies.values())]
+    for i, folder in enumerate(single):
+        md += _sweep_section(folder, i, out, written)
+    return md
+
+
 def build_report(folders: list[Path], out: Path) -> list[Path]:
     """Write the figures (PNG and PDF) and report.md into ``out``; return the files written.
 
@@ -114,92 +223,13 @@ def build_report(folders: list[Path], out: Path) -> list[Path]:
         f"Regenerate: `camctl report {' '.join(str(f) for f in folders)} --out {out}`",
         "",
     ]
-
     by_force: dict[float, list[Run]] = defaultdict(list)
     for run in runs:
         by_force[run.force_n].append(run)
-    order = {"hqp_cam": 0, "qp_cam": 1, "zmp_only": 2}
     for force, group in sorted(by_force.items(), reverse=True):
-        paper_runs = sorted((r for r in group if r.label in order), key=lambda r: order[r.label])
-        if paper_runs:
-            name = f"cam_cp_{force:.0f}n"
-            peaks = {c: v[0] for c, v in PAPER_FIG.get(force, {}).items()}
-            written += save(cam_and_cp_figure(paper_runs, peaks), out, name)
-            md += [
-                f"## {force:.0f} N push{FIGURE_OF_FORCE.get(force, '')}",
-                "",
-                f"![]({name}.png)",
-                "",
-                "| controller | outcome | peak commanded CAM y (N m s) | RMS CAM error, 0.5 s "
-                "(N m s) | paper peak / RMS | min CP x - ref (cm) | run folder |",
-                "|---|---|---|---|---|---|---|",
-            ]
-            for r in paper_runs:
-                m = r.metrics
-                outcome = (
-                    "survives" if bool(m["survived"]) else f"falls at {m['fall_time_s']:.2f} s"
-                )
-                paper = PAPER_FIG.get(force, {}).get(r.controller)
-                paper_s = (
-                    f"{paper[0]} / {paper[1]}"
-                    if paper
-                    else ("falls" if r.controller == "zmp_only" else "-")
-                )
-                ts = r.timeseries
-                t0 = r.push_start_s
-                window = ts[(ts["t_s"] >= t0) & (ts["t_s"] < t0 + 1.0)]
-                min_cp = (
-                    100 * float((window["cp_x_m"] - window["cp_ref_x_m"]).min())
-                    if len(window)
-                    else math.nan
-                )
-                md.append(
-                    f"| {r.label} | {outcome} | {_fmt(m.get('peak_cam_cmd_y_nms'))} | "
-                    f"{_fmt(m.get('rms_cam_error_nms'), 3)} | {paper_s} | {_fmt(min_cp, 1)} | "
-                    f"`{r.path}` |"
-                )
-            md.append("")
-            md += _snapshot_section(paper_runs, out, force, written)
-        ablation = sorted(
-            (r for r in group if r.controller in ("qp_cam", "hqp_cam")),
-            key=lambda r: (r.controller != "hqp_cam", r.weight_ratio),
-        )
-        if len({r.label for r in ablation}) >= 3:
-            name = f"weight_ratio_{force:.0f}n"
-            written += save(ablation_figure(ablation, PAPER_ABLATION), out, name)
-            md += [
-                f"## QP weight ratio, {force:.0f} N",
-                "",
-                f"![]({name}.png)",
-                "",
-                "| controller | outcome | peak commanded CAM y (N m s) | paper | pose return (s) |",
-                "|---|---|---|---|---|",
-            ]
-            for r in ablation:
-                m = r.metrics
-                md.append(
-                    f"| {r.label} | {'survives' if bool(m['survived']) else 'falls'} | "
-                    f"{_fmt(m.get('peak_cam_cmd_y_nms'))} | {PAPER_ABLATION.get(r.label, '-')} | "
-                    f"{_fmt(m.get('pose_return_time_s'))} |"
-                )
-            md.append("")
-
-    atlases = [f for f in sweeps if is_atlas(pd.read_csv(f / "table.csv"))]
-    for i, folder in enumerate(atlases):
-        md += _atlas_section(folder, out, "" if i == 0 else f"_{i}", written)
-    sweeps = [f for f in sweeps if f not in atlases]
-    studies = _studies(sweeps)
-    for parent, rows in studies.items():
-        md += _factor_section(parent, rows, out, len(studies) == 1, written)
-    single = [f for f in sweeps if not any(f in rows for rows in studies.values())]
-    for i, folder in enumerate(single):
-        table = pd.read_csv(folder / "table.csv")
-        md += [f"## Sweep `{folder}`", ""]
-        if {"controller", "robot.foot_scale"} <= set(table.columns):
-            name = "table1" if i == 0 else f"table1_{i}"
-            written += save(table_figure(table), out, name)
-            md += [f"![]({name}.png)", ""]
-        md += [(folder / "table.md").read_text(), ""]
+        md += _paper_section(group, out, force, written)
+        md += _ablation_section(group, out, force, written)
+    md += _sweeps_sections(sweeps, out, written)
     report = out / "report.md"
     report.write_text("\n".join(md) + "\n")
     return [*written, report]

@@ -48,6 +48,66 @@ def save(fig: Figure, out: Path, name: str) -> list[Path]:
     return paths
 
 
+def _in_window(ts: pd.DataFrame, window_s: tuple[float, float]) -> pd.DataFrame:
+    """The rows of a time series from ``window_s[0]`` to ``window_s[1]`` (s), both included."""
+    return ts[(ts["t_s"] >= window_s[0]) & (ts["t_s"] <= window_s[1])]
+
+
+def _plot_cam_and_cp(
+    ax_cam: plt.Axes, ax_cp: plt.Axes, run: Run, window_s: tuple[float, float]
+) -> None:
+    """A run's desired and commanded CAM y (N m s), where it has them, and its CP x (cm)."""
+    ts = _in_window(run.timeseries, window_s)
+    color = COLORS.get(run.controller, None)
+    if "cam_cmd_y_nms" in ts:
+        ax_cam.plot(
+            ts["t_s"],
+            ts["cam_des_y_nms"],
+            "--",
+            color=color,
+            lw=1.0,
+            label=f"{run.label} desired",
+        )
+        ax_cam.plot(
+            ts["t_s"],
+            ts["cam_cmd_y_nms"],
+            "-",
+            color=color,
+            lw=1.4,
+            label=f"{run.label} commanded",
+        )
+    ax_cp.plot(ts["t_s"], 100 * ts["cp_x_m"], "-", color=color, lw=1.2, label=f"{run.label}")
+
+
+def _plot_reference(
+    ax_cam: plt.Axes, ax_cp: plt.Axes, run: Run, window_s: tuple[float, float]
+) -> None:
+    """A run's reference CP x (cm), and its push shaded on both axes."""
+    ref = _in_window(run.timeseries, window_s)
+    ax_cp.plot(
+        ref["t_s"],
+        100 * ref["cp_ref_x_m"],
+        ":",
+        color=COLORS["reference"],
+        lw=1.2,
+        label="reference",
+    )
+    _push_span(ax_cam, run)
+    _push_span(ax_cp, run)
+
+
+def _label_cam_and_cp(ax_cam: plt.Axes, ax_cp: plt.Axes) -> None:
+    """Titles, axis labels and legends; the CP axis cut at -40 cm."""
+    ax_cam.set_ylabel("CAM about y (N m s)")
+    ax_cam.set_title("(a) desired and commanded centroidal angular momentum, y")
+    ax_cp.set_ylabel("capture point x (cm)")
+    ax_cp.set_xlabel("time (s)")
+    ax_cp.set_title("(b) reference and measured capture point, x")
+    ax_cp.set_ylim(bottom=max(ax_cp.get_ylim()[0], -40))
+    for ax in (ax_cam, ax_cp):  # beside the axes: no curve is hidden
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+
+
 def cam_and_cp_figure(
     runs: Sequence[Run], paper_peak_nms: dict[str, float] | None = None
 ) -> Figure:
@@ -61,42 +121,9 @@ def cam_and_cp_figure(
     with plt.rc_context(STYLE):
         fig, (ax_cam, ax_cp) = plt.subplots(2, 1, figsize=(6.4, 5.2), sharex=True)
         for run in runs:
-            ts = run.timeseries
-            ts = ts[(ts["t_s"] >= window_s[0]) & (ts["t_s"] <= window_s[1])]
-            color = COLORS.get(run.controller, None)
-            if "cam_cmd_y_nms" in ts:
-                ax_cam.plot(
-                    ts["t_s"],
-                    ts["cam_des_y_nms"],
-                    "--",
-                    color=color,
-                    lw=1.0,
-                    label=f"{run.label} desired",
-                )
-                ax_cam.plot(
-                    ts["t_s"],
-                    ts["cam_cmd_y_nms"],
-                    "-",
-                    color=color,
-                    lw=1.4,
-                    label=f"{run.label} commanded",
-                )
-            ax_cp.plot(
-                ts["t_s"], 100 * ts["cp_x_m"], "-", color=color, lw=1.2, label=f"{run.label}"
-            )
+            _plot_cam_and_cp(ax_cam, ax_cp, run, window_s)
         if runs:
-            ref = runs[0].timeseries
-            ref = ref[(ref["t_s"] >= window_s[0]) & (ref["t_s"] <= window_s[1])]
-            ax_cp.plot(
-                ref["t_s"],
-                100 * ref["cp_ref_x_m"],
-                ":",
-                color=COLORS["reference"],
-                lw=1.2,
-                label="reference",
-            )
-            _push_span(ax_cam, runs[0])
-            _push_span(ax_cp, runs[0])
+            _plot_reference(ax_cam, ax_cp, runs[0], window_s)
         for controller, peak in (paper_peak_nms or {}).items():
             if any(r.controller == controller for r in runs):
                 ax_cam.axhline(
@@ -106,14 +133,7 @@ def cam_and_cp_figure(
                     color=COLORS.get(controller),
                     label=f"paper peak, {controller}",
                 )
-        ax_cam.set_ylabel("CAM about y (N m s)")
-        ax_cam.set_title("(a) desired and commanded centroidal angular momentum, y")
-        ax_cp.set_ylabel("capture point x (cm)")
-        ax_cp.set_xlabel("time (s)")
-        ax_cp.set_title("(b) reference and measured capture point, x")
-        ax_cp.set_ylim(bottom=max(ax_cp.get_ylim()[0], -40))
-        for ax in (ax_cam, ax_cp):  # beside the axes: no curve is hidden
-            ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+        _label_cam_and_cp(ax_cam, ax_cp)
         fig.tight_layout()
     return fig
 
