@@ -8,7 +8,9 @@ Pinocchio model, so both always describe the same rigid bodies.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 import mujoco
@@ -193,6 +195,115 @@ def _replace_inertials(
         body.fullinertia = np.full(6, np.nan)  # the principal form only
 
 
+def _build_models(
+    path: Path, foot_scale: float, actuators: str, inertials: str
+) -> tuple[mujoco.MjModel, pin.Model]:
+    """The compiled MuJoCo model with the load-time edits, and the Pinocchio model of its bodies.
+
+    Args:
+        path: The MJCF file.
+        foot_scale: Scale of the sole boxes (length, width and forward offset), > 0.
+        actuators: Actuator set, one of ``ACTUATOR_SETS``.
+        inertials: Inertial set, one of ``INERTIAL_SETS``, applied to both models.
+    """
+    spec = mujoco.MjSpec.from_file(str(path))
+    _scale_soles(spec, foot_scale)
+    _apply_actuator_set(spec, path, actuators)
+    pin_model = pin.buildModelFromMJCF(str(path))
+    _replace_inertials(spec, pin_model, _inertial_table(path, inertials))
+    return spec.compile(), pin_model
+
+
+def _keyframe_id(mj_model: mujoco.MjModel, keyframe: str) -> int:
+    """The MuJoCo id of a keyframe.
+
+    Raises:
+        ConfigError: No such keyframe.
+    """
+    key_id = mujoco.mj_name2id(mj_model, mujoco.mjtObj.mjOBJ_KEY, keyframe)
+    if key_id < 0:
+        keys = [mj_model.key(k).name for k in range(mj_model.nkey)]
+        raise ConfigError(
+            "robot.keyframe", f"unknown keyframe '{keyframe}'; choose one of: {', '.join(keys)}"
+        )
+    return key_id
+
+
+def _mj_id(mj_model: mujoco.MjModel, kind: mujoco.mjtObj, name: str) -> int:
+    """The MuJoCo id of a named object (body, geom, site, sensor).
+
+    Raises:
+        ModelError: No such object.
+    """
+    oid = mujoco.mj_name2id(mj_model, kind, name)
+    if oid < 0:
+        raise ModelError(f"the model has no {kind.name[6:].lower()} '{name}'")
+    return int(oid)
+
+
+def _sensor_adr(mj_model: mujoco.MjModel, name: str) -> int:
+    """The ``sensordata`` address of a named sensor.
+
+    Raises:
+        ModelError: No such sensor.
+    """
+    return int(mj_model.sensor_adr[_mj_id(mj_model, mujoco.mjtObj.mjOBJ_SENSOR, name)])
+
+
+def _pin_frame(pin_model: pin.Model, name: str) -> int:
+    """The Pinocchio id of a named frame.
+
+    Raises:
+        ModelError: No such frame.
+    """
+    if not pin_model.existFrame(name):
+        raise ModelError(f"the Pinocchio model has no frame '{name}'")
+    return int(pin_model.getFrameId(name))
+
+
+def _per_side(lookup: Callable[[str], int], pattern: str) -> tuple[int, int]:
+    """``lookup`` of the left then the right name, ``pattern`` with ``{}`` replaced by the side."""
+    left, right = SIDES
+    return lookup(pattern.format(left)), lookup(pattern.format(right))
+
+
+def _robot(
+    mj_model: mujoco.MjModel,
+    pin_model: pin.Model,
+    joints: JointMap,
+    foot_scale: float,
+    key_id: int,
+) -> Robot:
+    """The robot of two loaded models, every index looked up by name.
+
+    Raises:
+        ModelError: The model lacks a required element.
+    """
+    site = partial(_mj_id, mj_model, mujoco.mjtObj.mjOBJ_SITE)
+    geom = partial(_mj_id, mj_model, mujoco.mjtObj.mjOBJ_GEOM)
+    sensor_adr = partial(_sensor_adr, mj_model)
+    sole_sites = _per_side(site, "{}_Sole")
+    return Robot(
+        mj_model=mj_model,
+        pin_model=pin_model,
+        joints=joints,
+        foot_scale=float(foot_scale),
+        mass_kg=float(pin.computeTotalMass(pin_model)),
+        q_keyframe=mj_model.key_qpos[key_id].copy(),
+        pelvis_body=_mj_id(mj_model, mujoco.mjtObj.mjOBJ_BODY, "base_link"),
+        floor_geom=geom("floor"),
+        sole_geoms=_per_side(geom, "{}_Sole_Box"),
+        sole_frames=_per_side(partial(_pin_frame, pin_model), "{}_Sole"),
+        sole_sites=sole_sites,
+        ft_sites=_per_side(site, "{}F_FT"),
+        ft_force_adr=_per_side(sensor_adr, "{}F_Force"),
+        ft_torque_adr=_per_side(sensor_adr, "{}F_Torque"),
+        imu_site=site("Pelvis_IMU"),
+        torque_limit_nm=mj_model.actuator_ctrlrange[:, 1].copy(),
+        ankle_height_m=float(-mj_model.site_pos[sole_sites[0]][2]),
+    )
+
+
 def load_robot(
     model: str = "tocabi",
     foot_scale: float = 1.0,
@@ -219,53 +330,6 @@ def load_robot(
     """
     if not foot_scale > 0.0:
         raise ConfigError("robot.foot_scale", f"must be > 0, got {foot_scale}")
-    path = model_path(model)
-    spec = mujoco.MjSpec.from_file(str(path))
-    _scale_soles(spec, foot_scale)
-    _apply_actuator_set(spec, path, actuators)
-    pin_model = pin.buildModelFromMJCF(str(path))
-    _replace_inertials(spec, pin_model, _inertial_table(path, inertials))
-    mj_model = spec.compile()
+    mj_model, pin_model = _build_models(model_path(model), foot_scale, actuators, inertials)
     joints = build_joint_map(mj_model, pin_model)
-
-    key_id = mujoco.mj_name2id(mj_model, mujoco.mjtObj.mjOBJ_KEY, keyframe)
-    if key_id < 0:
-        keys = [mj_model.key(k).name for k in range(mj_model.nkey)]
-        raise ConfigError(
-            "robot.keyframe", f"unknown keyframe '{keyframe}'; choose one of: {', '.join(keys)}"
-        )
-
-    def obj_id(kind: mujoco.mjtObj, obj_name: str) -> int:
-        oid = mujoco.mj_name2id(mj_model, kind, obj_name)
-        if oid < 0:
-            raise ModelError(f"the model has no {kind.name[6:].lower()} '{obj_name}'")
-        return int(oid)
-
-    def sensor_adr(sensor_name: str) -> int:
-        return int(mj_model.sensor_adr[obj_id(mujoco.mjtObj.mjOBJ_SENSOR, sensor_name)])
-
-    def pin_frame(frame_name: str) -> int:
-        if not pin_model.existFrame(frame_name):
-            raise ModelError(f"the Pinocchio model has no frame '{frame_name}'")
-        return int(pin_model.getFrameId(frame_name))
-
-    sole_sites = tuple(obj_id(mujoco.mjtObj.mjOBJ_SITE, f"{s}_Sole") for s in SIDES)
-    return Robot(
-        mj_model=mj_model,
-        pin_model=pin_model,
-        joints=joints,
-        foot_scale=float(foot_scale),
-        mass_kg=float(pin.computeTotalMass(pin_model)),
-        q_keyframe=mj_model.key_qpos[key_id].copy(),
-        pelvis_body=obj_id(mujoco.mjtObj.mjOBJ_BODY, "base_link"),
-        floor_geom=obj_id(mujoco.mjtObj.mjOBJ_GEOM, "floor"),
-        sole_geoms=tuple(obj_id(mujoco.mjtObj.mjOBJ_GEOM, f"{s}_Sole_Box") for s in SIDES),  # type: ignore[arg-type]
-        sole_frames=tuple(pin_frame(f"{s}_Sole") for s in SIDES),  # type: ignore[arg-type]
-        sole_sites=sole_sites,  # type: ignore[arg-type]
-        ft_sites=tuple(obj_id(mujoco.mjtObj.mjOBJ_SITE, f"{s}F_FT") for s in SIDES),  # type: ignore[arg-type]
-        ft_force_adr=tuple(sensor_adr(f"{s}F_Force") for s in SIDES),  # type: ignore[arg-type]
-        ft_torque_adr=tuple(sensor_adr(f"{s}F_Torque") for s in SIDES),  # type: ignore[arg-type]
-        imu_site=obj_id(mujoco.mjtObj.mjOBJ_SITE, "Pelvis_IMU"),
-        torque_limit_nm=mj_model.actuator_ctrlrange[:, 1].copy(),
-        ankle_height_m=float(-mj_model.site_pos[sole_sites[0]][2]),
-    )
+    return _robot(mj_model, pin_model, joints, foot_scale, _keyframe_id(mj_model, keyframe))

@@ -61,7 +61,7 @@ class CellResult:
 
     cell: Cell
     search: SearchResult
-    threshold: dict[str, str] = field(default_factory=dict)
+    threshold: dict[str, float | str] = field(default_factory=dict)
 
 
 def grid(axes: dict[str, list[Any]]) -> list[Cell]:
@@ -158,6 +158,166 @@ def _next_round(run: _CellRun, wanted: int, log: TrialLog) -> list[float]:
     return search.next_round()
 
 
+def _checked_grid(overrides: Sequence[str], key: str, axes: dict[str, list[Any]]) -> list[Cell]:
+    """The grid's cells, each composed with the base overrides once so that a bad one fails early.
+
+    Raises:
+        ConfigError: The searched key is an axis, or a cell's overrides do not compose.
+    """
+    cells = grid(axes)
+    if key in axes:
+        raise ConfigError(f"--axis {key}", "is what the sweep searches (sweep.key); not an axis")
+    for cell in cells:  # fail on a bad axis before any work is started
+        load_config([*overrides, *cell.overrides])
+    return cells
+
+
+def _workers_and_log(
+    folder: Path, cfg: CamctlConfig, axes: dict[str, list[Any]], executor: Executor | None
+) -> tuple[Executor, TrialLog]:
+    """The workers (``executor``, or new ones from ``sweep.*``) and the claimed folder's log.
+
+    The workers come first: a scheduler that cannot be reached leaves no folder behind. Workers
+    started here are closed again if the folder cannot be claimed.
+
+    Raises:
+        OutputError: The folder cannot be created, is not a folder, or holds another sweep.
+    """
+    sw = cfg.sweep
+    pool = (
+        executor
+        if executor is not None
+        else make_executor(sw.executor, sw.jobs, sw.scheduler, sw.retries)
+    )
+    try:
+        return pool, _open_folder(folder, cfg, axes)
+    except BaseException:
+        if executor is None:
+            pool.close()
+        raise
+
+
+def _cell_runs(overrides: Sequence[str], sw: SweepConfig, cells: list[Cell]) -> list[_CellRun]:
+    """A fresh search per cell of ``sweep.key`` in ``[sweep.lo, sweep.hi]`` (the key's unit)."""
+    return [
+        _CellRun(
+            cell,
+            (*overrides, *cell.overrides),
+            ThresholdSearch(sw.lo, sw.hi, sw.resolution, 1, sw.split, True, sw.neighbourhood),
+        )
+        for cell in cells
+    ]
+
+
+class _Sweep:
+    """Every cell's search at once on shared workers: the trials in flight and what each returns.
+
+    Args:
+        pool: The workers.
+        log: The folder's trial log, read for trials already done and appended to.
+        sw: The sweep's settings (``key`` and ``branch`` are used).
+        progress: Called after every finished trial and cell.
+        runs: One search per cell, in grid order.
+    """
+
+    def __init__(
+        self,
+        pool: Executor,
+        log: TrialLog,
+        sw: SweepConfig,
+        progress: Progress | None,
+        runs: list[_CellRun],
+    ) -> None:
+        self.pool = pool
+        self.log = log
+        self.key = sw.key
+        self.branch = sw.branch
+        self.progress = progress
+        self.runs = runs
+        self.cells_done = 0
+        self.trials_done = len(log.rows)
+        # id -> (cell, value or None for its checkpoint)
+        self.in_flight: dict[int, tuple[_CellRun, float | None]] = {}
+
+    def run(self) -> None:
+        """Start every cell's search and feed the workers until every search is done."""
+        for run in self.runs:
+            self._advance(run)
+        while self.in_flight:
+            for job, returned in self.pool.wait():
+                self._finished(job, returned)
+
+    def results(self) -> list[CellResult]:
+        """One result per cell, in grid order, with the metrics either side of its threshold."""
+        return [
+            CellResult(
+                run.cell,
+                run.search.result,
+                self.log.threshold_metrics(
+                    run.cell.name, run.search.result.max_survived, run.search.result.min_fallen
+                ),
+            )
+            for run in self.runs
+        ]
+
+    def _notify(self, event: str) -> None:
+        """Report an event with the cells and trials done so far."""
+        if self.progress is not None:
+            self.progress(event, self.cells_done, self.trials_done)
+
+    def _submit(self, run: _CellRun, values: list[float]) -> None:
+        """Hand one trial per value of the cell to the workers (from its checkpoint, if any)."""
+        for value in values:
+            job = self.pool.submit(run_value, run.overrides, self.key, value, run.start)
+            self.in_flight[job] = (run, value)
+
+    def _outcomes(self, run: _CellRun, values: list[float]) -> list[bool]:
+        """Whether each of the cell's values survived, as logged."""
+        return [bool(self.log.outcome(run.cell.name, v)) for v in values]
+
+    def _advance(self, run: _CellRun) -> None:
+        """Ask the cell's search for rounds until one needs trials that are not in the log.
+
+        Those trials are submitted, after the cell's checkpoint when ``sweep.branch`` asks for
+        one and it is not there yet; a search that needs none is done.
+        """
+        wanted = probes_per_round(self.pool.workers, sum(not r.search.done for r in self.runs))
+        while values := _next_round(run, wanted, self.log):
+            todo = [v for v in values if self.log.outcome(run.cell.name, v) is None]
+            if todo:
+                run.round, run.waiting = values, set(todo)
+                if self.branch and run.start is None:
+                    if not run.queued:
+                        self.in_flight[self.pool.submit(checkpoint, run.overrides)] = (run, None)
+                    run.queued = todo
+                else:
+                    self._submit(run, todo)
+                return
+            run.search.tell(values, self._outcomes(run, values))
+        self.cells_done += 1
+        self._notify("cell")
+
+    def _finished(self, job: int, returned: Any) -> None:
+        """Take in one finished call.
+
+        A checkpoint starts its cell's queued trials; a trial is logged and, the last of its
+        round, tells the cell's search the round's outcomes and advances it.
+        """
+        run, value = self.in_flight.pop(job)
+        if value is None:  # the checkpoint
+            run.start = returned
+            self._submit(run, run.queued)
+            run.queued = []
+            return
+        self.log.append(run.cell.name, value, returned, run.rounds - 1, run.search.probes)
+        self.trials_done += 1
+        self._notify("trial")
+        run.waiting.discard(value)
+        if not run.waiting:
+            run.search.tell(run.round, self._outcomes(run, run.round))
+            self._advance(run)
+
+
 def run_sweep(
     overrides: Sequence[str],
     folder: Path,
@@ -185,91 +345,15 @@ def run_sweep(
     """
     cfg: CamctlConfig = load_config(list(overrides))
     sw = cfg.sweep
-    cells = grid(axes if axes is not None else sw.axes)
-    if sw.key in (axes if axes is not None else sw.axes):
-        raise ConfigError(f"--axis {sw.key}", "is what the sweep searches (sweep.key); not an axis")
-    for cell in cells:  # fail on a bad axis before any work is started
-        load_config([*overrides, *cell.overrides])
-    own = executor is None
-    # The workers first: a scheduler that cannot be reached leaves no folder behind.
-    pool = (
-        executor
-        if executor is not None
-        else make_executor(sw.executor, sw.jobs, sw.scheduler, sw.retries)
-    )
-    try:
-        log = _open_folder(folder, cfg, axes if axes is not None else sw.axes)
-    except BaseException:
-        if own:
-            pool.close()
-        raise
+    grid_axes = axes if axes is not None else sw.axes
+    cells = _checked_grid(overrides, sw.key, grid_axes)
+    pool, log = _workers_and_log(folder, cfg, grid_axes, executor)
     if progress is not None:
         progress("start", 0, len(log.rows))
-    runs = [
-        _CellRun(
-            cell,
-            (*overrides, *cell.overrides),
-            ThresholdSearch(sw.lo, sw.hi, sw.resolution, 1, sw.split, True, sw.neighbourhood),
-        )
-        for cell in cells
-    ]
-    counters = {"cells": 0, "trials": len(log.rows)}
-    in_flight: dict[int, tuple[_CellRun, float | None]] = {}  # id -> (cell, value or checkpoint)
-
-    def submit(run: _CellRun, values: list[float]) -> None:
-        for value in values:
-            job = pool.submit(run_value, run.overrides, sw.key, value, run.start)
-            in_flight[job] = (run, value)
-
-    def advance(run: _CellRun) -> None:
-        """Ask the cell's search for rounds until one needs trials that are not in the log."""
-        wanted = probes_per_round(pool.workers, sum(not r.search.done for r in runs))
-        while values := _next_round(run, wanted, log):
-            todo = [v for v in values if log.outcome(run.cell.name, v) is None]
-            if todo:
-                run.round, run.waiting = values, set(todo)
-                if sw.branch and run.start is None:
-                    if not run.queued:
-                        in_flight[pool.submit(checkpoint, run.overrides)] = (run, None)
-                    run.queued = todo
-                else:
-                    submit(run, todo)
-                return
-            run.search.tell(values, [bool(log.outcome(run.cell.name, v)) for v in values])
-        counters["cells"] += 1
-        if progress is not None:
-            progress("cell", counters["cells"], counters["trials"])
-
+    sweep = _Sweep(pool, log, sw, progress, _cell_runs(overrides, sw, cells))
     try:
-        for run in runs:
-            advance(run)
-        while in_flight:
-            for job, returned in pool.wait():
-                run, value = in_flight.pop(job)
-                if value is None:  # the checkpoint
-                    run.start = returned
-                    submit(run, run.queued)
-                    run.queued = []
-                    continue
-                log.append(run.cell.name, value, returned, run.rounds - 1, run.search.probes)
-                counters["trials"] += 1
-                if progress is not None:
-                    progress("trial", counters["cells"], counters["trials"])
-                run.waiting.discard(value)
-                if not run.waiting:
-                    outcomes = [bool(log.outcome(run.cell.name, v)) for v in run.round]
-                    run.search.tell(run.round, outcomes)
-                    advance(run)
+        sweep.run()
     finally:
-        if own:
+        if executor is None:  # the workers are the sweep's own
             pool.close()
-    return [
-        CellResult(
-            run.cell,
-            run.search.result,
-            log.threshold_metrics(
-                run.cell.name, run.search.result.max_survived, run.search.result.min_fallen
-            ),
-        )
-        for run in runs
-    ]
+    return sweep.results()

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from camctl.walking.plan import WalkingParams, in_place_plan, zmp_reference
+from camctl.walking.plan import FootstepPlan, WalkingParams, in_place_plan, zmp_reference
 from camctl.walking.preview import preview_gains, preview_trajectory
 from camctl.walking.swing import smoothstep, swing_height
 
@@ -53,6 +53,121 @@ class WalkingPattern:
     feet_xy_plan: np.ndarray
 
 
+@dataclass(frozen=True, slots=True)
+class _GaitPhase:
+    """Where in the gait each tick is (arrays of length N, one per tick).
+
+    Attributes:
+        step: Step per tick (-1 standing, n_steps after the walk).
+        walking: Whether the tick is inside a step.
+        tau: Progress through the step's single support (0 at its start, 1 at its end).
+        in_ssp: Whether the tick is in single support.
+        step_support: Support foot of the current step (left while standing).
+        support: Support foot per tick (0 left, 1 right) or DOUBLE_SUPPORT.
+    """
+
+    step: np.ndarray
+    walking: np.ndarray
+    tau: np.ndarray
+    in_ssp: np.ndarray
+    step_support: np.ndarray
+    support: np.ndarray
+
+
+def _preview_com(
+    params: WalkingParams,
+    dt_s: float,
+    horizon: int,
+    p_ref: np.ndarray,
+    com_xy: np.ndarray,
+    n_ticks: int,
+) -> tuple[np.ndarray, np.ndarray]:
+    """The preview controller's CoM position (m) and velocity (m/s) per tick, each (N, 2).
+
+    Args:
+        params: Walking parameters (the preview controller's).
+        dt_s: Tick (s).
+        horizon: Preview horizon in ticks.
+        p_ref: Reference ZMP (m) for ticks 0..n_ticks + horizon - 1, (N + horizon, 2).
+        com_xy: Initial CoM (x, y) (m), at rest.
+        n_ticks: Number of ticks N.
+    """
+    gains = preview_gains(
+        dt_s,
+        params.preview_com_height_m,
+        horizon,
+        params.preview_gravity_mps2,
+        q_e=params.preview_q_e,
+        r=params.preview_r,
+    )
+    com = np.zeros((n_ticks, 2))
+    com_vel = np.zeros((n_ticks, 2))
+    for axis in range(2):
+        xs = preview_trajectory(gains, p_ref[:, axis], np.array([com_xy[axis], 0.0, 0.0]))
+        com[:, axis] = xs[:, 0]
+        com_vel[:, axis] = xs[:, 1]
+    return com, com_vel
+
+
+def _gait_phase(params: WalkingParams, plan: FootstepPlan, t: np.ndarray) -> _GaitPhase:
+    """The step, single-support progress and support foot at times t (s)."""
+    n_ticks = len(t)
+    step = np.floor((t - params.stand_s) / params.step_s).astype(np.intp)
+    step[t < params.stand_s] = -1
+    step = np.minimum(step, params.n_steps)
+    walking = (step >= 0) & (step < params.n_steps)
+    t_in_step = t - params.stand_s - step * params.step_s
+    tau = (t_in_step - params.dsp_start_s) / params.ssp_s
+    in_ssp = walking & (tau >= 0.0) & (tau < 1.0)
+    step_support = np.zeros(n_ticks, dtype=np.intp)
+    step_support[walking] = plan.support[step[walking]]
+    support = np.full(n_ticks, DOUBLE_SUPPORT, dtype=np.intp)
+    support[in_ssp] = step_support[in_ssp]
+    return _GaitPhase(step, walking, tau, in_ssp, step_support, support)
+
+
+def _ankle_targets(
+    params: WalkingParams, plan: FootstepPlan, phase: _GaitPhase, initial_feet_m: np.ndarray
+) -> np.ndarray:
+    """Ankle targets per tick (m), (N, 2 feet, 3).
+
+    The support foot stays on its foothold; the swing foot blends (smoothstep) from one
+    foothold to the next over its step and lifts by ``swing_height_m`` in single support.
+    Heights are the measured initial ankle heights (m) plus the lift.
+    """
+    step, tau = phase.step, phase.tau
+    feet = np.zeros((len(step), 2, 3))
+    feet[:, :, 2] = initial_feet_m[:, 2]
+    before = np.clip(step, 0, params.n_steps)  # feet positions before the current step
+    feet[:, :, :2] = plan.feet_xy[before]
+    after_walk = step >= params.n_steps
+    feet[after_walk, :, :2] = plan.feet_xy[-1]
+    idx = np.nonzero(phase.walking)[0]
+    swing = 1 - phase.step_support[idx]
+    blend = smoothstep(tau[idx])
+    start_xy = plan.feet_xy[step[idx], swing]
+    end_xy = plan.feet_xy[step[idx] + 1, swing]
+    feet[idx, swing, :2] = start_xy + blend[:, None] * (end_xy - start_xy)
+    lift = np.where(
+        phase.in_ssp[idx], swing_height(np.clip(tau[idx], 0.0, 1.0), params.swing_height_m), 0.0
+    )
+    feet[idx, swing, 2] += lift
+    return feet
+
+
+def _left_weight_share(p_plain: np.ndarray, feet: np.ndarray, support: np.ndarray) -> np.ndarray:
+    """Share of the weight on the left foot per tick, in [0, 1].
+
+    In double support, where the plain reference ZMP (m) lies laterally between the ankles
+    (1 at the left one, 0 at the right one); all of it on the support foot in single support.
+    """
+    y_l, y_r = feet[:, 0, 1], feet[:, 1, 1]
+    alpha = np.clip((p_plain[:, 1] - y_r) / (y_l - y_r), 0.0, 1.0)
+    alpha[support == 0] = 1.0
+    alpha[support == 1] = 0.0
+    return alpha
+
+
 def build_pattern(
     params: WalkingParams,
     n_ticks: int,
@@ -77,55 +192,9 @@ def build_pattern(
     com_xy = initial_com_m[:2]
     p_ref = zmp_reference(t_all, params, plan, com_xy, params.zmp_inward_offset_m)
     p_plain = zmp_reference(t_all[:n_ticks], params, plan, com_xy, 0.0)
-    gains = preview_gains(
-        dt_s,
-        params.preview_com_height_m,
-        horizon,
-        params.preview_gravity_mps2,
-        q_e=params.preview_q_e,
-        r=params.preview_r,
-    )
-    com = np.zeros((n_ticks, 2))
-    com_vel = np.zeros((n_ticks, 2))
-    for axis in range(2):
-        xs = preview_trajectory(gains, p_ref[:, axis], np.array([com_xy[axis], 0.0, 0.0]))
-        com[:, axis] = xs[:, 0]
-        com_vel[:, axis] = xs[:, 1]
-
-    t = t_all[:n_ticks]
-    step = np.floor((t - params.stand_s) / params.step_s).astype(np.intp)
-    step[t < params.stand_s] = -1
-    step = np.minimum(step, params.n_steps)
-    walking = (step >= 0) & (step < params.n_steps)
-    t_in_step = t - params.stand_s - step * params.step_s
-    tau = (t_in_step - params.dsp_start_s) / params.ssp_s
-    in_ssp = walking & (tau >= 0.0) & (tau < 1.0)
-    step_support = np.zeros(n_ticks, dtype=np.intp)
-    step_support[walking] = plan.support[step[walking]]
-    support = np.full(n_ticks, DOUBLE_SUPPORT, dtype=np.intp)
-    support[in_ssp] = step_support[in_ssp]
-
-    feet = np.zeros((n_ticks, 2, 3))
-    feet[:, :, 2] = initial_feet_m[:, 2]
-    before = np.clip(step, 0, params.n_steps)  # feet positions before the current step
-    feet[:, :, :2] = plan.feet_xy[before]
-    after_walk = step >= params.n_steps
-    feet[after_walk, :, :2] = plan.feet_xy[-1]
-    idx = np.nonzero(walking)[0]
-    swing = 1 - step_support[idx]
-    blend = smoothstep(tau[idx])
-    start_xy = plan.feet_xy[step[idx], swing]
-    end_xy = plan.feet_xy[step[idx] + 1, swing]
-    feet[idx, swing, :2] = start_xy + blend[:, None] * (end_xy - start_xy)
-    lift = np.where(
-        in_ssp[idx], swing_height(np.clip(tau[idx], 0.0, 1.0), params.swing_height_m), 0.0
-    )
-    feet[idx, swing, 2] += lift
-
-    y_l, y_r = feet[:, 0, 1], feet[:, 1, 1]
-    alpha = np.clip((p_plain[:, 1] - y_r) / (y_l - y_r), 0.0, 1.0)
-    alpha[support == 0] = 1.0
-    alpha[support == 1] = 0.0
+    com, com_vel = _preview_com(params, dt_s, horizon, p_ref, com_xy, n_ticks)
+    phase = _gait_phase(params, plan, t_all[:n_ticks])
+    feet = _ankle_targets(params, plan, phase, initial_feet_m)
     return WalkingPattern(
         dt_s=dt_s,
         omega_rad_s=omega_rad_s,
@@ -134,10 +203,10 @@ def build_pattern(
         com_ref_m=com,
         com_vel_ref_m_s=com_vel,
         cp_ref_m=com + com_vel / omega_rad_s,
-        support=support,
-        step_support=step_support,
-        alpha=alpha,
+        support=phase.support,
+        step_support=phase.step_support,
+        alpha=_left_weight_share(p_plain, feet, phase.support),
         feet_m=feet,
-        step_index=step,
+        step_index=phase.step,
         feet_xy_plan=plan.feet_xy,
     )
