@@ -36,7 +36,7 @@ Problem = list[list[Item]]
 
 def physics_only_s(cfg: CamctlConfig, n_ticks: int) -> float:
     """Wall time of n_ticks MuJoCo steps of the same model under a joint PD hold (s)."""
-    robot = load_robot(**dataclasses.asdict(cfg.robot))
+    robot = load_robot(cfg.robot)
     model = robot.mj_model
     data = initial_data(cfg, robot)  # the trial's own start
     kp, kd = _gains(cfg, robot)

@@ -177,7 +177,7 @@ def totals_table(
 
 def cam_budget(cfg: CamctlConfig) -> CamBudget:
     """The CAM budget of a configuration (validated by ``load_config``) at its initial state."""
-    robot = load_robot(**dataclasses.asdict(cfg.robot))
+    robot = load_robot(cfg.robot)
     data = initial_data(cfg, robot)
     omega = Sensors(robot, data).state.lipm_omega_rad_s
     c_z = GRAVITY_MPS2 / omega**2

@@ -12,22 +12,9 @@ from camctl.balance.zmp_control import ZmpParams
 from camctl.cam.params import CamParams
 from camctl.controllers.registry import REGISTRY
 from camctl.push.params import PushConfig
-from camctl.robot.model import ACTUATOR_SETS, INERTIAL_SETS
+from camctl.robot.params import RobotConfig
 from camctl.validation import allowed
 from camctl.walking.plan import WalkingParams
-
-
-@dataclass(frozen=True, slots=True)
-class RobotConfig:
-    """Which robot model and how it is modified at load time."""
-
-    model: str = "tocabi"
-    foot_scale: float = field(
-        default=1.0, metadata=allowed(gt=0.25, le=2.0, hint="the paper's study: 1.0, 0.85, 0.7")
-    )
-    actuators: str = field(default="paper_era", metadata=allowed(choices=ACTUATOR_SETS))
-    keyframe: str = "front"
-    inertials: str = field(default="paper_era", metadata=allowed(choices=INERTIAL_SETS))
 
 
 @dataclass(frozen=True, slots=True)

@@ -178,7 +178,7 @@ class Trial:
     ) -> None:
         self.cfg = cfg
         route_mujoco_warnings()
-        self.robot = robot = load_robot(**dataclasses.asdict(cfg.robot))
+        self.robot = robot = load_robot(cfg.robot)
         self.data = data = initial_data(cfg, robot)
         q_init = data.qpos[robot.joints.mj_qpos].copy()
 

@@ -240,7 +240,7 @@ def make_walking_controller(
         robot,
         cfg.walking,
         cfg.balance,
-        cfg.robot.foot_scale,
+        robot.foot_scale,
         q_init_rad,
         n_ticks,
         cfg.sim.dt_s,

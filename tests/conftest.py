@@ -3,6 +3,7 @@ import numpy as np
 import pytest
 
 from camctl.robot import Robot, load_robot
+from camctl.robot.params import RobotConfig
 
 
 @pytest.fixture(scope="session")
@@ -13,7 +14,9 @@ def robot() -> Robot:
 @pytest.fixture(scope="session", params=["paper_era", "latest"])
 def robot_any_inertials(request: pytest.FixtureRequest, robot: Robot) -> Robot:
     """The default robot, and the robot with the newest public model's body inertials."""
-    return robot if request.param == "paper_era" else load_robot(inertials=request.param)
+    return (
+        robot if request.param == "paper_era" else load_robot(RobotConfig(inertials=request.param))
+    )
 
 
 @pytest.fixture()

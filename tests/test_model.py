@@ -9,6 +9,7 @@ from conftest import random_qpos
 from camctl.errors import ConfigError
 from camctl.robot import load_robot
 from camctl.robot.joints import CAM_JOINTS
+from camctl.robot.params import RobotConfig
 from camctl.robot.state import StateConverter
 
 
@@ -91,7 +92,7 @@ def test_state_conversion_maps_joints_by_name(robot):
 
 @pytest.mark.parametrize("scale", [0.85, 0.7])
 def test_foot_scale_changes_the_sole_boxes_and_nothing_else(robot, scale):
-    scaled = load_robot(foot_scale=scale)
+    scaled = load_robot(RobotConfig(foot_scale=scale))
     a, b = robot.mj_model, scaled.mj_model
     soles = list(robot.sole_geoms)
     for g in soles:
@@ -122,7 +123,7 @@ def test_foot_scale_changes_the_sole_boxes_and_nothing_else(robot, scale):
 
 
 def test_catalog_actuators_change_limits_and_friction(robot):
-    catalog = load_robot(actuators="catalog")
+    catalog = load_robot(RobotConfig(actuators="catalog"))
     elbow = robot.joints.index(["L_Elbow_Joint"])[0]
     assert robot.torque_limit_nm[elbow] == 300.0
     assert catalog.torque_limit_nm[elbow] == 23.0
@@ -132,7 +133,7 @@ def test_catalog_actuators_change_limits_and_friction(robot):
 
 
 def test_latest_inertials_replace_the_head_and_nothing_else(robot):
-    latest = load_robot(inertials="latest")
+    latest = load_robot(RobotConfig(inertials="latest"))
     head = robot.mj_model.body("Head_Link").id
     assert latest.mj_model.body_mass[head] == pytest.approx(1.417)
     assert latest.mass_kg == pytest.approx(94.21124 - 0.006332 + 1.417, abs=1e-4)
@@ -156,16 +157,22 @@ def test_latest_inertials_replace_the_head_and_nothing_else(robot):
 
 
 def test_load_time_errors_name_the_key():
-    with pytest.raises(ConfigError, match=r"robot.foot_scale: must be > 0"):
-        load_robot(foot_scale=0.0)
-    with pytest.raises(ConfigError, match=r"robot.actuators: unknown actuator set 'x'"):
-        load_robot(actuators="x")
-    with pytest.raises(ConfigError, match=r"robot.inertials: unknown inertial set 'x'"):
-        load_robot(inertials="x")
+    with pytest.raises(
+        ConfigError, match=r"robot.foot_scale: must be a finite number in \(0.25, 2\]"
+    ):
+        load_robot(RobotConfig(foot_scale=0.0))
+    with pytest.raises(
+        ConfigError, match=r"robot.actuators: unknown name 'x'; choose one of: paper_era, catalog"
+    ):
+        load_robot(RobotConfig(actuators="x"))
+    with pytest.raises(
+        ConfigError, match=r"robot.inertials: unknown name 'x'; choose one of: paper_era, latest"
+    ):
+        load_robot(RobotConfig(inertials="x"))
     with pytest.raises(
         ConfigError, match=r"robot.model: unknown model 'atlas'; choose one of: tocabi"
     ):
-        load_robot(model="atlas")
+        load_robot(RobotConfig(model="atlas"))
 
 
 def test_solver_options_are_the_papers(robot):

@@ -83,6 +83,7 @@ def atlas_frame(folder: Path) -> pd.DataFrame:
     over zmp_only's at the same azimuth and onset).
     """
     from camctl.robot.model import load_robot
+    from camctl.robot.params import RobotConfig
 
     df = pd.read_csv(folder / "table.csv")
     config, axes = _sweep_config(folder)
@@ -90,7 +91,9 @@ def atlas_frame(folder: Path) -> pd.DataFrame:
     df["onset_s"] = _onset_s(folder, axes).round(4)
     df["onset_support"] = _support_at(df["onset_s"].to_numpy(), config["walking"])
     df["max_impulse_ns"] = df["push_impulse_ns"]
-    df["max_impulse_nskg"] = df["max_impulse_ns"] / load_robot(**config["robot"]).mass_kg
+    df["max_impulse_nskg"] = (
+        df["max_impulse_ns"] / load_robot(RobotConfig(**config["robot"])).mass_kg
+    )
     base = df[df["controller"] == "zmp_only"].set_index([onset, AZIMUTH])["max_force_n"]
     keys = list(zip(df[onset], df[AZIMUTH], strict=True))
     df["over_zmp_only_pct"] = [

@@ -17,6 +17,7 @@ from matplotlib.figure import Figure
 
 from camctl.report.folders import Run
 from camctl.robot.model import load_robot
+from camctl.robot.params import RobotConfig
 
 
 def render_poses(
@@ -28,7 +29,7 @@ def render_poses(
         RuntimeError: No OpenGL context can be made (MUJOCO_GL unset or unsupported).
     """
     robot_cfg = run.config["robot"]
-    robot = load_robot(**robot_cfg)
+    robot = load_robot(RobotConfig(**robot_cfg))
     model = robot.mj_model
     data = mujoco.MjData(model)
     camera = mujoco.MjvCamera()

@@ -20,17 +20,13 @@ import yaml
 
 from camctl.errors import ConfigError, ModelError
 from camctl.robot.joints import JointMap, build_joint_map
+from camctl.robot.params import RobotConfig
+from camctl.validation import check_fields
 
 MODELS_DIR = Path(__file__).resolve().parents[2] / "models"
 """Folder holding one subfolder per robot model (``models/tocabi/tocabi.xml``)."""
 
 SIDES = ("L", "R")
-ACTUATOR_SETS = ("paper_era", "catalog")
-"""``paper_era``: every motor at +-300 N m, damping and friction loss as the paper's model.
-``catalog``: per-joint torque limits and friction classes of the newest public model."""
-INERTIAL_SETS = ("paper_era", "latest")
-"""``paper_era``: the bodies as the paper's model. ``latest``: the newest public model's body
-inertials where they differ (``models/<model>/inertials_latest.yaml``: a heavier head)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -107,11 +103,8 @@ def _apply_actuator_set(spec: mujoco.MjSpec, path: Path, actuator_set: str) -> N
     if actuator_set == "paper_era":
         return
     table_path = path.parent / f"actuators_{actuator_set}.yaml"
-    if actuator_set not in ACTUATOR_SETS or not table_path.is_file():
-        raise ConfigError(
-            "robot.actuators",
-            f"unknown actuator set '{actuator_set}'; choose one of: {', '.join(ACTUATOR_SETS)}",
-        )
+    if not table_path.is_file():  # the name is checked by RobotConfig; the file by the model
+        raise ConfigError("robot.actuators", f"the model has no {table_path.name}")
     table = yaml.safe_load(table_path.read_text())
     classes = table["classes"]
     for joint_name, entry in table["joints"].items():
@@ -132,11 +125,8 @@ def _inertial_table(path: Path, inertial_set: str) -> dict[str, dict[str, list[f
     if inertial_set == "paper_era":
         return {}
     table_path = path.parent / f"inertials_{inertial_set}.yaml"
-    if inertial_set not in INERTIAL_SETS or not table_path.is_file():
-        raise ConfigError(
-            "robot.inertials",
-            f"unknown inertial set '{inertial_set}'; choose one of: {', '.join(INERTIAL_SETS)}",
-        )
+    if not table_path.is_file():  # the name is checked by RobotConfig; the file by the model
+        raise ConfigError("robot.inertials", f"the model has no {table_path.name}")
     bodies: dict[str, dict[str, list[float] | float]] = yaml.safe_load(table_path.read_text())[
         "bodies"
     ]
@@ -304,32 +294,23 @@ def _robot(
     )
 
 
-def load_robot(
-    model: str = "tocabi",
-    foot_scale: float = 1.0,
-    actuators: str = "paper_era",
-    keyframe: str = "front",
-    inertials: str = "paper_era",
-) -> Robot:
-    """Load a robot model into MuJoCo and Pinocchio; the arguments are ``robot.*``'s keys.
+def load_robot(config: RobotConfig | None = None) -> Robot:
+    """Load a robot model into MuJoCo and Pinocchio.
 
     Args:
-        model: Model folder under ``models/``.
-        foot_scale: Scale of the sole boxes (length, width and forward offset), > 0.
-        actuators: Actuator set, one of ``ACTUATOR_SETS``.
-        keyframe: Name of the MuJoCo keyframe that gives the initial state.
-        inertials: Inertial set, one of ``INERTIAL_SETS``.
+        config: ``robot.*`` (default: ``RobotConfig()``, the paper's model), checked against
+            its fields' rules first.
 
     Returns:
         The loaded robot.
 
     Raises:
-        ConfigError: Unknown model, actuator set, inertial set or keyframe, or a non-positive
-            foot scale.
+        ConfigError: A value outside its rule, or an unknown model, actuator set, inertial set
+            or keyframe.
         ModelError: The model lacks a required element.
     """
-    if not foot_scale > 0.0:
-        raise ConfigError("robot.foot_scale", f"must be > 0, got {foot_scale}")
-    mj_model, pin_model = _build_models(model_path(model), foot_scale, actuators, inertials)
+    c = RobotConfig() if config is None else config
+    check_fields(c, "robot")
+    mj_model, pin_model = _build_models(model_path(c.model), c.foot_scale, c.actuators, c.inertials)
     joints = build_joint_map(mj_model, pin_model)
-    return _robot(mj_model, pin_model, joints, foot_scale, _keyframe_id(mj_model, keyframe))
+    return _robot(mj_model, pin_model, joints, c.foot_scale, _keyframe_id(mj_model, c.keyframe))
