@@ -60,22 +60,12 @@ def _plot_cam_and_cp(
     ts = _in_window(run.timeseries, window_s)
     color = COLORS.get(run.controller, None)
     if "cam_cmd_y_nms" in ts:
-        ax_cam.plot(
-            ts["t_s"],
-            ts["cam_des_y_nms"],
-            "--",
-            color=color,
-            lw=1.0,
-            label=f"{run.label} desired",
-        )
-        ax_cam.plot(
-            ts["t_s"],
-            ts["cam_cmd_y_nms"],
-            "-",
-            color=color,
-            lw=1.4,
-            label=f"{run.label} commanded",
-        )
+        for column, style, width, what in (
+            ("cam_des_y_nms", "--", 1.0, "desired"),
+            ("cam_cmd_y_nms", "-", 1.4, "commanded"),
+        ):
+            label = f"{run.label} {what}"
+            ax_cam.plot(ts["t_s"], ts[column], style, color=color, lw=width, label=label)
     ax_cp.plot(ts["t_s"], 100 * ts["cp_x_m"], "-", color=color, lw=1.2, label=f"{run.label}")
 
 
