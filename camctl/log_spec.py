@@ -50,7 +50,7 @@ class LogSpec(Generic[Owner]):
         """Every column name, in row order."""
         starts = np.cumsum([0, *(len(c.names) for c in self.columns)])
         self._slots = [
-            (c.get, slice(int(a), int(b)))
+            (c, slice(int(a), int(b)), int(b - a))
             for c, a, b in zip(self.columns, starts[:-1], starts[1:], strict=True)
         ]
 
@@ -58,9 +58,16 @@ class LogSpec(Generic[Owner]):
         return len(self.headers)
 
     def write(self, owner: Owner, out: np.ndarray) -> None:
-        """Write the values read from ``owner`` into ``out[: len(self)]``."""
-        for get, where in self._slots:
-            out[where] = get(owner)
+        """Write the values read from ``owner`` into ``out[: len(self)]``.
+
+        Raises:
+            ValueError: A getter returned another number of values than its column has names.
+        """
+        for column, where, width in self._slots:
+            value = column.get(owner)
+            if np.size(value) != width:
+                raise ValueError(f"column {column.headers}: {np.size(value)} values for {width}")
+            out[where] = value
 
 
 def xy(name: str) -> tuple[str, str]:

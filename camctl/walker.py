@@ -70,7 +70,6 @@ class WalkingController:
         robot: The loaded robot.
         walking: Walking-pattern parameters.
         balance: CP feedback, Algorithm 1, the ZMP controller, the pelvis target and leg IK.
-        foot_scale: Scale of the soles, for the support margin.
         q_init_rad: Initial joint targets (actuator order).
         n_ticks: Ticks of the trial.
         dt_s: Tick.
@@ -83,7 +82,6 @@ class WalkingController:
         robot: Robot,
         walking: WalkingParams,
         balance: BalanceConfig,
-        foot_scale: float,
         q_init_rad: np.ndarray,
         n_ticks: int,
         dt_s: float,
@@ -95,7 +93,7 @@ class WalkingController:
         self.dt = dt_s
         self.n_ticks = n_ticks
         jm = robot.joints
-        self.balance = BalanceStep(balance, foot_scale, robot.mass_kg, dt_s)
+        self.balance = BalanceStep(balance, robot.foot_scale, robot.mass_kg, dt_s)
         self.gravity = (
             GravityCompensation(robot.pin_model, jm.pin_v) if gravity_compensation else None
         )
@@ -225,7 +223,7 @@ WALKER_LOG: LogSpec[WalkingController] = LogSpec(
 )
 """The walking controller's time-series columns: plan and balance quantities, world frame
 (positions translated from plan coordinates by the support frame's offset); dp_c is the CP
-feedback's ZMP offset (m) and h_des the desired CAM (N m s)."""
+feedback's CMP correction (m) and h_des the desired CAM (N m s)."""
 
 
 def make_walking_controller(
@@ -240,7 +238,6 @@ def make_walking_controller(
         robot,
         cfg.walking,
         cfg.balance,
-        robot.foot_scale,
         q_init_rad,
         n_ticks,
         cfg.sim.dt_s,

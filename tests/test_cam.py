@@ -219,18 +219,23 @@ def test_a_new_variant_is_a_level_builder_as_the_readme_shows(robot):
 
 def test_each_part_computes_the_papers_formula_from_the_tick(robot, rng):
     """The parts' tasks and limits against the plain formulas, at a random q_cmd."""
+    from camctl.cam.params import soft_limits_rad
     from camctl.cam.tasks import CamTick
 
     upper, state = make_upper(robot, hqp_cam)
     p = upper.params
     parts = upper.parts
-    q_init = parts["pose_return"].q_init_rad
+    cam_joints = robot.joints.index(list(CAM_JOINTS))
+    q_init = state.q_rad[cam_joints]  # make_upper's initial pose, read back by the sensors
+    lo = np.radians([p.soft_ranges_deg[n][0] for n in CAM_JOINTS])
+    hi = np.radians([p.soft_ranges_deg[n][1] for n in CAM_JOINTS])
+    np.testing.assert_allclose(np.stack(soft_limits_rad(p)), [lo, hi])
     for _ in range(5):
         q_cmd = q_init + rng.normal(scale=0.5, size=len(q_init))
         h_des = rng.normal(size=2)
         tick = CamTick(state, h_des, q_cmd)
         cam = parts["cam"].compute(tick)
-        a_cam = state.cmm[3:5][:, robot.joints.pin_v[upper.idx]]
+        a_cam = state.cmm[3:5][:, robot.joints.pin_v[cam_joints]]
         np.testing.assert_array_equal(cam.A, a_cam)
         np.testing.assert_array_equal(cam.b, h_des)
         assert (cam.weight, cam.tolerance) == (p.w_cam, 0.0)
@@ -239,7 +244,6 @@ def test_each_part_computes_the_papers_formula_from_the_tick(robot, rng):
         assert ret.A is None and ret.weight == p.w_init
         limit = parts["velocity_limit"].compute(tick)
         v = p.velocity_limit_rad_s
-        lo, hi = parts["velocity_limit"].q_min_rad, parts["velocity_limit"].q_max_rad
         np.testing.assert_allclose(limit.lb, np.clip(p.k_q_per_s * (lo - q_cmd), -v, v))
         np.testing.assert_allclose(limit.ub, np.clip(p.k_q_per_s * (hi - q_cmd), -v, v))
         posture = parts["posture"].compute(tick)

@@ -6,7 +6,7 @@ import pinocchio as pin
 import pytest
 from conftest import random_qpos, standing_data
 
-from camctl.balance.gravity import GravityCompensation
+from camctl.balance.gravity import GravityCompensation, lu_solve
 from camctl.sim.sensors import Sensors
 
 
@@ -52,3 +52,11 @@ def test_the_torques_leave_a_residual_the_loaded_feet_can_carry(robot, rng, shar
         # Each loaded foot carries its share of the weight (world z force, N).
         if len(jacobians) == 1:
             assert wrenches[2] == pytest.approx(robot.mass_kg * comp.gravity_mps2, rel=1e-9)
+
+
+def test_lu_solve_is_numpys_solve_and_refuses_a_singular_matrix(rng):
+    for _ in range(20):
+        matrix, rhs = rng.normal(size=(6, 6)), rng.normal(size=6)
+        np.testing.assert_allclose(lu_solve(matrix, rhs), np.linalg.solve(matrix, rhs), rtol=1e-12)
+    with pytest.raises(np.linalg.LinAlgError):
+        lu_solve(np.zeros((6, 6)), np.ones(6))

@@ -177,6 +177,15 @@ def test_a_limit_holds_from_its_level_down_and_not_above(rng):
         np.testing.assert_array_equal(stack.levels[1].lb, lb)
 
 
+def test_a_level_may_list_its_limits_first_and_a_stack_needs_a_task(rng):
+    A1, b1, b2, lb, ub = random_problem(rng)
+    first = solve_stack([[Bounds(lb, ub), Task(A1, b1, tolerance=0.0)], [Task(None, b2)]])
+    last = solve_stack([[Task(A1, b1, tolerance=0.0), Bounds(lb, ub)], [Task(None, b2)]])
+    np.testing.assert_array_equal(first.x, last.x)
+    with pytest.raises(ValueError, match="at least one task"):
+        solve_stack([[Bounds(lb, ub)]])
+
+
 def test_an_inequality_of_level_1_holds_in_level_2(rng):
     for _ in range(10):
         A1, b1, b2, lb, ub = random_problem(rng)

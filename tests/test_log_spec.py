@@ -34,9 +34,9 @@ def test_headers_carry_the_unit_and_values_land_under_their_names():
 
 
 def test_a_getter_with_the_wrong_number_of_values_is_refused():
-    spec = LogSpec([Column(xy("pos"), "m", lambda b: b.p)])  # three values for two names
-    with pytest.raises(ValueError):
-        spec.write(Block(), np.zeros(2))
+    for get in (lambda b: b.p, lambda b: b.n):  # three values, or one, for two names
+        with pytest.raises(ValueError, match="pos_x_m"):
+            LogSpec([Column(xy("pos"), "m", get)]).write(Block(), np.zeros(2))
 
 
 def test_a_copied_trial_logs_its_own_state_not_the_original_s():

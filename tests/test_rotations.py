@@ -1,10 +1,9 @@
-"""The per-tick fast formulations equal their plain NumPy and Pinocchio formulations."""
+"""The per-tick float rotations equal Pinocchio's rpy and NumPy's rigid transform."""
 
 import numpy as np
 import pinocchio as pin
 import pytest
 
-from camctl.balance.gravity import lu_solve
 from camctl.robot.rotations import pitch_of, point_in_world, rot_y, rot_y_x
 
 
@@ -30,11 +29,3 @@ def test_point_in_world_is_the_rigid_transform(rng):
         origin, local = rng.normal(size=3), rng.normal(size=3)
         got = point_in_world(rotation.ravel().tolist(), origin.tolist(), tuple(local))
         np.testing.assert_allclose(got, origin + rotation @ local, atol=1e-14)
-
-
-def test_lu_solve_is_numpys_solve_and_refuses_a_singular_matrix(rng):
-    for _ in range(20):
-        matrix, rhs = rng.normal(size=(6, 6)), rng.normal(size=6)
-        np.testing.assert_allclose(lu_solve(matrix, rhs), np.linalg.solve(matrix, rhs), rtol=1e-12)
-    with pytest.raises(np.linalg.LinAlgError):
-        lu_solve(np.zeros((6, 6)), np.ones(6))

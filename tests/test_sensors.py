@@ -103,12 +103,23 @@ def test_the_state_carries_the_cmm_and_sole_jacobians_of_its_configuration(robot
             np.testing.assert_allclose(state.sole_jacobian_in_world[foot], J, atol=1e-10)
 
 
-def test_omega_is_the_lipm_frequency_of_the_initial_com_height(robot):
-    data = mujoco.MjData(robot.mj_model)
-    data.qpos[:] = robot.q_keyframe
+def test_omega_is_the_lipm_frequency_of_the_initial_com_height_and_stays(robot, rng):
+    """omega from MuJoCo's own CoM and ankle sites at the start, unchanged by later reads."""
+    from conftest import random_qpos, standing_data
+
+    data = standing_data(robot)
+    sensors = Sensors(robot, data)
+    com_z_m = data.subtree_com[robot.pelvis_body][2]  # MuJoCo's CoM, not Pinocchio's
+    ankle_z_m = np.mean([data.site_xpos[s][2] for s in robot.sole_sites]) + robot.ankle_height_m
+    omega = math.sqrt(GRAVITY_MPS2 / (com_z_m - ankle_z_m))
+    assert sensors.state.lipm_omega_rad_s == pytest.approx(omega, rel=1e-9)
+    assert 0.6 < com_z_m - ankle_z_m < 1.0
+    data.qpos[:] = random_qpos(robot, rng)
     mujoco.mj_forward(robot.mj_model, data)
-    state = Sensors(robot, data).state
-    ankle_z_m = state.sole_pos_in_world_m[:, 2].mean() + robot.ankle_height_m
-    c_z = state.com_in_world_m[2] - ankle_z_m
-    assert state.lipm_omega_rad_s == pytest.approx(math.sqrt(GRAVITY_MPS2 / c_z), rel=1e-12)
-    assert 0.6 < c_z < 1.0
+    state = sensors.read(data)
+    assert state.lipm_omega_rad_s == pytest.approx(omega, rel=1e-9)
+    np.testing.assert_allclose(
+        state.cp_in_world_m,
+        state.com_in_world_m[:2] + state.com_vel_in_world_m_s[:2] / omega,
+        rtol=1e-9,
+    )

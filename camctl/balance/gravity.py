@@ -68,7 +68,10 @@ class GravityCompensation:
         normal = feet[0][0] * feet[0][1][:, :6].T @ feet[0][1][:, :6]
         for w, J in feet[1:]:
             normal += w * J[:, :6].T @ J[:, :6]
-        lam = lu_solve(normal, g[:6])
+        try:
+            lam = lu_solve(normal, g[:6])
+        except np.linalg.LinAlgError as exc:
+            raise np.linalg.LinAlgError("the feet's base Jacobians are singular") from exc
         for w, J in feet:
             g -= J.T @ (w * (J[:, :6] @ lam))
         self.tau_nm[:] = g[self.joint_v]

@@ -18,7 +18,7 @@ from camctl.cam.params import CamParams
 from camctl.cam.tasks import CamSetup, CamTick
 from camctl.cam.tasks.registry import PARTS
 from camctl.errors import ConfigError
-from camctl.hqp import Bounds, Inequality, Item, Task, solve_stack
+from camctl.hqp import Item, Limit, Task, solve_stack
 from camctl.hqp.daqp_level import DaqpLevel
 from camctl.hqp.stack import check_solver
 from camctl.log_spec import Column, LogSpec, xy
@@ -42,7 +42,7 @@ class CamParts:
         assert isinstance(item, Task), f"part '{name}' is a limit, not a task"
         return item
 
-    def limit(self, name: str) -> Bounds | Inequality:
+    def limit(self, name: str) -> Limit:
         """The limit called ``name``."""
         item = self._items[name]
         assert not isinstance(item, Task), f"part '{name}' is a task, not a limit"
@@ -50,8 +50,8 @@ class CamParts:
 
 
 LevelBuilder = Callable[[CamParts, CamParams], list[list[Item]]]
-"""levels(parts, params): a variant's stack, highest priority first; the CAM task comes first
-in the first level (its tolerance is logged as ``cam_tolerance_nms``)."""
+"""levels(parts, params): a variant's stack, highest priority first; the CAM task is the first
+task of the first level (its tolerance is logged as ``cam_tolerance_nms``)."""
 
 
 class CamUpperBody:
@@ -105,7 +105,8 @@ class CamUpperBody:
         tick = CamTick(state, self.h_des, self.q_cmd)
         parts = CamParts({name: part.compute(tick) for name, part in self.parts.items()})
         levels = self.levels(parts, self.params)
-        self.tolerance = levels[0][0].tolerance or 0.0  # type: ignore[union-attr]
+        cam = next(t for t in levels[0] if isinstance(t, Task))
+        self.tolerance = cam.tolerance or 0.0
         if self.recorder is not None:
             self.recorder(levels)
         result = solve_stack(

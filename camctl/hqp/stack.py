@@ -345,7 +345,9 @@ def solve_stack(
         SolverError: The backend is not installed.
     """
     check_solver(solver)
-    first = next(t for t in levels[0] if isinstance(t, Task))
+    first = next((t for level in levels for t in level if isinstance(t, Task)), None)
+    if first is None:
+        raise ValueError("a stack needs at least one task")
     n = len(first.b) if first.A is None else first.A.shape[1]
     native = solver == NATIVE
     if native and workspace is None:

@@ -192,9 +192,9 @@ def _build_models(
 
     Args:
         path: The MJCF file.
-        foot_scale: Scale of the sole boxes (length, width and forward offset), > 0.
-        actuators: Actuator set, one of ``ACTUATOR_SETS``.
-        inertials: Inertial set, one of ``INERTIAL_SETS``, applied to both models.
+        foot_scale: Scale of the sole boxes (length, width and forward offset).
+        actuators: Actuator set (``RobotConfig.actuators``).
+        inertials: Inertial set (``RobotConfig.inertials``), applied to both models.
     """
     spec = mujoco.MjSpec.from_file(str(path))
     _scale_soles(spec, foot_scale)
