@@ -3,6 +3,7 @@ robot:
   foot_scale: 1.0
   actuators: paper_era
   keyframe: front
+  inertials: paper_era
 sim:
   dt_s: 0.0005
   duration_s: 24.0
@@ -20,11 +21,16 @@ sim:
     non_sole_contact: true
 push:
   force_n: 350.0
+  impulse_ns: null
+  profile: rect
   direction:
   - -1.0
   - 0.0
   - 0.0
+  azimuth_deg: null
   start_s: 7.5
+  step: null
+  phase: 0.0
   duration_s: 0.1
   body: base_link
 controller:
@@ -75,6 +81,7 @@ controller:
     eps_h_min_nms: 1.0
     eps_h_max_nms: 3.0
     on_failure: hold
+    a_cam: cmm
 gains:
   joints:
     L_HipYaw_Joint:
@@ -221,6 +228,7 @@ balance:
     admittance_limit_rad: 0.15
     moment_limit_nm: 100.0
     moment_cutoff_hz: 6.0
+    admittance_moment_point: sole
     ankle_feedforward: true
     com_shift: true
     com_shift_gain_x:
@@ -253,11 +261,12 @@ sweep:
     - 1.0
     - 0.85
     - 0.7
-  lo_n: 150.0
-  hi_n: 600.0
-  resolution_n: 1.0
+  key: push.force_n
+  lo: 150.0
+  hi: 600.0
+  resolution: 1.0
   split: 0.7
-  neighbourhood_n:
+  neighbourhood:
   - 5.0
   - 10.0
   branch: true
