@@ -26,7 +26,8 @@ from camctl.hqp import Item, solve_stack
 from camctl.hqp.daqp_level import DaqpLevel
 from camctl.hqp.stack import INSTALLED
 from camctl.robot.model import load_robot
-from camctl.trial import TrialResult, _gains, frozen_heap, initial_data, run_trial
+from camctl.stage_clock import StageClock
+from camctl.trial import Trial, TrialResult, _gains, frozen_heap, initial_data, run_trial
 
 BACKENDS = ("daqp", "daqp_qpsolvers", "quadprog", "piqp", "proxqp", "osqp")
 REPLAY_PASSES = 3
@@ -78,6 +79,39 @@ def _replay(problems: Sequence[Problem], backend: str) -> list[float]:
     return [
         solve_stack(levels, solver=backend, workspace=workspace).solve_time_s for levels in problems
     ]
+
+
+ALONE_REPEATS = 1000
+"""Calls per stage when the stages are timed alone (``stages_alone_us``)."""
+
+
+def stages_alone_us(cfg: CamctlConfig, repeats: int = ALONE_REPEATS) -> dict[str, float]:
+    """Each stage's cost per call when run alone, back to back at one state (us).
+
+    The trial runs to the tick before its push (mid-trial without one); then the state stage
+    (sensors, fall check) and the controller's update (its stage clock splits walking,
+    balance and upper body) are each called ``repeats`` times with nothing in between. Against
+    the loop's cost per stage this shows what running mj_step between the blocks costs them
+    (caches that mj_step's working set evicts); the controller keeps updating at a frozen
+    state, so its values drift, not its cost.
+    """
+    trial = Trial(cfg)
+    start = trial.push.start_tick
+    trial.run(until_tick=start if 0 < start < trial.n_ticks else trial.n_ticks // 2)
+    sensors, data, controller = trial.sensors, trial.data, trial.controller
+    clock = getattr(controller, "clock", StageClock())  # a walking controller's own
+    before = dict(clock.seconds)
+    with frozen_heap():  # as in the trial loop
+        began = time.perf_counter()
+        for _ in range(repeats):
+            state = sensors.read(data)
+            trial.fall.fallen(data)
+        alone = {"state_alone_us": 1e6 * (time.perf_counter() - began) / repeats}
+        for _ in range(repeats):
+            controller.update(state)
+    for stage, seconds in before.items():
+        alone[f"{stage}_alone_us"] = 1e6 * (clock.seconds[stage] - seconds) / repeats
+    return alone
 
 
 def _controller_row(name: str, result: TrialResult, physics_s: float) -> dict[str, object]:
@@ -133,7 +167,9 @@ def _bench_controller(
     if progress is not None:
         progress(f"physics only, {result.ticks} steps")
     physics = physics_only_s(dataclasses.replace(cfg), result.ticks)
-    return _controller_row(name, result, physics)
+    if progress is not None:
+        progress(f"stages alone, {ALONE_REPEATS} calls each")
+    return {**_controller_row(name, result, physics), **stages_alone_us(cfg)}
 
 
 def _bench_backend(problems: Sequence[Problem], backend: str) -> dict[str, object]:

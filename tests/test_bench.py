@@ -25,6 +25,8 @@ def test_bench_splits_the_loop_by_stage_and_replays_recorded_qps_on_every_backen
         assert stages <= row["total_us"] * 1.001  # the stages are inside the loop's wall time
         assert row["wall_over_physics"] > 0
         assert row["walking_us"] > 0 and row["balance_us"] > 0
+        for stage in ("state", "walking", "balance", "upper_body"):
+            assert row[f"{stage}_alone_us"] > 0  # each stage timed alone as well
     # zmp_only's upper body holds its pose: a call per tick, against hqp_cam's QP solves.
     assert table.loc[0, "upper_body_us"] < 0.1 * table.loc[1, "upper_body_us"]
     expected = [
