@@ -72,11 +72,16 @@ def _timestamped_output(prefix: str, suffix: str = "") -> Path:
     return Path("outputs") / f"{prefix}-{time.strftime('%Y%m%d-%H%M%S')}{suffix}"
 
 
-def _nonempty_path(value: Path | None) -> Path | None:
-    """Refuse ``--out ''`` (typer would read it as the current folder)."""
-    if value is not None and str(value) in ("", "."):
+def _one_out(values: list[Path] | None) -> list[Path] | None:
+    """Refuse ``--out`` given twice (the last would silently win), or as '' or '.'.
+
+    Typer would read '' as the current folder.
+    """
+    if values and len(values) > 1:
+        raise _fail(ConfigError("--out", f"given {len(values)} times; give it once"))
+    if values and str(values[0]) in ("", "."):
         raise _fail(ConfigError("--out", "is empty or '.'; give the folder to write"))
-    return value
+    return values
 
 
 @app.callback()
@@ -100,10 +105,11 @@ def _fail(exc: CamctlError) -> typer.Exit:
 def run(
     overrides: OverridesArg = None,
     out: Annotated[
-        Path | None,
+        list[Path] | None,
         typer.Option(
             "--out",
-            callback=_nonempty_path,
+            metavar="PATH",
+            callback=_one_out,
             help="Run folder to create (default: outputs/run-<time>-<controller>).",
         ),
     ] = None,
@@ -120,7 +126,7 @@ def run(
     try:
         reject_repeats(overrides or [])
         cfg = load_config(overrides or [])
-        folder = out if out is not None else default_run_dir(cfg.controller.name)
+        folder = out[0] if out else default_run_dir(cfg.controller.name)
         with staged_dir(folder) as staging:
             with ProgressDisplay(err_console, "trial", 1.0, "%", quiet) as bar:
                 result = run_trial(cfg, progress=lambda f: bar.update(f, cfg.controller.name))
@@ -158,10 +164,11 @@ def run(
 def sweep(
     overrides: OverridesArg = None,
     out: Annotated[
-        Path | None,
+        list[Path] | None,
         typer.Option(
             "--out",
-            callback=_nonempty_path,
+            metavar="PATH",
+            callback=_one_out,
             help="Sweep folder; an existing one is resumed (default: outputs/sweep-<time>).",
         ),
     ] = None,
@@ -191,7 +198,7 @@ def sweep(
         reject_repeats(args)
         axes = _parse_axes(axis, args) if axis else None
         cfg = load_config(args)
-        folder = out if out is not None else _timestamped_output("sweep")
+        folder = out[0] if out else _timestamped_output("sweep")
         resumed = (folder / "trials.csv").is_file()
         grid_axes = axes if axes is not None else cfg.sweep.axes
         started = time.perf_counter()
@@ -327,8 +334,9 @@ def report(
         typer.Argument(help="Run and sweep folders (searched recursively).", show_default=False),
     ],
     out: Annotated[
-        Path, typer.Option("--out", help="Report folder.", callback=_nonempty_path)
-    ] = Path("outputs/report"),
+        list[Path],
+        typer.Option("--out", metavar="PATH", help="Report folder.", callback=_one_out),
+    ] = [Path("outputs/report")],  # noqa: B006 (typer reads the default, nothing mutates it)
 ) -> None:
     """Figures (PNG and PDF) and report.md from run and sweep folders, beside the paper's numbers.
 
@@ -340,7 +348,7 @@ def report(
     from camctl.report.build import build_report
 
     try:
-        written = build_report(folders, out)
+        written = build_report(folders, out[0])
     except CamctlError as exc:
         raise _fail(exc) from None
     for path in written:
@@ -351,10 +359,11 @@ def report(
 def bench(
     overrides: OverridesArg = None,
     out: Annotated[
-        Path | None,
+        list[Path] | None,
         typer.Option(
             "--out",
-            callback=_nonempty_path,
+            metavar="PATH",
+            callback=_one_out,
             help="CSV to write (default: outputs/bench-<time>.csv); a second "
             "CSV with the backends is written beside it.",
         ),
@@ -378,7 +387,7 @@ def bench(
         reject_repeats([*(overrides or []), "controller=--controllers"])
         for name in names:
             load_config([*(overrides or []), f"controller={name}"])
-        target = out if out is not None else _timestamped_output("bench", ".csv")
+        target = out[0] if out else _timestamped_output("bench", ".csv")
         # Plain lines, not a live spinner: a spinner redraws from a thread that takes the GIL
         # every 80 ms, which lands inside about 1 % of the timed QP solves (their p99).
         table, backends = run_bench(
@@ -470,10 +479,11 @@ BUDGET_TOTAL_HEADERS = {
 def budget(
     overrides: OverridesArg = None,
     out: Annotated[
-        Path | None,
+        list[Path] | None,
         typer.Option(
             "--out",
-            callback=_nonempty_path,
+            metavar="PATH",
+            callback=_one_out,
             help="CSV of the per-joint table to write; the totals go beside it "
             "(NAME-totals.csv). Default: print only.",
         ),
@@ -504,14 +514,15 @@ def budget(
         f"force: N; omega {result.omega_rad_s:.3f} rad/s, c_z {result.com_height_m:.3f} m)"
     )
     console.print(_rich_table(title, totals, "{:.2f}"))
-    if out is not None:
+    if out:
+        target = out[0]
         try:
-            out.parent.mkdir(parents=True, exist_ok=True)
-            result.joints.to_csv(out, index=False)
-            result.totals.to_csv(out.with_name(out.stem + "-totals.csv"), index=False)
+            target.parent.mkdir(parents=True, exist_ok=True)
+            result.joints.to_csv(target, index=False)
+            result.totals.to_csv(target.with_name(target.stem + "-totals.csv"), index=False)
         except OSError as exc:
-            raise _fail(ConfigError("--out", f"cannot write {out}: {exc.strerror}")) from None
-        console.print(f"-> {out}", highlight=False)
+            raise _fail(ConfigError("--out", f"cannot write {target}: {exc.strerror}")) from None
+        console.print(f"-> {target}", highlight=False)
 
 
 def _rich_table(title: str, df: pd.DataFrame, float_format: str = "{:.3g}") -> Table:
