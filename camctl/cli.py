@@ -84,6 +84,11 @@ def _one_out(values: list[Path] | None) -> list[Path] | None:
     return values
 
 
+def _out_option(help_text: str) -> Any:
+    """A command's ``--out``: one path, refused if given twice, '' or '.' (``_one_out``)."""
+    return typer.Option("--out", metavar="PATH", callback=_one_out, help=help_text)
+
+
 @app.callback()
 def main() -> None:
     """camctl: humanoid push-recovery experiments: run, sweep, report, bench."""
@@ -106,12 +111,7 @@ def run(
     overrides: OverridesArg = None,
     out: Annotated[
         list[Path] | None,
-        typer.Option(
-            "--out",
-            metavar="PATH",
-            callback=_one_out,
-            help="Run folder to create (default: outputs/run-<time>-<controller>).",
-        ),
+        _out_option("Run folder to create (default: outputs/run-<time>-<controller>)."),
     ] = None,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress.")] = False,
 ) -> None:
@@ -165,12 +165,7 @@ def sweep(
     overrides: OverridesArg = None,
     out: Annotated[
         list[Path] | None,
-        typer.Option(
-            "--out",
-            metavar="PATH",
-            callback=_one_out,
-            help="Sweep folder; an existing one is resumed (default: outputs/sweep-<time>).",
-        ),
+        _out_option("Sweep folder; an existing one is resumed (default: outputs/sweep-<time>)."),
     ] = None,
     jobs: JobsOption = None,
     executor: ExecutorOption = None,
@@ -333,10 +328,7 @@ def report(
         list[Path],
         typer.Argument(help="Run and sweep folders (searched recursively).", show_default=False),
     ],
-    out: Annotated[
-        list[Path],
-        typer.Option("--out", metavar="PATH", help="Report folder.", callback=_one_out),
-    ] = [Path("outputs/report")],  # noqa: B006 (typer reads the default, nothing mutates it)
+    out: Annotated[list[Path], _out_option("Report folder.")] = [Path("outputs/report")],  # noqa: B006 (typer reads the default, nothing mutates it)
 ) -> None:
     """Figures (PNG and PDF) and report.md from run and sweep folders, beside the paper's numbers.
 
@@ -360,12 +352,9 @@ def bench(
     overrides: OverridesArg = None,
     out: Annotated[
         list[Path] | None,
-        typer.Option(
-            "--out",
-            metavar="PATH",
-            callback=_one_out,
-            help="CSV to write (default: outputs/bench-<time>.csv); a second "
-            "CSV with the backends is written beside it.",
+        _out_option(
+            "CSV to write (default: outputs/bench-<time>.csv); a second "
+            "CSV with the backends is written beside it."
         ),
     ] = None,
     controllers: Annotated[
@@ -480,12 +469,9 @@ def budget(
     overrides: OverridesArg = None,
     out: Annotated[
         list[Path] | None,
-        typer.Option(
-            "--out",
-            metavar="PATH",
-            callback=_one_out,
-            help="CSV of the per-joint table to write; the totals go beside it "
-            "(NAME-totals.csv). Default: print only.",
+        _out_option(
+            "CSV of the per-joint table to write; the totals go beside it "
+            "(NAME-totals.csv). Default: print only."
         ),
     ] = None,
 ) -> None:

@@ -11,12 +11,14 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+from typing import cast
 
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 import yaml
 from matplotlib.figure import Figure
+from matplotlib.projections.polar import PolarAxes
 
 from camctl.report.figures import COLORS, STYLE
 from camctl.sweep.runner import grid
@@ -119,7 +121,7 @@ def polar_figure(df: pd.DataFrame) -> Figure:
     with plt.rc_context(STYLE):
         fig = plt.figure(figsize=(4.2 * cols, 4.0 * rows))
         for i, onset in enumerate(onsets):
-            ax = fig.add_subplot(rows, cols, i + 1, projection="polar")
+            ax = cast(PolarAxes, fig.add_subplot(rows, cols, i + 1, projection="polar"))
             ax.set_theta_zero_location("N")  # +x forward up, counter-clockwise: +y left
             for controller in [c for c in CONTROLLERS if c in set(df["controller"])]:
                 cell = df[(df[axis] == onset) & (df["controller"] == controller)]
@@ -146,8 +148,8 @@ def polar_figure(df: pd.DataFrame) -> Figure:
             ax.set_rlabel_position(22.5)
             ax.tick_params(axis="y", labelsize=7)
         handles, labels = fig.axes[0].get_legend_handles_labels()
-        for ax in fig.axes[1:]:
-            h, lab = ax.get_legend_handles_labels()
+        for other in fig.axes[1:]:
+            h, lab = other.get_legend_handles_labels()
             handles += [x for x, y in zip(h, lab, strict=True) if y not in labels]
             labels += [y for y in lab if y not in labels]
         fig.legend(handles, labels, loc="lower center", ncol=len(labels), frameon=False)
