@@ -214,15 +214,7 @@ class Trial:
             ConfigError: ``cfg`` differs from this trial's outside ``push``, or the new push
                 starts before the tick this trial is at.
         """
-        if dataclasses.replace(cfg, push=self.cfg.push) != self.cfg:
-            raise ConfigError("push", "a branch may change the push and nothing else")
-        push = _push(cfg, self.robot)
-        if push.start_tick < self.tick:
-            raise ConfigError(
-                "push.start_s",
-                f"the push starts at tick {push.start_tick}, before the branch point "
-                f"(tick {self.tick}); cannot branch",
-            )
+        push = _branch_push(self.cfg, cfg, self.robot, self.tick)
         child = copy.deepcopy(self)
         child.cfg = cfg
         child.push = push
@@ -314,6 +306,25 @@ class Trial:
             stage_s=dict(self.stage_s),
             ticks=self.tick,
         )
+
+
+def _branch_push(cfg: CamctlConfig, branch: CamctlConfig, robot: Robot, tick: int) -> Push:
+    """The push of a branch of a trial of ``cfg`` at ``tick``.
+
+    Raises:
+        ConfigError: ``branch`` differs from ``cfg`` outside ``push``, or its push starts
+            before ``tick``.
+    """
+    if dataclasses.replace(branch, push=cfg.push) != cfg:
+        raise ConfigError("push", "a branch may change the push and nothing else")
+    push = _push(branch, robot)
+    if push.start_tick < tick:
+        raise ConfigError(
+            "push.start_s",
+            f"the push starts at tick {push.start_tick}, before the branch point "
+            f"(tick {tick}); cannot branch",
+        )
+    return push
 
 
 def _series_metrics(
