@@ -72,16 +72,64 @@ def test_report_draws_the_cam_figure_and_table_from_folders(tmp_path):
     report = (out / "report.md").read_text()
     # The snapshot strip needs an OpenGL context: where one can be made it must be rendered,
     # and only where none can is it skipped (with the reason).
-    strip = ["snapshots_350n.pdf", "snapshots_350n.png"] if can_render else []
+    # A 0.05 s push at 0.1 s is not the paper's: titled by its own values, no paper numbers.
+    slug = "rect_350n_0.10s"
+    strip = [f"snapshots_{slug}.pdf", f"snapshots_{slug}.png"] if can_render else []
     assert bool(strip) != ("Snapshot strip skipped" in report)
     expected = sorted(
-        ["cam_cp_350n.pdf", "cam_cp_350n.png", "report.md", "table1.pdf", "table1.png", *strip]
+        [
+            f"cam_cp_{slug}.pdf",
+            f"cam_cp_{slug}.png",
+            "report.md",
+            "table1.pdf",
+            "table1.png",
+            *strip,
+        ]
     )
     assert names == expected
     assert (
-        "(the paper's Fig. 6)" in report and "| hqp_cam |" in report and "![](table1.png)" in report
+        "## rect push of 350 N peak (17.5 N s), direction [-1.0, 0.0, 0.0], from 0.10 s" in report
     )
-    assert (out / "cam_cp_350n.png").stat().st_size > 10_000
+    assert "Fig. 6" not in report and "-9.4" not in report  # the paper's peak is not beside it
+    assert "| hqp_cam |" in report and "![](table1.png)" in report
+    assert (out / f"cam_cp_{slug}.png").stat().st_size > 10_000
+
+
+def test_only_the_papers_push_is_reported_beside_the_papers_numbers():
+    """The paper's push is 0.1 s, rectangular, along -x at the pelvis from 7.5 s, by force."""
+    from camctl.report.folders import Run
+
+    paper = {
+        "force_n": 350.0,
+        "duration_s": 0.1,
+        "start_s": 7.5,
+        "profile": "rect",
+        "direction": [-1.0, 0.0, 0.0],
+        "azimuth_deg": None,
+        "impulse_ns": None,
+        "body": "base_link",
+    }
+
+    def scenario(metrics=None, **push):
+        config = {"controller": {"name": "hqp_cam"}, "push": {**paper, **push}}
+        m = pd.Series(
+            {"push_start_s": 7.5, "push_peak_n": 350.0, "push_impulse_ns": 35.0, **(metrics or {})}
+        )
+        return Run(None, "hqp_cam", config["push"]["force_n"], config, pd.DataFrame(), m).scenario
+
+    assert scenario().paper_force_n == 350.0 and scenario().slug == "350n"
+    assert scenario(azimuth_deg=180.0).paper_force_n == 350.0
+    for other in (
+        scenario(profile="half_sine"),
+        scenario(azimuth_deg=90.0),
+        scenario(impulse_ns=35.0),
+        scenario(duration_s=0.2),
+        scenario({"push_start_s": 7.86}),
+    ):
+        assert other.paper_force_n is None and "N peak" in other.title
+    assert scenario(azimuth_deg=90.0).title == (
+        "rect push of 350 N peak (35.0 N s), azimuth 90 deg, from 7.50 s"
+    )
 
 
 def test_report_on_a_folder_without_runs_is_a_clear_error(tmp_path):

@@ -12,7 +12,7 @@ from camctl.gl import offscreen_problem
 from camctl.report.atlas import atlas_frame, atlas_markdown, gain_figure, is_atlas, polar_figure
 from camctl.report.factors import factor_figure, factor_markdown, factor_table
 from camctl.report.figures import ablation_figure, cam_and_cp_figure, save, table_figure
-from camctl.report.folders import Run, find_folders
+from camctl.report.folders import PushScenario, Run, find_folders
 
 PAPER_FIG = {
     350.0: {"hqp_cam": (-9.4, 0.12), "qp_cam": (-7.3, 0.58)},
@@ -27,7 +27,9 @@ def _fmt(value: object, digits: int = 2) -> str:
     return f"{value:.{digits}f}" if isinstance(value, float) and math.isfinite(value) else "-"
 
 
-def _snapshot_section(runs: list[Run], out: Path, force: float, written: list[Path]) -> list[str]:
+def _snapshot_section(
+    runs: list[Run], out: Path, scenario: PushScenario, written: list[Path]
+) -> list[str]:
     """Render the snapshot strip of the HQP and QP runs when both saved snapshots."""
     pairs = [(r, r.path / "snapshots.csv") for r in runs if r.controller in ("hqp_cam", "qp_cam")]
     pairs = [(r, p) for r, p in pairs if p.is_file()]
@@ -35,7 +37,7 @@ def _snapshot_section(runs: list[Run], out: Path, force: float, written: list[Pa
         return []
     from camctl.report.snapshots import snapshot_strip
 
-    name = f"snapshots_{force:.0f}n"
+    name = f"snapshots_{scenario.slug}"
     if problem := offscreen_problem():
         return [f"Snapshot strip skipped: {problem}; set MUJOCO_GL=egl or osmesa.", ""]
     try:
@@ -109,13 +111,16 @@ def _min_cp_margin_cm(run: Run) -> float:
     return 100 * float((window["cp_x_m"] - window["cp_ref_x_m"]).min())
 
 
-def _paper_row(run: Run, force: float) -> str:
-    """A run's row of the CAM and CP table at ``force`` (N), beside the paper's numbers."""
+def _paper_row(run: Run, scenario: PushScenario) -> str:
+    """A run's row of the CAM and CP table, beside the paper's numbers at its push."""
     m = run.metrics
     outcome = "survives" if bool(m["survived"]) else f"falls at {m['fall_time_s']:.2f} s"
-    paper = PAPER_FIG.get(force, {}).get(run.controller)
+    paper = _paper_fig(scenario).get(run.controller)
+    papers_push = scenario.paper_force_n is not None
     paper_s = (
-        f"{paper[0]} / {paper[1]}" if paper else ("falls" if run.controller == "zmp_only" else "-")
+        f"{paper[0]} / {paper[1]}"
+        if paper
+        else ("falls" if run.controller == "zmp_only" and papers_push else "-")
     )
     return (
         f"| {run.label} | {outcome} | {_fmt(m.get('peak_cam_cmd_y_nms'))} | "
@@ -124,8 +129,15 @@ def _paper_row(run: Run, force: float) -> str:
     )
 
 
-def _paper_section(group: list[Run], out: Path, force: float, written: list[Path]) -> list[str]:
-    """The CAM and CP figure, table and snapshot strip of the paper's controllers at ``force`` (N).
+def _paper_fig(scenario: PushScenario) -> dict[str, tuple[float, float]]:
+    """The paper's Fig. 6 or 7 numbers by controller at this push (none off its pushes)."""
+    return PAPER_FIG.get(scenario.paper_force_n, {}) if scenario.paper_force_n else {}
+
+
+def _paper_section(
+    group: list[Run], out: Path, scenario: PushScenario, written: list[Path]
+) -> list[str]:
+    """The CAM and CP figure, table and snapshot strip of the paper's controllers at a push.
 
     The report.md lines; none when the group has none of the paper's three controllers.
     """
@@ -133,25 +145,28 @@ def _paper_section(group: list[Run], out: Path, force: float, written: list[Path
     paper_runs = sorted((r for r in group if r.label in order), key=lambda r: order[r.label])
     if not paper_runs:
         return []
-    name = f"cam_cp_{force:.0f}n"
-    peaks = {c: v[0] for c, v in PAPER_FIG.get(force, {}).items()}
+    name = f"cam_cp_{scenario.slug}"
+    peaks = {c: v[0] for c, v in _paper_fig(scenario).items()}
     written += save(cam_and_cp_figure(paper_runs, peaks), out, name)
+    figure = FIGURE_OF_FORCE.get(scenario.paper_force_n, "") if scenario.paper_force_n else ""
     return [
-        f"## {force:.0f} N push{FIGURE_OF_FORCE.get(force, '')}",
+        f"## {scenario.title}{figure}",
         "",
         f"![]({name}.png)",
         "",
         "| controller | outcome | peak commanded CAM y (N m s) | RMS CAM error, 0.5 s "
         "(N m s) | paper peak / RMS | min CP x - ref (cm) | run folder |",
         "|---|---|---|---|---|---|---|",
-        *(_paper_row(r, force) for r in paper_runs),
+        *(_paper_row(r, scenario) for r in paper_runs),
         "",
-        *_snapshot_section(paper_runs, out, force, written),
+        *_snapshot_section(paper_runs, out, scenario, written),
     ]
 
 
-def _ablation_section(group: list[Run], out: Path, force: float, written: list[Path]) -> list[str]:
-    """The QP weight-ratio figure and table at ``force`` (N); the report.md lines.
+def _ablation_section(
+    group: list[Run], out: Path, scenario: PushScenario, written: list[Path]
+) -> list[str]:
+    """The QP weight-ratio figure and table at a push; the report.md lines.
 
     None unless the group holds three or more HQP and QP variants.
     """
@@ -161,10 +176,11 @@ def _ablation_section(group: list[Run], out: Path, force: float, written: list[P
     )
     if len({r.label for r in ablation}) < 3:
         return []
-    name = f"weight_ratio_{force:.0f}n"
-    written += save(ablation_figure(ablation, PAPER_ABLATION), out, name)
+    name = f"weight_ratio_{scenario.slug}"
+    paper = PAPER_ABLATION if scenario.paper_force_n == 350.0 else {}
+    written += save(ablation_figure(ablation, paper), out, name)
     md = [
-        f"## QP weight ratio, {force:.0f} N",
+        f"## QP weight ratio, {scenario.title}",
         "",
         f"![]({name}.png)",
         "",
@@ -175,7 +191,7 @@ def _ablation_section(group: list[Run], out: Path, force: float, written: list[P
         m = r.metrics
         md.append(
             f"| {r.label} | {'survives' if bool(m['survived']) else 'falls'} | "
-            f"{_fmt(m.get('peak_cam_cmd_y_nms'))} | {PAPER_ABLATION.get(r.label, '-')} | "
+            f"{_fmt(m.get('peak_cam_cmd_y_nms'))} | {paper.get(r.label, '-')} | "
             f"{_fmt(m.get('pose_return_time_s'))} |"
         )
     return [*md, ""]
@@ -223,12 +239,15 @@ def build_report(folders: list[Path], out: Path) -> list[Path]:
         f"Regenerate: `camctl report {' '.join(str(f) for f in folders)} --out {out}`",
         "",
     ]
-    by_force: dict[float, list[Run]] = defaultdict(list)
+    by_push: dict[PushScenario, list[Run]] = defaultdict(list)
     for run in runs:
-        by_force[run.force_n].append(run)
-    for force, group in sorted(by_force.items(), reverse=True):
-        md += _paper_section(group, out, force, written)
-        md += _ablation_section(group, out, force, written)
+        by_push[run.scenario].append(run)
+    # The paper's pushes first, largest force first; then the others by title.
+    for scenario in sorted(
+        by_push, key=lambda s: (s.paper_force_n is None, -(s.paper_force_n or 0), s.title)
+    ):
+        md += _paper_section(by_push[scenario], out, scenario, written)
+        md += _ablation_section(by_push[scenario], out, scenario, written)
     md += _sweeps_sections(sweeps, out, written)
     report = out / "report.md"
     report.write_text("\n".join(md) + "\n")

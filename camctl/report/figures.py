@@ -28,14 +28,15 @@ STYLE: dict[Any, Any] = {
 def _push_span(ax: plt.Axes, run: Run) -> None:
     """Shade the push interval."""
     push = run.config["push"]
-    if push["force_n"] > 0 and push["duration_s"] > 0:
+    peak_n = float(run.metrics.get("push_peak_n", push["force_n"]))  # as resolved (by impulse)
+    if peak_n > 0 and push["duration_s"] > 0:
         ax.axvspan(
             run.push_start_s,
             run.push_start_s + push["duration_s"],
             color="#87ceeb",
             alpha=0.5,
             lw=0,
-            label=f"push {push['force_n']:.0f} N",
+            label=f"push {peak_n:.0f} N",
         )
 
 

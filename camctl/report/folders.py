@@ -15,6 +15,26 @@ class ReportError(CamctlError):
     """A folder given to camctl report is neither a run nor a sweep folder."""
 
 
+PAPERS_ONSET_S = 7.5
+"""Onset of the paper's pushes (s): 0.1 s, rectangular, along -x at the pelvis."""
+
+
+@dataclass(frozen=True, slots=True)
+class PushScenario:
+    """The push a group of runs shares, as the report titles and names it.
+
+    Attributes:
+        title: "350 N push" for the paper's push; otherwise its profile, peak force (N),
+            impulse (N s), azimuth (deg) and onset (s).
+        slug: The figures' file-name part ("350n" for the paper's push).
+        paper_force_n: The force (N) to look the paper's numbers up by; None off its push.
+    """
+
+    title: str
+    slug: str
+    paper_force_n: float | None
+
+
 @dataclass(frozen=True, slots=True)
 class Run:
     """A run folder.
@@ -47,6 +67,39 @@ class Run:
         if self.controller == "qp_cam" and abs(self.weight_ratio - 1.0) > 1e-9:
             return f"qp_cam {self.weight_ratio:g}:1"
         return self.controller
+
+    @property
+    def scenario(self) -> PushScenario:
+        """The push of the run: the paper's (by force) or another (by its resolved values)."""
+        p = self.config["push"]
+        azimuth = p.get("azimuth_deg")
+        backward = (
+            azimuth is None and list(p.get("direction", [-1.0, 0.0, 0.0])) == [-1, 0, 0]
+        ) or (azimuth == 180.0)
+        papers = (
+            backward
+            and p.get("profile", "rect") == "rect"
+            and p.get("impulse_ns") is None
+            and p["duration_s"] == 0.1
+            and p.get("body", "base_link") == "base_link"
+            and abs(self.push_start_s - PAPERS_ONSET_S) < 1e-9
+        )
+        if papers:
+            return PushScenario(f"{self.force_n:.0f} N push", f"{self.force_n:.0f}n", self.force_n)
+        peak = float(self.metrics.get("push_peak_n", self.force_n))
+        impulse = float(self.metrics.get("push_impulse_ns", peak * p["duration_s"]))
+        where = (
+            f"azimuth {azimuth:g} deg" if azimuth is not None else f"direction {p.get('direction')}"
+        )
+        profile = p.get("profile", "rect")
+        title = (
+            f"{profile} push of {peak:.0f} N peak ({impulse:.1f} N s), {where}, "
+            f"from {self.push_start_s:.2f} s"
+        )
+        slug = f"{profile}_{peak:.0f}n_{self.push_start_s:.2f}s" + (
+            f"_az{azimuth:g}" if azimuth is not None else ""
+        )
+        return PushScenario(title, slug, None)
 
     @property
     def push_start_s(self) -> float:

@@ -71,8 +71,12 @@ def snapshot_strip(runs: Sequence[tuple[Run, pd.DataFrame]]) -> Figure:
             if col == 0:
                 ax.set_ylabel(run.label, fontsize=9)
     fig.suptitle(
-        f"Snapshots, {runs[0][0].force_n:.0f} N push at {runs[0][0].config['push']['start_s']} s "
-        "(the paper's Fig. 5)",
+        f"Snapshots, {runs[0][0].scenario.title}"
+        + (
+            f" at {runs[0][0].push_start_s:g} s (the paper's Fig. 5)"
+            if runs[0][0].scenario.paper_force_n
+            else ""
+        ),
         fontsize=10,
     )
     fig.tight_layout()
