@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import math
 import signal
+import sys
 import time
 from pathlib import Path
 from typing import Annotated, Any
@@ -36,7 +37,8 @@ app = typer.Typer(
     context_settings={"max_content_width": 100, "terminal_width": 100},
 )
 err_console = Console(stderr=True, soft_wrap=True)  # one line per message, also in a log
-console = Console(soft_wrap=True)
+# Tables at their full width in a log or a pipe (rich would cut them to 80 columns there).
+console = Console(soft_wrap=True, width=None if sys.stdout.isatty() else 160)
 
 OverridesArg = Annotated[
     list[str] | None,
@@ -189,11 +191,11 @@ def sweep(
     from camctl.sweep.table import is_papers_push, write_tables
 
     args = _sweep_args(overrides or [], jobs, executor, scheduler)
+    folder = out[0] if out else _timestamped_output("sweep")
     try:
         reject_repeats(args)
         axes = _parse_axes(axis, args) if axis else None
         cfg = load_config(args)
-        folder = out[0] if out else _timestamped_output("sweep")
         resumed = (folder / "trials.csv").is_file()
         grid_axes = axes if axes is not None else cfg.sweep.axes
         started = time.perf_counter()
@@ -202,6 +204,7 @@ def sweep(
         _write_sweep_meta(folder / "meta.json", time.perf_counter() - started, resumed, study)
         table = write_tables(results, folder, cfg.sweep.key, is_papers_push(cfg))
     except (KeyboardInterrupt, Terminated) as exc:
+        _sweep_meta_interrupted(folder / "meta.json")
         raise _interrupted("sweep interrupted; rerun the same command to resume", exc) from None
     except CamctlError as exc:
         raise _fail(exc) from None
@@ -274,6 +277,14 @@ def _sweep_meta_started(path: Path, study: dict[str, object]) -> None:
             previous["status"] = "interrupted"
         earlier.append(previous)
     write_json(path, {**run_meta({}), **study, "status": "running", "earlier_runs": earlier})
+
+
+def _sweep_meta_interrupted(path: Path) -> None:
+    """Mark a sweep attempt stopped by Ctrl-C or SIGTERM as ``interrupted`` in meta.json."""
+    if path.is_file():
+        meta = json.loads(path.read_text())
+        if meta.get("status") == "running":
+            write_json(path, {**meta, "status": "interrupted"})
 
 
 def _write_sweep_meta(path: Path, total_s: float, resumed: bool, study: dict[str, object]) -> None:

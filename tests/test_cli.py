@@ -184,3 +184,11 @@ def test_progress_in_a_log_is_plain_lines_and_quiet_is_silent(tmp_path, monkeypa
     quiet = runner.invoke(app, ["run", *SHORT, "--out", str(tmp_path / "b")])
     assert not [line for line in quiet.output.splitlines() if line.startswith("trial: ")]
     assert "<bool>" not in runner.invoke(app, ["sweep", "--help"]).output
+
+
+def test_tables_are_not_cut_to_80_columns_in_a_pipe():
+    """Printed to a pipe or a log (not a terminal), the budget's tables keep every digit."""
+    result = CliRunner().invoke(app, ["budget"])
+    assert result.exit_code == 0, result.output
+    assert "H_y to max" in result.output and "…" not in result.output
+    assert "4.305" in result.output  # waist pitch's A_y, whole

@@ -142,6 +142,9 @@ def test_a_killed_sweep_resumes_without_repeating_a_trial(reference, tmp_path, s
     assert code == {signal.SIGINT: 130, signal.SIGTERM: 143, signal.SIGKILL: -9}[sig]
     done_before = len(pd.read_csv(trials))
     assert 0 < done_before
+    # Ctrl-C and SIGTERM mark the attempt at once; a SIGKILL leaves it running until a resume.
+    status = json.loads((tmp_path / "meta.json").read_text())["status"]
+    assert status == ("running" if sig == signal.SIGKILL else "interrupted")
     finished = subprocess.run(command, capture_output=True, text=True, timeout=300)
     assert finished.returncode == 0, finished.stderr
     resumed = pd.read_csv(trials)
@@ -269,6 +272,10 @@ def test_a_sweep_searches_any_push_value_named_by_sweep_key(tmp_path):
     assert list(pd.read_csv(tmp_path / "trials.csv").columns[:2]) == ["cell", "impulse_ns"]
     table = write_tables(results, tmp_path, "push.impulse_ns")
     assert table.loc[0, ["max_impulse_ns", "min_fallen_impulse_ns"]].tolist() == [30.0, 30.5]
+    # At the paper's push but without a controller x foot grid: no paper values, none claimed.
+    write_tables(results, tmp_path, "push.impulse_ns", paper=True)
+    footnote = (tmp_path / "table.md").read_text().splitlines()[-1]
+    assert footnote == "The largest push.impulse_ns survived, to the sweep's resolution."
 
 
 def test_with_value_sets_one_number_and_validates_it():

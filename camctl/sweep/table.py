@@ -97,6 +97,7 @@ def write_tables(
     df.to_csv(folder / "table.csv", index=False)
     leaf = value_column(key)
     lines = [f"# The largest survived {key}", ""]
+    with_paper = paper and {"controller", "robot.foot_scale"} <= set(df.columns)
     if {"controller", "robot.foot_scale"} <= set(df.columns):
         scales = list(dict.fromkeys(df["robot.foot_scale"]))
         grid: dict[str, list[str]] = {"controller": list(dict.fromkeys(df["controller"]))}
@@ -116,7 +117,7 @@ def write_tables(
     lines += [
         "",
         f"The largest {key} survived, to the sweep's resolution"
-        + ("; paper: the paper's Table I." if paper else "."),
+        + ("; paper: the paper's Table I." if with_paper else "."),
     ]
     (folder / "table.md").write_text("\n".join(lines) + "\n")
     return df
