@@ -340,11 +340,15 @@ def report(
         typer.Argument(help="Run and sweep folders (searched recursively).", show_default=False),
     ],
     out: Annotated[list[Path], _out_option("Report folder.")] = [Path("outputs/report")],  # noqa: B006 (typer reads the default, nothing mutates it)
+    quiet: Annotated[
+        bool, typer.Option("--quiet", "-q", help="Do not list the files written.")
+    ] = False,
 ) -> None:
     """Figures (PNG and PDF) and report.md from run and sweep folders, beside the paper's numbers.
 
-    From run folders: desired vs commanded CAM and reference vs measured CP for every push force
-    (the paper's Figs. 6-7), and the QP weight-ratio ablation; from sweep folders: Table I.
+    From run folders: desired vs commanded CAM and reference vs measured CP for every push (the
+    paper's push by force beside its Figs. 6-7; any other push titled by its own values), and
+    the QP weight-ratio ablation; from sweep folders: Table I, the atlas, factor studies.
 
     Example: camctl report reports/paper/fig6 reports/paper/table1 --out reports/paper
     """
@@ -354,7 +358,7 @@ def report(
         written = build_report(folders, out[0])
     except CamctlError as exc:
         raise _fail(exc) from None
-    for path in written:
+    for path in [] if quiet else written:
         console.print(f"-> {path}", highlight=False)
 
 
