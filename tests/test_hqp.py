@@ -186,14 +186,21 @@ def test_a_level_may_list_its_limits_first_and_a_stack_needs_a_task(rng):
         solve_stack([[Bounds(lb, ub)]])
 
 
-def test_an_inequality_of_level_1_holds_in_level_2(rng):
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_an_inequality_of_level_1_holds_in_level_2_with_the_preserved_task(rng, backend):
+    # ADMM (osqp) to 1e-6; the others to 1e-8 (level 1 is rank 2 plus a 1e-12 regulariser)
+    tol = 1e-6 if backend == "osqp" else 1e-8
     for _ in range(10):
         A1, b1, b2, lb, ub = random_problem(rng)
         G, h = rng.normal(size=(3, N)), np.full(3, 0.05)
         stack = solve_stack(
-            [[Task(A1, b1, tolerance=0.2), Bounds(lb, ub), Inequality(G, h)], [Task(None, b2)]]
+            [[Task(A1, b1, tolerance=0.2), Bounds(lb, ub), Inequality(G, h)], [Task(None, b2)]],
+            solver=backend,
         )
         assert stack.success
         for level in stack.levels:
-            assert np.all(G @ level.x <= h + 1e-9)
-        assert np.abs(G @ stack.x - h).min() < 1e-7  # binding: the limit did something
+            assert np.all(G @ level.x <= h + tol)
+            assert np.all(level.x >= lb - tol) and np.all(level.x <= ub + tol)
+        drift = np.abs(A1 @ stack.x - A1 @ stack.levels[0].x)
+        assert np.all(drift <= 0.2 + tol)  # the level-1 task held within its tolerance
+        assert np.abs(G @ stack.x - h).min() < 1e-5  # binding: the limit did something
