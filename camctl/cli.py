@@ -425,13 +425,19 @@ def _print_bench_tables(table: pd.DataFrame, backends: pd.DataFrame) -> None:
 @app.command()
 def config(
     overrides: OverridesArg = None,
+    keys: Annotated[
+        bool,
+        typer.Option(
+            "--keys", help="Every key with its type, value and what it allows, not the YAML."
+        ),
+    ] = False,
 ) -> None:
     """The configuration groups with their options, then the resolved configuration as YAML.
 
     What every key is set to for these overrides (the defaults without any), so that nobody
-    needs to read conf/ to know what can be set. Each key's rule is in its dataclass.
+    needs to read conf/ to know what can be set; --keys lists each key's type and rule too.
 
-    Example: camctl config controller=qp_cam robot.foot_scale=0.7
+    Example: camctl config controller=qp_cam robot.foot_scale=0.7 --keys
     """
     from camctl.config import CONF_DIR, GROUPS, group_options
 
@@ -440,6 +446,9 @@ def config(
         cfg = load_config(overrides or [])
     except CamctlError as exc:
         raise _fail(exc) from None
+    if keys:
+        _print_keys(cfg)
+        return
     defaults = yaml.safe_load((CONF_DIR / "config.yaml").read_text())["defaults"]
     chosen = {k: v for entry in defaults if isinstance(entry, dict) for k, v in entry.items()}
     chosen.update(
@@ -524,6 +533,23 @@ def budget(
         except OSError as exc:
             raise _fail(ConfigError("--out", f"cannot write {target}: {exc.strerror}")) from None
         console.print(f"-> {target}", highlight=False)
+
+
+def _print_keys(cfg: object) -> None:
+    """One row per key: type, value for these overrides, and what its field allows."""
+    from rich.markup import escape
+
+    from camctl.validation import field_rules
+
+    table = Table(title="Configuration keys (key=value)")
+    for column in ("key", "type", "value", "allowed"):
+        table.add_column(column)
+    for key, kind, value, rule in field_rules(cfg):
+        shown = f"{{{len(value)} keys}}" if isinstance(value, dict) else str(value)
+        table.add_row(
+            *(escape(text) for text in (key, kind, shown, rule))
+        )  # "[float]" is not markup
+    console.print(table)
 
 
 def _rich_table(title: str, df: pd.DataFrame, float_format: str = "{:.3g}") -> Table:

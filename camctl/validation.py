@@ -130,3 +130,47 @@ def check_fields(obj: object, prefix: str = "") -> None:
     for f in dataclasses.fields(obj):  # type: ignore[arg-type]
         key = f"{prefix}.{f.name}" if prefix else f.name
         _check_value(key, getattr(obj, f.name), hints[f.name], f.metadata.get(KEY, ANY))
+
+
+def _type_name(hint: Any) -> str:
+    """A type hint as the configuration's reader would write it (``list[float]``)."""
+    if typing.get_origin(hint) is None and isinstance(hint, type):
+        return hint.__name__
+    return str(hint).replace("typing.", "").replace("NoneType", "None")
+
+
+def _rule_text(hint: Any, rule: Allowed) -> str:
+    """What a field allows, in words ("in (0.25, 2]", "one of a, b", "each >= 0; 3 elements")."""
+    name = _type_name(hint)
+    if hint is bool:
+        return "true or false"
+    words = []
+    if rule.choices is not None:
+        words.append(f"one of {', '.join(rule.choices)}")
+    elif "float" in name or "int" in name:
+        each = "each " if typing.get_origin(hint) in (list, dict) else ""
+        words.append(each + rule.describe())
+    if rule.length is not None:
+        words.append(f"{rule.length} elements")
+    text = "; ".join(words)
+    return f"{text} ({rule.hint})" if rule.hint else text
+
+
+def field_rules(obj: object, prefix: str = "") -> list[tuple[str, str, object, str]]:
+    """(dotted key, type, value, what it allows) of every leaf field of a configuration.
+
+    Args:
+        obj: A configuration dataclass instance.
+        prefix: Its dotted key; empty at the top.
+    """
+    rows: list[tuple[str, str, object, str]] = []
+    hints = typing.get_type_hints(type(obj))
+    for f in dataclasses.fields(obj):  # type: ignore[arg-type]
+        key = f"{prefix}.{f.name}" if prefix else f.name
+        value = getattr(obj, f.name)
+        if dataclasses.is_dataclass(value):
+            rows += field_rules(value, key)
+        else:
+            hint = hints[f.name]
+            rows.append((key, _type_name(hint), value, _rule_text(hint, f.metadata.get(KEY, ANY))))
+    return rows

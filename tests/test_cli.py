@@ -192,3 +192,16 @@ def test_tables_are_not_cut_to_80_columns_in_a_pipe():
     assert result.exit_code == 0, result.output
     assert "H_y to max" in result.output and "…" not in result.output
     assert "4.305" in result.output  # waist pitch's A_y, whole
+
+
+def test_config_keys_lists_every_key_with_its_type_value_and_rule():
+    from camctl.config import numeric_keys
+
+    result = CliRunner().invoke(app, ["config", "robot.foot_scale=0.7", "--keys"])
+    assert result.exit_code == 0, result.output
+    rows = {line.split("│")[1].strip(): line for line in result.output.splitlines() if "│" in line}
+    assert set(numeric_keys()) <= set(rows)  # every number of the schema, and more
+    foot = [cell.strip() for cell in rows["robot.foot_scale"].split("│")[1:5]]
+    assert foot[:3] == ["robot.foot_scale", "float", "0.7"] and foot[3].startswith("in (0.25, 2]")
+    assert "list[float]" in rows["sim.snapshot_times_s"]  # not eaten as markup
+    assert "one of stand, zmp_only, qp_cam, hqp_cam" in rows["controller.name"]
