@@ -11,6 +11,7 @@ absolute times are not comparable across machines.
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import time
 from collections.abc import Callable, Sequence
@@ -62,7 +63,7 @@ def _recorder(problems: list[Problem], every: int) -> Callable[[Controller], Non
 
         def record(levels: list[list[Item]]) -> None:
             if seen[0] % every == 0:
-                problems.append([[item.copy() for item in level] for level in levels])
+                problems.append(copy.deepcopy(levels))  # the arrays are rewritten every tick
             seen[0] += 1
 
         upper.recorder = record

@@ -105,6 +105,8 @@ class WalkingController:
         self.command.q_des_rad[:] = q_init_rad
         self.pattern: WalkingPattern | None = None
         self.tick = 0
+        self.frame: PlanFrame | None = None
+        """The last update's plan frame."""
         self._share = np.zeros(2)
         self._com_plan = np.zeros(2)
         self.support_frame = SupportFrame(round(balance.support_switch_blend_s / dt_s))
@@ -129,6 +131,7 @@ class WalkingController:
         assert pat is not None, "reset() builds the pattern before the first update"
         run = self.clock.run
         frame = run("walking", self._plan_frame, state, min(self.tick, len(pat.support) - 1))
+        self.frame = frame
         h_des_nms = run("balance", self.balance.update, state, frame, pat)
         run("walking", self._leg_targets, state, frame)
         run("upper_body", self.upper_body.update, state, h_des_nms, self.command)
@@ -176,12 +179,6 @@ class WalkingController:
             share[frame.support] = 1.0
         self.command.tau_ff_nm += self.gravity.compute(state, share)
 
-    @property
-    def logged_k(self) -> int:
-        """The plan tick of the last update (what a log row shows)."""
-        assert self.pattern is not None
-        return min(max(self.tick - 1, 0), len(self.pattern.support) - 1)
-
     def _world(self, plan_m: np.ndarray) -> np.ndarray:
         """Plan coordinates (x, y) in the world, with the support frame's current offset."""
         return plan_m + self.support_frame.offset_m
@@ -206,19 +203,25 @@ def _plan(w: WalkingController) -> WalkingPattern:
     return w.pattern
 
 
+def _frame(w: WalkingController) -> PlanFrame:
+    """The plan frame of the last update (what a log row shows)."""
+    assert w.frame is not None, "a row is logged after the update"
+    return w.frame
+
+
 WALKER_LOG: LogSpec[WalkingController] = LogSpec(
     [
-        Column(("support",), "", lambda w: _plan(w).support[w.logged_k]),
-        Column(("step",), "", lambda w: _plan(w).step_index[w.logged_k]),
-        Column(xy("zmp_ref"), "m", lambda w: w._world(_plan(w).zmp_ref_m[w.logged_k])),
+        Column(("support",), "", lambda w: _frame(w).support),
+        Column(("step",), "", lambda w: _plan(w).step_index[_frame(w).k]),
+        Column(xy("zmp_ref"), "m", lambda w: w._world(_plan(w).zmp_ref_m[_frame(w).k])),
         Column(xy("zmp_des"), "m", lambda w: w._world(w.balance.zmp_des_m)),
-        Column(xy("com_ref"), "m", lambda w: w._world(_plan(w).com_ref_m[w.logged_k])),
+        Column(xy("com_ref"), "m", lambda w: w._world(_plan(w).com_ref_m[_frame(w).k])),
         Column(xy("cp_fb"), "m", lambda w: w._world(w.balance.cp.cp_m)),
         Column(xy("dp_c"), "m", lambda w: w.balance.cp.dp_c_m),
         Column(xy("h_des"), "nms", lambda w: w.balance.cmp.out.h_des_nms),
         Column(xy("zmp_saturated"), "", lambda w: w.balance.cmp.out.saturated),
-        Column(xy("left_foot"), "m", lambda w: w._world(_plan(w).feet_m[w.logged_k, 0, :2])),
-        Column(xy("right_foot"), "m", lambda w: w._world(_plan(w).feet_m[w.logged_k, 1, :2])),
+        Column(xy("left_foot"), "m", lambda w: w._world(_frame(w).feet[0, :2])),
+        Column(xy("right_foot"), "m", lambda w: w._world(_frame(w).feet[1, :2])),
     ]
 )
 """The walking controller's time-series columns: plan and balance quantities, world frame

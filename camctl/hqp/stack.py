@@ -62,12 +62,6 @@ class Task:
         """The same task (arrays shared) with another tolerance."""
         return Task(self.A, self.b, self.weight, tolerance)
 
-    def copy(self) -> Task:
-        """A copy with its own arrays."""
-        return Task(
-            None if self.A is None else self.A.copy(), self.b.copy(), self.weight, self.tolerance
-        )
-
 
 @dataclass(frozen=True, slots=True)
 class Bounds:
@@ -76,10 +70,6 @@ class Bounds:
     lb: np.ndarray
     ub: np.ndarray
 
-    def copy(self) -> Bounds:
-        """A copy with its own arrays."""
-        return Bounds(self.lb.copy(), self.ub.copy())
-
 
 @dataclass(frozen=True, slots=True)
 class Inequality:
@@ -87,10 +77,6 @@ class Inequality:
 
     G: np.ndarray
     h: np.ndarray
-
-    def copy(self) -> Inequality:
-        """A copy with its own arrays."""
-        return Inequality(self.G.copy(), self.h.copy())
 
 
 Limit = Bounds | Inequality
@@ -315,6 +301,25 @@ def _solve_level(
     return solution.x, bool(solution.found)
 
 
+def _variables(levels: Sequence[Sequence[Item]]) -> int:
+    """The number of variables, from the first task of the stack.
+
+    Raises:
+        ValueError: The stack lists no task.
+    """
+    first = next((t for level in levels for t in level if isinstance(t, Task)), None)
+    if first is None:
+        raise ValueError("a stack needs at least one task")
+    return len(first.b) if first.A is None else first.A.shape[1]
+
+
+def _level_workspace(workspace: list[DaqpLevel], k: int) -> DaqpLevel:
+    """Level k's native buffers, the list grown to hold them."""
+    while len(workspace) <= k:
+        workspace.append(DaqpLevel())
+    return workspace[k]
+
+
 def solve_stack(
     levels: Sequence[Sequence[Item]],
     lb: np.ndarray | None = None,
@@ -345,10 +350,7 @@ def solve_stack(
         SolverError: The backend is not installed.
     """
     check_solver(solver)
-    first = next((t for level in levels for t in level if isinstance(t, Task)), None)
-    if first is None:
-        raise ValueError("a stack needs at least one task")
-    n = len(first.b) if first.A is None else first.A.shape[1]
+    n = _variables(levels)
     native = solver == NATIVE
     if native and workspace is None:
         workspace = []
@@ -361,9 +363,7 @@ def solve_stack(
         if len(tasks) < len(level):
             lb, ub, G, h = _with_limits(level, lb, ub, G, h)
         P, q = _cost(tasks, n, regularization)
-        if native and len(workspace) <= k:  # type: ignore[arg-type]
-            workspace.append(DaqpLevel())  # type: ignore[union-attr]
-        level_workspace = workspace[k] if native else None  # type: ignore[index]
+        level_workspace = _level_workspace(workspace, k) if native else None  # type: ignore[arg-type]
         start = time.perf_counter()
         x, found = _solve_level(P, q, G, h, lb, ub, warm, solver, level_workspace)
         elapsed = time.perf_counter() - start

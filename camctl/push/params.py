@@ -95,6 +95,30 @@ def onset_s(push: PushConfig, walking: WalkingParams) -> float:
     return lift_off_s + push.phase * walking.step_s
 
 
+PAPERS_ONSET_S = 7.5
+"""Onset of the paper's pushes (s)."""
+
+
+def is_papers_push(push: PushConfig, onset: float) -> bool:
+    """Whether a push is the paper's: 0.1 s, rectangular, by force, along -x at the pelvis.
+
+    Args:
+        push: The push.
+        onset: Its onset as resolved (s); the paper's is 7.5 s.
+    """
+    backward = (
+        push.azimuth_deg is None and list(push.direction) == [-1.0, 0.0, 0.0]
+    ) or push.azimuth_deg == 180.0
+    return (
+        backward
+        and push.profile == "rect"
+        and push.impulse_ns is None
+        and push.duration_s == 0.1
+        and push.body == "base_link"
+        and abs(onset - PAPERS_ONSET_S) < 1e-9
+    )
+
+
 def check_push(push: PushConfig, dt_s: float, duration_s: float, walking: WalkingParams) -> None:
     """Relations between push values and the trial: a real direction, whole ticks, inside.
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -9,14 +10,11 @@ import pandas as pd
 import yaml
 
 from camctl.errors import CamctlError
+from camctl.push.params import PushConfig, is_papers_push
 
 
 class ReportError(CamctlError):
     """A folder given to camctl report is neither a run nor a sweep folder."""
-
-
-PAPERS_ONSET_S = 7.5
-"""Onset of the paper's pushes (s): 0.1 s, rectangular, along -x at the pelvis."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -73,18 +71,9 @@ class Run:
         """The push of the run: the paper's (by force) or another (by its resolved values)."""
         p = self.config["push"]
         azimuth = p.get("azimuth_deg")
-        backward = (
-            azimuth is None and list(p.get("direction", [-1.0, 0.0, 0.0])) == [-1, 0, 0]
-        ) or (azimuth == 180.0)
-        papers = (
-            backward
-            and p.get("profile", "rect") == "rect"
-            and p.get("impulse_ns") is None
-            and p["duration_s"] == 0.1
-            and p.get("body", "base_link") == "base_link"
-            and abs(self.push_start_s - PAPERS_ONSET_S) < 1e-9
-        )
-        if papers:
+        known = {f.name for f in dataclasses.fields(PushConfig)}
+        push = PushConfig(**{k: v for k, v in p.items() if k in known})
+        if is_papers_push(push, self.push_start_s):
             return PushScenario(f"{self.force_n:.0f} N push", f"{self.force_n:.0f}n", self.force_n)
         peak = float(self.metrics.get("push_peak_n", self.force_n))
         impulse = float(self.metrics.get("push_impulse_ns", peak * p["duration_s"]))

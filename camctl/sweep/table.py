@@ -8,6 +8,7 @@ from pathlib import Path
 import pandas as pd
 
 from camctl.config import CamctlConfig
+from camctl.push.params import is_papers_push as papers_push
 from camctl.push.params import onset_s
 from camctl.sweep.runner import CellResult
 from camctl.sweep.trial_log import value_column
@@ -63,22 +64,8 @@ def results_frame(
 
 
 def is_papers_push(cfg: CamctlConfig) -> bool:
-    """Whether a sweep's base configuration searches the paper's Table I push.
-
-    That is the max force of a 0.1 s rectangular -x push at the pelvis from 7.5 s.
-    """
-    p = cfg.push
-    backward = (
-        p.azimuth_deg is None and list(p.direction) == [-1.0, 0.0, 0.0]
-    ) or p.azimuth_deg == 180.0
-    return (
-        cfg.sweep.key == "push.force_n"
-        and backward
-        and p.profile == "rect"
-        and p.duration_s == 0.1
-        and onset_s(p, cfg.walking) == 7.5
-        and p.body == "base_link"
-    )
+    """Whether a sweep's base configuration searches the force of the paper's Table I push."""
+    return cfg.sweep.key == "push.force_n" and papers_push(cfg.push, onset_s(cfg.push, cfg.walking))
 
 
 def write_tables(
