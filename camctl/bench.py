@@ -12,7 +12,6 @@ absolute times are not comparable across machines.
 from __future__ import annotations
 
 import copy
-import dataclasses
 import time
 from collections.abc import Callable, Sequence
 
@@ -27,8 +26,10 @@ from camctl.hqp import Item, solve_stack
 from camctl.hqp.daqp_level import DaqpLevel
 from camctl.hqp.stack import INSTALLED
 from camctl.robot.model import load_robot
+from camctl.sim.pd import JointCommand, JointPD
+from camctl.sim.sensors import ModelState
 from camctl.stage_clock import StageClock
-from camctl.trial import Trial, TrialResult, _gains, frozen_heap, initial_data, run_trial
+from camctl.trial import Trial, TrialResult, _gains, frozen_heap, initial_data
 
 BACKENDS = ("daqp", "daqp_qpsolvers", "quadprog", "piqp", "proxqp", "osqp")
 REPLAY_PASSES = 3
@@ -50,6 +51,54 @@ def physics_only_s(cfg: CamctlConfig, n_ticks: int) -> float:
         data.ctrl[:] = np.clip(kp * (q0 - data.qpos[qa]) - kd * data.qvel[va], -limit, limit)
         mujoco.mj_step(model, data)
     return time.perf_counter() - start
+
+
+class RecordingPD(JointPD):
+    """A trial's joint PD that also keeps the torques it returns, one row per tick (N m).
+
+    The recording is one row copy per tick, in the trial's PD stage.
+    """
+
+    def __init__(self, pd: JointPD, n_ticks: int) -> None:
+        super().__init__(pd.kp, pd.kd, pd.limit)
+        self.torques_nm = np.empty((n_ticks + 1, len(pd.kp)))
+        self.ticks = 0
+
+    def torques(self, command: JointCommand, state: ModelState) -> np.ndarray:
+        """The PD's torques (N m), recorded."""
+        tau = super().torques(command, state)
+        self.torques_nm[self.ticks] = tau
+        self.ticks += 1
+        return tau
+
+
+def physics_replay_s(trial: Trial, torques_nm: np.ndarray) -> tuple[float, bool]:
+    """Wall time of a trial's physics replayed open loop, and whether it is the same trajectory.
+
+    From the trial's initial state, each tick's recorded joint torques and the trial's push are
+    set and MuJoCo steps, with no controller in between. MuJoCo is deterministic, so these are
+    the trial's own steps, contacts and solver iterations; against the steps in the loop this
+    separates the physics a walk costs from what the controller running between the steps
+    costs mj_step (its caches evicted).
+
+    Args:
+        trial: A finished trial.
+        torques_nm: The joint torques of each of its ticks (ticks x joints, N m).
+
+    Returns:
+        (wall time in s, whether the replay ends at the trial's final qpos to the bit).
+    """
+    model, robot = trial.robot.mj_model, trial.robot
+    data = initial_data(trial.cfg, robot)
+    push, xfrc = trial.push, data.xfrc_applied
+    with frozen_heap():  # as in the trial loop
+        start = time.perf_counter()
+        for tick, tau in enumerate(torques_nm):
+            data.ctrl[:] = tau
+            push.apply(xfrc, tick)
+            mujoco.mj_step(model, data)
+        elapsed = time.perf_counter() - start
+    return elapsed, bool(np.array_equal(data.qpos, trial.data.qpos))
 
 
 def _recorder(problems: list[Problem], every: int) -> Callable[[Controller], None]:
@@ -115,13 +164,16 @@ def stages_alone_us(cfg: CamctlConfig, repeats: int = ALONE_REPEATS) -> dict[str
     return alone
 
 
-def _controller_row(name: str, result: TrialResult, physics_s: float) -> dict[str, object]:
+def _controller_row(
+    name: str, result: TrialResult, physics_s: float, replay: tuple[float, bool]
+) -> dict[str, object]:
     """A controller's row: wall times (s), their ratios, and the cost of each stage per tick (us).
 
     Args:
         name: The controller.
         result: Its trial.
         physics_s: Wall time of as many MuJoCo steps under a PD hold (s).
+        replay: ``physics_replay_s`` of the trial.
     """
     n = result.ticks
     wall = float(result.metrics["wall_time_s"])
@@ -145,6 +197,8 @@ def _controller_row(name: str, result: TrialResult, physics_s: float) -> dict[st
         "physics_us": us["physics"],
         "total_us": 1e6 * wall / n,
         "physics_in_loop_over_physics_only": us["physics"] * n / (1e6 * physics_s),
+        "physics_replay_us": 1e6 * replay[0] / n,
+        "replay_identical": replay[1],
         "survived": bool(result.metrics["survived"]),
     }
 
@@ -164,13 +218,16 @@ def _bench_controller(
     if progress is not None:
         progress(f"trial {name}")
     hook = _recorder(problems, record_every) if name == "hqp_cam" else None
-    result = run_trial(cfg, inspect=hook)
+    trial = Trial(cfg, inspect=hook)
+    pd = trial.pd = RecordingPD(trial.pd, trial.n_ticks)
+    result = trial.run().result()
     if progress is not None:
-        progress(f"physics only, {result.ticks} steps")
-    physics = physics_only_s(dataclasses.replace(cfg), result.ticks)
+        progress(f"physics only, {result.ticks} steps; the trial's physics replayed")
+    physics = physics_only_s(cfg, result.ticks)
+    replay = physics_replay_s(trial, pd.torques_nm[: pd.ticks])
     if progress is not None:
         progress(f"stages alone, {ALONE_REPEATS} calls each")
-    return {**_controller_row(name, result, physics), **stages_alone_us(cfg)}
+    return {**_controller_row(name, result, physics, replay), **stages_alone_us(cfg)}
 
 
 def _bench_backend(problems: Sequence[Problem], backend: str) -> dict[str, object]:

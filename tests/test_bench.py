@@ -2,8 +2,11 @@
 
 from typer.testing import CliRunner
 
-from camctl.bench import bench
+from camctl.bench import RecordingPD, bench, physics_replay_s
 from camctl.cli import app
+from camctl.config import load_config
+from camctl.push import Push
+from camctl.trial import Trial
 from camctl.hqp.stack import INSTALLED
 
 
@@ -27,6 +30,8 @@ def test_bench_splits_the_loop_by_stage_and_replays_recorded_qps_on_every_backen
         assert row["walking_us"] > 0 and row["balance_us"] > 0
         for stage in ("state", "walking", "balance", "upper_body"):
             assert row[f"{stage}_alone_us"] > 0  # each stage timed alone as well
+        # The trial's torques and push replayed open loop retrace it to the bit.
+        assert row["replay_identical"] and row["physics_replay_us"] > 0
     # zmp_only's upper body holds its pose: a call per tick, against hqp_cam's QP solves.
     assert table.loc[0, "upper_body_us"] < 0.1 * table.loc[1, "upper_body_us"]
     expected = [
@@ -62,3 +67,20 @@ def test_bench_rejects_an_unknown_controller_with_exit_2(tmp_path):
     )
     assert result.exit_code == 2
     assert "controller: unknown option 'hqp'" in result.stderr
+
+
+def test_the_physics_replay_retraces_a_pushed_trial_and_needs_its_push():
+    cfg = load_config(
+        ["controller=hqp_cam", "push.start_s=0.05", "push.duration_s=0.05", "sim.duration_s=0.15"]
+    )
+    trial = Trial(cfg)
+    pd = trial.pd = RecordingPD(trial.pd, trial.n_ticks)
+    trial.run()
+    assert pd.ticks == trial.tick == 300
+    seconds, identical = physics_replay_s(trial, pd.torques_nm[: pd.ticks])
+    assert identical and seconds > 0
+    trial.push = Push.from_config(
+        load_config(["push=none"]).push, cfg.walking, cfg.sim.dt_s, trial.push.body
+    )
+    _, identical_without_push = physics_replay_s(trial, pd.torques_nm[: pd.ticks])
+    assert not identical_without_push
