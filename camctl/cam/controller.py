@@ -50,8 +50,18 @@ class CamParts:
 
 
 LevelBuilder = Callable[[CamParts, CamParams], list[list[Item]]]
-"""levels(parts, params): a variant's stack, highest priority first; the CAM task is the first
-task of the first level (its tolerance is logged as ``cam_tolerance_nms``)."""
+"""levels(parts, params): a variant's stack, highest priority first, listing the CAM task (or a
+``Task.relaxed`` copy of it: its tolerance is logged as ``cam_tolerance_nms``)."""
+
+
+def _tolerance_of(cam: Task, levels: list[list[Item]]) -> float:
+    """The tolerance the stack gives the CAM task (N m s).
+
+    Found by its target array, which a relaxed copy shares; 0 when the task is strict, a
+    regulariser or not in the stack.
+    """
+    listed = (t for level in levels for t in level if isinstance(t, Task) and t.b is cam.b)
+    return next(listed, cam).tolerance or 0.0
 
 
 class CamUpperBody:
@@ -84,7 +94,13 @@ class CamUpperBody:
             raise ConfigError("solver.name", str(exc)) from exc
         self.params, self.levels, self.solver, self.dt = params, levels, solver, dt_s
         self.idx = robot.joints.groups.cam
-        setup = CamSetup(robot, params, robot.joints.pin_v[self.idx], q_init_rad[self.idx].copy())
+        setup = CamSetup(
+            robot,
+            params,
+            robot.joints.pin_v[self.idx],
+            q_init_rad[self.idx].copy(),
+            q_init_rad.copy(),
+        )
         self.parts = {name: make(setup) for name, make in PARTS.items()}
         self.q_cmd = setup.q_init_rad.copy()
         self.qd_cmd = np.zeros(len(self.idx))
@@ -105,8 +121,7 @@ class CamUpperBody:
         tick = CamTick(state, self.h_des, self.q_cmd)
         parts = CamParts({name: part.compute(tick) for name, part in self.parts.items()})
         levels = self.levels(parts, self.params)
-        cam = next(t for t in levels[0] if isinstance(t, Task))
-        self.tolerance = cam.tolerance or 0.0
+        self.tolerance = _tolerance_of(parts.task("cam"), levels)
         if self.recorder is not None:
             self.recorder(levels)
         result = solve_stack(

@@ -8,25 +8,23 @@ with the tolerance eps of level 1's CAM task from |h_des| (``camctl.cam.toleranc
 
 from __future__ import annotations
 
-import math
 from functools import partial
 
 from camctl.cam.controller import CamParts
 from camctl.cam.params import CamParams
-from camctl.cam.tolerance import cam_tolerance
+from camctl.cam.tolerance import relaxed_cam
 from camctl.controllers.cam_walking import build_cam_walking
 from camctl.hqp import Item
 
 
 def levels(parts: CamParts, params: CamParams) -> list[list[Item]]:
     """Two levels: CAM (held within its tolerance) with the regulariser, then the pose return."""
-    cam = parts.task("cam")
-    h = cam.b
-    tolerance = cam_tolerance(
-        math.hypot(h[0], h[1]), params.eps_max_nms, params.eps_h_min_nms, params.eps_h_max_nms
-    )
     return [
-        [cam.relaxed(tolerance), parts.task("posture"), parts.limit("velocity_limit")],
+        [
+            relaxed_cam(parts.task("cam"), params),
+            parts.task("posture"),
+            parts.limit("velocity_limit"),
+        ],
         [parts.task("pose_return")],
     ]
 

@@ -27,12 +27,14 @@ class CamSetup:
         params: Weights, gains, bounds and tolerance (``controller.cam``).
         pin_v: The CAM joints' columns in Pinocchio's v (``CAM_JOINTS`` order).
         q_init_rad: The CAM joints' initial positions (``CAM_JOINTS`` order).
+        q_init_joints_rad: Every actuated joint's initial position (actuator order).
     """
 
     robot: Robot
     params: CamParams
     pin_v: np.ndarray
     q_init_rad: np.ndarray
+    q_init_joints_rad: np.ndarray
 
 
 @dataclass(frozen=True, slots=True)

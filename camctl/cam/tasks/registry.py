@@ -6,6 +6,7 @@ from collections.abc import Callable
 
 from camctl.cam.tasks import CamPart, CamSetup
 from camctl.cam.tasks.cam_tracking import CamTracking
+from camctl.cam.tasks.hand_hold import HandHold
 from camctl.cam.tasks.pose_return import PoseReturn
 from camctl.cam.tasks.posture import Posture
 from camctl.cam.tasks.velocity_limit import VelocityLimit
@@ -15,4 +16,5 @@ PARTS: dict[str, Callable[[CamSetup], CamPart]] = {
     "pose_return": PoseReturn,
     "posture": Posture,
     "velocity_limit": VelocityLimit,
+    "hand_hold": HandHold,
 }

@@ -1,0 +1,85 @@
+"""busy_arms: the hand task's Jacobian, the three-level stack's priorities, a pushed trial."""
+
+import copy
+
+import numpy as np
+import pinocchio as pin
+from test_cam import make_upper
+
+from camctl.cam.tasks import CamTick
+from camctl.cam.tasks.hand_hold import WRIST_FRAMES
+from camctl.cam.tolerance import cam_tolerance
+from camctl.config import load_config
+from camctl.controllers import busy_arms, hqp_cam
+from camctl.hqp import solve_stack
+from camctl.sim.pd import JointCommand
+from camctl.trial import Trial
+
+
+def test_the_hand_task_is_the_finite_difference_of_the_wrists_in_the_pelvis_frame(robot, rng):
+    upper, state = make_upper(robot, busy_arms)
+    hands = upper.parts["hand_hold"]
+    q_cmd = upper.q_cmd + rng.normal(scale=0.2, size=8)
+    task = hands.compute(CamTick(state, np.zeros(2), q_cmd))
+    # The wrists from a plain Pinocchio pass: pelvis at the origin, other joints at q_init.
+    q = pin.neutral(robot.pin_model)
+    q[robot.joints.pin_q] = hands.q[robot.joints.pin_q]
+
+    def wrists(q_cam):
+        q[robot.joints.pin_q[robot.joints.groups.cam]] = q_cam
+        data = robot.pin_model.createData()
+        pin.framesForwardKinematics(robot.pin_model, data, q)
+        ids = [robot.pin_model.getFrameId(n) for n in WRIST_FRAMES]
+        return np.concatenate([data.oMf[i].translation for i in ids])
+
+    step = 1e-6
+    fd = np.column_stack(
+        [(wrists(q_cmd + step * e) - wrists(q_cmd - step * e)) / (2 * step) for e in np.eye(8)]
+    )
+    np.testing.assert_allclose(task.A, fd, atol=1e-8)
+    np.testing.assert_allclose(task.b, upper.params.k_init_per_s * (hands.p_init_m - wrists(q_cmd)))
+    assert np.abs(task.A[:, :2]).max() > 0.1  # the waist moves the hands: the arms must follow
+
+
+def test_the_hands_keep_priority_and_the_cam_keeps_its_tolerance_over_the_pose_return(robot):
+    upper, state = make_upper(robot, busy_arms)
+    hands = upper.parts["hand_hold"]
+    cmd = JointCommand.zeros(robot.joints.n)
+    h_des = np.array([0.3, -2.0])  # between 1 and 3 N m s: a tolerance between 0 and eps_max
+    recorded = []
+    upper.recorder = lambda levels: recorded.append(copy.deepcopy(levels))
+    upper.update(state, h_des, cmd)
+    stack = solve_stack(recorded[0], initvals=np.zeros(8))
+    np.testing.assert_array_equal(stack.x, upper.qd_cmd)  # the stack the controller solved
+    x1, x2, x3 = (level.x for level in stack.levels)
+    A_hand = hands.task.A
+    np.testing.assert_allclose(A_hand @ x3, A_hand @ x1, atol=1e-8)  # strict, preserved below
+    A_cam = upper.parts["cam"].task.A
+    eps = cam_tolerance(float(np.hypot(*h_des)), 0.4, 1.0, 3.0)
+    assert 0.0 < eps < 0.4 and upper.tolerance == eps  # the CAM task's, not the hands' 0
+    assert np.all(np.abs(A_cam @ x3 - A_cam @ x2) <= eps + 1e-8)
+    # Only the two directions the hands leave free: less CAM than hqp_cam commands.
+    free, _ = make_upper(robot, hqp_cam)
+    free.update(state, h_des, JointCommand.zeros(robot.joints.n))
+    assert np.abs(upper.cam_cmd - h_des).max() > np.abs(free.cam_cmd - h_des).max()
+
+
+def test_a_pushed_busy_arms_trial_holds_its_hands_and_swings_its_waist():
+    cfg = load_config(
+        [
+            "controller=busy_arms",
+            "push.force_n=450",  # standing on both feet: enough to need CAM
+            "push.start_s=0.2",
+            "sim.duration_s=0.8",
+            "sim.snapshot_times_s=[]",
+        ]
+    )
+    trial = Trial(cfg).run()
+    result = trial.result()
+    ts = result.timeseries
+    assert result.metrics["survived"] and result.metrics["qp_failures"] == 0
+    assert np.degrees(np.ptp(ts["q_cmd_Waist2_rad"])) > 1.0  # the push is answered by the waist
+    hands = trial.controller.upper_body.parts["hand_hold"]
+    q_cmd = ts[[c for c in ts.columns if c.startswith("q_cmd_")]].to_numpy()
+    drift_m = max(np.abs(hands.wrists_in_pelvis_m(q) - hands.p_init_m).max() for q in q_cmd)
+    assert drift_m < 1e-4  # the hands stay within 0.1 mm of where they started
