@@ -405,3 +405,22 @@ def test_a_dask_cluster_over_tcp_loses_no_trial_when_a_worker_dies(reference, tm
     pd.testing.assert_frame_equal(
         pd.read_csv(tmp_path / "table.csv").drop(columns="trials"), table.drop(columns="trials")
     )
+
+
+def test_a_controller_grid_without_zmp_only_or_table_i_shows_neither(tmp_path):
+    from camctl.sweep.runner import Cell, CellResult
+    from camctl.sweep.search import SearchResult
+
+    cells = [
+        CellResult(
+            Cell((("controller", name), ("robot.foot_scale", 1.0))),
+            SearchResult(force, force + 1.0, [(force, True), (force + 1.0, False)]),
+        )
+        for name, force in (("busy_arms", 352.0), ("hqp_cam", 357.0))
+    ]
+    table = write_tables(cells, tmp_path, paper=True)
+    assert pd.isna(table.loc[0, "paper_n"]) and pd.isna(table.loc[0, "over_zmp_only_pct"])
+    text = (tmp_path / "table.md").read_text()
+    assert "nan" not in text
+    assert "| busy_arms    | 352 " in text and "357; paper 373" in text
+    assert text.splitlines()[-1].endswith("; paper: the paper's Table I.")

@@ -68,6 +68,20 @@ def is_papers_push(cfg: CamctlConfig) -> bool:
     return cfg.sweep.key == "push.force_n" and papers_push(cfg.push, onset_s(cfg.push, cfg.walking))
 
 
+def _cell_text(row: pd.Series, leaf: str) -> str:
+    """A controller x foot cell of table.md.
+
+    The max value, its gain over zmp_only and Table I's value where the sweep has them, and a
+    flag if the outcomes were not monotone.
+    """
+    text = f"{row[f'max_{leaf}']:.4g}"
+    if row["controller"] != "zmp_only" and math.isfinite(row["over_zmp_only_pct"]):
+        text += f" ({row['over_zmp_only_pct']:+.1f} %)"
+    if math.isfinite(row.get("paper_n", math.nan)):
+        text += f"; paper {row['paper_n']:.0f}"
+    return text + ("" if row["monotone"] else " **non-monotone**")
+
+
 def write_tables(
     results: list[CellResult], folder: Path, key: str = "push.force_n", paper: bool = False
 ) -> pd.DataFrame:
@@ -84,7 +98,7 @@ def write_tables(
     df.to_csv(folder / "table.csv", index=False)
     leaf = value_column(key)
     lines = [f"# The largest survived {key}", ""]
-    with_paper = paper and {"controller", "robot.foot_scale"} <= set(df.columns)
+    with_paper = "paper_n" in df.columns and bool(df["paper_n"].notna().any())
     if {"controller", "robot.foot_scale"} <= set(df.columns):
         scales = list(dict.fromkeys(df["robot.foot_scale"]))
         grid: dict[str, list[str]] = {"controller": list(dict.fromkeys(df["controller"]))}
@@ -92,10 +106,7 @@ def write_tables(
             column = []
             for controller in grid["controller"]:
                 r = df[(df["controller"] == controller) & (df["robot.foot_scale"] == s)].iloc[0]
-                pct = "" if controller == "zmp_only" else f" ({r['over_zmp_only_pct']:+.1f} %)"
-                table_i = f"; paper {r['paper_n']:.0f}" if paper else ""
-                flag = "" if r["monotone"] else " **non-monotone**"
-                column.append(f"{r[f'max_{leaf}']:.4g}{pct}{table_i}{flag}")
+                column.append(_cell_text(r, leaf))
             grid[f"foot x{s}"] = column
         lines.append(pd.DataFrame(grid).to_markdown(index=False))
     else:
