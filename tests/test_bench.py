@@ -5,9 +5,9 @@ from typer.testing import CliRunner
 from camctl.bench import RecordingPD, bench, physics_replay_s
 from camctl.cli import app
 from camctl.config import load_config
+from camctl.hqp.stack import INSTALLED
 from camctl.push import Push
 from camctl.trial import Trial
-from camctl.hqp.stack import INSTALLED
 
 
 def test_bench_splits_the_loop_by_stage_and_replays_recorded_qps_on_every_backend():

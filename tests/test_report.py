@@ -207,3 +207,21 @@ def test_sweeps_that_share_a_folder_make_a_factor_table(tmp_path):
     pd.testing.assert_frame_equal(
         pd.read_csv(study / "factors.csv"), pd.read_csv(out / "factors.csv")
     )
+
+
+def test_the_table_figure_claims_the_paper_only_where_it_draws_a_paper_value():
+    import math
+
+    from camctl.report.figures import table_figure
+
+    def labels(table):
+        ax = table_figure(table).axes[0]
+        return ax.get_title(), [t.get_text() for t in ax.get_legend().get_texts()]
+
+    ours = pd.DataFrame(
+        {"controller": ["busy_arms"], "robot.foot_scale": [1.0], "max_force_n": [352.0]}
+    )
+    title, legend = labels(ours.assign(paper_n=math.nan))  # at the paper's push, not its cell
+    assert "paper" not in title and legend == ["busy_arms (camctl)"]
+    title, legend = labels(ours.assign(controller="hqp_cam", paper_n=373.0))
+    assert "the paper" in title and "paper, Table I" in legend

@@ -132,13 +132,15 @@ def cam_and_cp_figure(
 def table_figure(table: pd.DataFrame) -> Figure:
     """Max withstood force per controller and foot size.
 
-    Beside it the paper's Table I, when the sweep is at the paper's push (``paper_n``).
+    Beside it the paper's Table I, when the sweep is at the paper's push and has a cell the
+    paper ran (``paper_n``).
     """
     with plt.rc_context(STYLE):
         fig, ax = plt.subplots(figsize=(6.4, 3.4))
         scales = list(dict.fromkeys(table["robot.foot_scale"]))
         controllers = list(dict.fromkeys(table["controller"]))
         width = 0.8 / len(controllers)
+        paper = "paper_n" in table and bool(table["paper_n"].notna().any())
         for i, controller in enumerate(controllers):
             rows = table[table["controller"] == controller].set_index("robot.foot_scale")
             xs = [j + (i - (len(controllers) - 1) / 2) * width for j in range(len(scales))]
@@ -149,7 +151,7 @@ def table_figure(table: pd.DataFrame) -> Figure:
                 color=COLORS.get(controller),
                 label=f"{controller} (camctl)",
             )
-            if "paper_n" in rows:
+            if paper:
                 ax.scatter(
                     xs,
                     [rows.loc[s, "paper_n"] for s in scales],
@@ -161,7 +163,6 @@ def table_figure(table: pd.DataFrame) -> Figure:
                 )
         ax.set_xticks(range(len(scales)), [f"foot x{s}" for s in scales])
         ax.set_ylabel("max withstood push (N)")
-        paper = "paper_n" in table
         ax.set_title(
             "Max -x push for 0.1 s from 7.5 s (Table I); black: the paper"
             if paper
