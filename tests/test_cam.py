@@ -248,3 +248,14 @@ def test_each_part_computes_the_papers_formula_from_the_tick(robot, rng):
         np.testing.assert_allclose(limit.ub, np.clip(p.k_q_per_s * (hi - q_cmd), -v, v))
         posture = parts["posture"].compute(tick)
         assert posture.tolerance is None and not posture.b.any() and posture.weight == p.w_q
+
+
+def test_a_part_that_no_level_lists_is_not_computed(robot):
+    class Unlisted:
+        def compute(self, tick):
+            raise AssertionError("hqp_cam lists no hand task")
+
+    upper, state = make_upper(robot, hqp_cam)
+    upper.parts["hand_hold"] = Unlisted()
+    upper.update(state, np.array([0.5, -5.0]), JointCommand.zeros(robot.joints.n))
+    assert np.abs(upper.cam_cmd - [0.5, -5.0]).max() < 0.01

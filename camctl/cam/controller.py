@@ -15,7 +15,7 @@ from collections.abc import Callable
 import numpy as np
 
 from camctl.cam.params import CamParams
-from camctl.cam.tasks import CamSetup, CamTick
+from camctl.cam.tasks import CamPart, CamSetup, CamTick
 from camctl.cam.tasks.registry import PARTS
 from camctl.errors import ConfigError
 from camctl.hqp import Item, Limit, Task, solve_stack
@@ -29,22 +29,34 @@ from camctl.sim.sensors import ModelState
 
 
 class CamParts:
-    """This tick's tasks and limits by their ``PARTS`` names, for a level builder."""
+    """This tick's tasks and limits by their ``PARTS`` names, for a level builder.
 
-    __slots__ = ("_items",)
+    Each part is computed when it is first asked for in the tick, so a part that no level
+    lists costs nothing.
+    """
 
-    def __init__(self, items: dict[str, Item]) -> None:
-        self._items = items
+    __slots__ = ("_items", "_parts", "_tick")
+
+    def __init__(self, parts: dict[str, CamPart], tick: CamTick) -> None:
+        self._parts, self._tick = parts, tick
+        self._items: dict[str, Item] = {}
+
+    def _item(self, name: str) -> Item:
+        """The part called ``name``, computed for this tick once."""
+        item = self._items.get(name)
+        if item is None:
+            item = self._items[name] = self._parts[name].compute(self._tick)
+        return item
 
     def task(self, name: str) -> Task:
         """The task called ``name``."""
-        item = self._items[name]
+        item = self._item(name)
         assert isinstance(item, Task), f"part '{name}' is a limit, not a task"
         return item
 
     def limit(self, name: str) -> Limit:
         """The limit called ``name``."""
-        item = self._items[name]
+        item = self._item(name)
         assert not isinstance(item, Task), f"part '{name}' is a task, not a limit"
         return item
 
@@ -119,7 +131,7 @@ class CamUpperBody:
         """Solve this tick's QP or HQP and write q_cmd, q_dot* into the command."""
         self.h_des[:] = h_des_nms
         tick = CamTick(state, self.h_des, self.q_cmd)
-        parts = CamParts({name: part.compute(tick) for name, part in self.parts.items()})
+        parts = CamParts(self.parts, tick)
         levels = self.levels(parts, self.params)
         self.tolerance = _tolerance_of(parts.task("cam"), levels)
         if self.recorder is not None:
