@@ -83,3 +83,19 @@ def test_a_pushed_busy_arms_trial_holds_its_hands_and_swings_its_waist():
     q_cmd = ts[[c for c in ts.columns if c.startswith("q_cmd_")]].to_numpy()
     drift_m = max(np.abs(hands.wrists_in_pelvis_m(q) - hands.p_init_m).max() for q in q_cmd)
     assert drift_m < 1e-4  # the hands stay within 0.1 mm of where they started
+
+
+def test_holding_the_hands_costs_the_waist_little_of_its_cam(robot):
+    """On the hand task's null space a rad/s of waist pitch (roll 0) moves nearly the CAM of the
+    waist pitch column alone: what busy hands lose is the arms' own swing, not the waist's."""
+    upper, state = make_upper(robot, busy_arms)
+    tick = CamTick(state, np.zeros(2), upper.q_cmd)
+    A_cam = upper.parts["cam"].compute(tick).A
+    J_hands = upper.parts["hand_hold"].compute(tick).A
+    _, _, vt = np.linalg.svd(J_hands)
+    null = vt[6:].T  # 8 x 2: the directions the hands leave free
+    assert np.abs(J_hands @ null).max() < 1e-10
+    waist_pitch = null @ np.linalg.solve(null[:2], [1.0, 0.0])  # waist pitch 1, roll 0
+    assert np.abs(waist_pitch[2:]).max() > 0.05  # the arms follow the torso to hold the hands
+    held, free = A_cam[1] @ waist_pitch, A_cam[1, 0]
+    assert free > 3.0 and abs(held / free - 1.0) < 0.05
