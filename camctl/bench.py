@@ -57,11 +57,15 @@ class RecordingPD(JointPD):
     """A trial's joint PD that also keeps the torques it returns, one row per tick (N m).
 
     The recording is one row copy per tick, in the trial's PD stage.
+
+    Args:
+        joint_pd: The trial's PD (its gains and limits are taken over).
+        n_ticks: The trial's ticks.
     """
 
-    def __init__(self, pd: JointPD, n_ticks: int) -> None:
-        super().__init__(pd.kp, pd.kd, pd.limit)
-        self.torques_nm = np.empty((n_ticks + 1, len(pd.kp)))
+    def __init__(self, joint_pd: JointPD, n_ticks: int) -> None:
+        super().__init__(joint_pd.kp, joint_pd.kd, joint_pd.limit)
+        self.torques_nm = np.empty((n_ticks, len(joint_pd.kp)))  # a trial steps at most n_ticks
         self.ticks = 0
 
     def torques(self, command: JointCommand, state: ModelState) -> np.ndarray:
@@ -219,12 +223,12 @@ def _bench_controller(
         progress(f"trial {name}")
     hook = _recorder(problems, record_every) if name == "hqp_cam" else None
     trial = Trial(cfg, inspect=hook)
-    pd = trial.pd = RecordingPD(trial.pd, trial.n_ticks)
+    recording = trial.pd = RecordingPD(trial.pd, trial.n_ticks)
     result = trial.run().result()
     if progress is not None:
         progress(f"physics only, {result.ticks} steps; the trial's physics replayed")
     physics = physics_only_s(cfg, result.ticks)
-    replay = physics_replay_s(trial, pd.torques_nm[: pd.ticks])
+    replay = physics_replay_s(trial, recording.torques_nm[: recording.ticks])
     if progress is not None:
         progress(f"stages alone, {ALONE_REPEATS} calls each")
     return {**_controller_row(name, result, physics, replay), **stages_alone_us(cfg)}

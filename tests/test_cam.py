@@ -133,11 +133,11 @@ def test_the_position_bounds_keep_q_cmd_inside_the_soft_ranges(robot):
     cmd = JointCommand.zeros(robot.joints.n)
     for _ in range(4000):  # 2 s of a large constant h_des: the joints run into their ranges
         upper.update(state, np.array([0.0, -15.0]), cmd)
-    assert np.all(upper.q_cmd >= upper.parts["velocity_limit"].q_min_rad - 1e-6)
-    assert np.all(upper.q_cmd <= upper.parts["velocity_limit"].q_max_rad + 1e-6)
+    assert np.all(upper.q_cmd >= upper.part("velocity_limit").q_min_rad - 1e-6)
+    assert np.all(upper.q_cmd <= upper.part("velocity_limit").q_max_rad + 1e-6)
     assert np.any(
-        np.isclose(upper.q_cmd, upper.parts["velocity_limit"].q_min_rad, atol=1e-3)
-        | np.isclose(upper.q_cmd, upper.parts["velocity_limit"].q_max_rad, atol=1e-3)
+        np.isclose(upper.q_cmd, upper.part("velocity_limit").q_min_rad, atol=1e-3)
+        | np.isclose(upper.q_cmd, upper.part("velocity_limit").q_max_rad, atol=1e-3)
     )
 
 
@@ -148,7 +148,7 @@ def test_with_small_h_des_the_hqp_returns_to_the_initial_pose(robot):
     for _ in range(8000):  # 4 s
         upper.update(state, np.zeros(2), cmd)
     np.testing.assert_allclose(
-        upper.q_cmd, upper.parts["pose_return"].q_init_rad, atol=math.radians(1.0)
+        upper.q_cmd, upper.part("pose_return").q_init_rad, atol=math.radians(1.0)
     )
 
 
@@ -186,15 +186,15 @@ def test_the_authors_a_cam_is_larger_in_the_waist_pitch_column_as_the_fact_sheet
     upper.update(state, h_des, command)
     authors.update(state, h_des, command)
     waist = list(CAM_JOINTS).index("Waist2_Joint")
-    assert upper.parts["cam"].a_cam[1, waist] == pytest.approx(4.31, abs=0.01)  # exact CMM
-    assert authors.parts["cam"].a_cam[1, waist] == pytest.approx(
+    assert upper.part("cam").a_cam[1, waist] == pytest.approx(4.31, abs=0.01)  # exact CMM
+    assert authors.part("cam").a_cam[1, waist] == pytest.approx(
         4.50, abs=0.01
     )  # fact sheet: 4.50 vs 4.31
     carries = (
-        np.abs(upper.parts["cam"].a_cam[1]) > 1e-3
+        np.abs(upper.part("cam").a_cam[1]) > 1e-3
     )  # every column but waist roll's, which is ~0 in y
     np.testing.assert_allclose(
-        authors.parts["cam"].a_cam[1, carries] / upper.parts["cam"].a_cam[1, carries],
+        authors.part("cam").a_cam[1, carries] / upper.part("cam").a_cam[1, carries],
         1.045,
         atol=0.002,
     )
@@ -224,7 +224,7 @@ def test_each_part_computes_the_papers_formula_from_the_tick(robot, rng):
 
     upper, state = make_upper(robot, hqp_cam)
     p = upper.params
-    parts = upper.parts
+    part = upper.part
     cam_joints = robot.joints.index(list(CAM_JOINTS))
     q_init = state.q_rad[cam_joints]  # make_upper's initial pose, read back by the sensors
     lo = np.radians([p.soft_ranges_deg[n][0] for n in CAM_JOINTS])
@@ -234,28 +234,26 @@ def test_each_part_computes_the_papers_formula_from_the_tick(robot, rng):
         q_cmd = q_init + rng.normal(scale=0.5, size=len(q_init))
         h_des = rng.normal(size=2)
         tick = CamTick(state, h_des, q_cmd)
-        cam = parts["cam"].compute(tick)
+        cam = part("cam").compute(tick)
         a_cam = state.cmm[3:5][:, robot.joints.pin_v[cam_joints]]
         np.testing.assert_array_equal(cam.A, a_cam)
         np.testing.assert_array_equal(cam.b, h_des)
         assert (cam.weight, cam.tolerance) == (p.w_cam, 0.0)
-        ret = parts["pose_return"].compute(tick)
+        ret = part("pose_return").compute(tick)
         np.testing.assert_allclose(ret.b, p.k_init_per_s * (q_init - q_cmd), rtol=1e-15)
         assert ret.A is None and ret.weight == p.w_init
-        limit = parts["velocity_limit"].compute(tick)
+        limit = part("velocity_limit").compute(tick)
         v = p.velocity_limit_rad_s
         np.testing.assert_allclose(limit.lb, np.clip(p.k_q_per_s * (lo - q_cmd), -v, v))
         np.testing.assert_allclose(limit.ub, np.clip(p.k_q_per_s * (hi - q_cmd), -v, v))
-        posture = parts["posture"].compute(tick)
+        posture = part("posture").compute(tick)
         assert posture.tolerance is None and not posture.b.any() and posture.weight == p.w_q
 
 
-def test_a_part_that_no_level_lists_is_not_computed(robot):
-    class Unlisted:
-        def compute(self, tick):
-            raise AssertionError("hqp_cam lists no hand task")
-
+def test_a_part_that_no_level_lists_is_neither_built_nor_computed(robot):
     upper, state = make_upper(robot, hqp_cam)
-    upper.parts["hand_hold"] = Unlisted()
     upper.update(state, np.array([0.5, -5.0]), JointCommand.zeros(robot.joints.n))
     assert np.abs(upper.cam_cmd - [0.5, -5.0]).max() < 0.01
+    assert set(upper.parts) == {"cam", "posture", "velocity_limit", "pose_return"}
+    with pytest.raises(KeyError, match="no CAM part 'hands'; parts: cam, "):
+        upper.part("hands")

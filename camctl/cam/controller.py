@@ -1,10 +1,10 @@
 """The CAM upper body: a stack of QP levels over the 8 CAM joints, laid out by a variant.
 
-Every tick each part (``camctl.cam.tasks``: the CAM task, the pose return, the posture
-regulariser, the velocity limit) computes its task or limit from the ``CamTick``; the variant's
-level builder (``camctl.controllers.qp_cam``: eq. 12; ``hqp_cam``: eqs. 13-14) lists them in
-levels; the stack is solved with the configured backend; q_cmd += q_dot* dt; q_cmd and q_dot* go
-to the upper-body PD.
+Every tick the variant's level builder (``camctl.controllers.qp_cam``: eq. 12; ``hqp_cam``:
+eqs. 13-14) lists parts (``camctl.cam.tasks``: the CAM task, the pose return, the posture
+regulariser, the velocity limit, the hand task) in levels, each part built when first listed and
+computing its task or limit from the ``CamTick`` when asked; the stack is solved with the
+configured backend; q_cmd += q_dot* dt; q_cmd and q_dot* go to the upper-body PD.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from camctl.cam.params import CamParams
+from camctl.cam.params import CamParams, soft_limits_rad
 from camctl.cam.tasks import CamPart, CamSetup, CamTick
 from camctl.cam.tasks.registry import PARTS
 from camctl.errors import ConfigError
@@ -35,17 +35,17 @@ class CamParts:
     lists costs nothing.
     """
 
-    __slots__ = ("_items", "_parts", "_tick")
+    __slots__ = ("_items", "_part", "_tick")
 
-    def __init__(self, parts: dict[str, CamPart], tick: CamTick) -> None:
-        self._parts, self._tick = parts, tick
+    def __init__(self, part: Callable[[str], CamPart], tick: CamTick) -> None:
+        self._part, self._tick = part, tick
         self._items: dict[str, Item] = {}
 
     def _item(self, name: str) -> Item:
         """The part called ``name``, computed for this tick once."""
         item = self._items.get(name)
         if item is None:
-            item = self._items[name] = self._parts[name].compute(self._tick)
+            item = self._items[name] = self._part(name).compute(self._tick)
         return item
 
     def task(self, name: str) -> Task:
@@ -113,7 +113,10 @@ class CamUpperBody:
             q_init_rad[self.idx].copy(),
             q_init_rad.copy(),
         )
-        self.parts = {name: make(setup) for name, make in PARTS.items()}
+        soft_limits_rad(params)  # a soft range missing or reversed is refused here
+        self._setup = setup
+        self.parts: dict[str, CamPart] = {}
+        """The parts built so far, by ``PARTS`` name (``part``)."""
         self.q_cmd = setup.q_init_rad.copy()
         self.qd_cmd = np.zeros(len(self.idx))
         self.cam_cmd = np.zeros(2)
@@ -127,11 +130,26 @@ class CamUpperBody:
         """Called with the levels before each solve when set (benchmarks record the QPs). Their
         arrays are rewritten in place every tick: a recorder that keeps them copies them."""
 
+    def part(self, name: str) -> CamPart:
+        """The part called ``name``, built when first asked for.
+
+        A part that no level lists costs nothing, not even its setup.
+
+        Raises:
+            KeyError: No part of ``PARTS`` has this name.
+        """
+        part = self.parts.get(name)
+        if part is None:
+            if name not in PARTS:
+                raise KeyError(f"no CAM part '{name}'; parts: {', '.join(PARTS)}")
+            part = self.parts[name] = PARTS[name](self._setup)
+        return part
+
     def update(self, state: ModelState, h_des_nms: np.ndarray, command: JointCommand) -> None:
         """Solve this tick's QP or HQP and write q_cmd, q_dot* into the command."""
         self.h_des[:] = h_des_nms
         tick = CamTick(state, self.h_des, self.q_cmd)
-        parts = CamParts(self.parts, tick)
+        parts = CamParts(self.part, tick)
         levels = self.levels(parts, self.params)
         self.tolerance = _tolerance_of(parts.task("cam"), levels)
         if self.recorder is not None:
