@@ -7,7 +7,7 @@ import pytest
 import yaml
 
 from camctl.config import load_config, to_yaml
-from camctl.report.atlas import atlas_frame, polar_figure
+from camctl.report.atlas import atlas_frame, gain_figure, polar_figure, same_push_grid
 from camctl.report.build import build_report
 from camctl.robot.model import load_robot
 from camctl.sweep.runner import grid
@@ -19,23 +19,21 @@ AXES = {
     "push.phase": [0.1, 0.97273],
     "push.azimuth_deg": [0, 90, 180, 270],
 }
-GAIN = {"zmp_only": 1.0, "qp_cam": 1.05, "hqp_cam": 1.1}
+GAIN = {"zmp_only": 1.0, "qp_cam": 1.05, "hqp_cam": 1.1, "busy_arms": 1.06}
 
 
 def _zmp_force_n(phase: float, azimuth: float) -> float:
     return 200.0 + azimuth / 2 + 100.0 * phase
 
 
-@pytest.fixture(scope="module")
-def atlas(tmp_path_factory):
+def write_atlas(folder, axes, overrides=()):
     """A sweep folder as camctl sweep writes it for a small atlas, with made-up thresholds."""
-    folder = tmp_path_factory.mktemp("atlas")
-    base = to_yaml(load_config([]))
+    base = to_yaml(load_config(list(overrides)))
     (folder / "config.yaml").write_text(
-        base + "\n# axes\n" + yaml.safe_dump({"axes": AXES}, sort_keys=False)
+        base + "\n# axes\n" + yaml.safe_dump({"axes": axes}, sort_keys=False)
     )
     rows, trials = [], []
-    for cell in grid(AXES):
+    for cell in grid(axes):
         v = dict(cell.values)
         force = 2.0 * round(
             GAIN[v["controller"]] * _zmp_force_n(v["push.phase"], v["push.azimuth_deg"]) / 2.0
@@ -59,6 +57,11 @@ def atlas(tmp_path_factory):
         folder / "trials.csv", index=False
     )
     return folder
+
+
+@pytest.fixture(scope="module")
+def atlas(tmp_path_factory):
+    return write_atlas(tmp_path_factory.mktemp("atlas"), AXES)
 
 
 def test_the_atlas_frame_gives_onsets_gains_and_impulse_per_kg(atlas):
@@ -102,3 +105,34 @@ def test_the_report_of_an_atlas_writes_its_figures_and_table(atlas, tmp_path):
             f"{r['max_force_n']:.0f} ({r['max_impulse_nskg']:.3f}) "
             f"({r['over_zmp_only_pct']:+.1f} %)" in text
         )
+
+
+def test_atlases_of_the_same_pushes_are_drawn_as_one(atlas, tmp_path):
+    for name in ("busy", "other", "feet"):
+        (tmp_path / name).mkdir()
+    busy_axes = {**AXES, "controller": ["busy_arms"]}
+    busy = write_atlas(tmp_path / "busy", busy_axes, ["sweep.resolution=1"])
+    other = write_atlas(tmp_path / "other", {**AXES, "push.azimuth_deg": [0, 180]})
+    feet = write_atlas(tmp_path / "feet", busy_axes, ["robot.foot_scale=0.7"])
+    assert same_push_grid(atlas, busy)  # the search's settings may differ
+    assert not same_push_grid(atlas, other) and not same_push_grid(atlas, feet)
+
+    df = atlas_frame(atlas, busy)
+    busy_rows = df[df["controller"] == "busy_arms"]
+    assert len(busy_rows) == 8 and busy_rows["over_zmp_only_pct"].between(5.0, 7.0).all()
+    fig = polar_figure(df)
+    for ax in fig.axes:
+        assert len([line for line in ax.get_lines() if len(line.get_xdata()) == 5]) == 4
+    stars = [line for line in fig.axes[1].get_lines() if line.get_marker() == "*"]
+    assert len(stars) == 4  # Table I's three controllers and the legend's; none for busy_arms
+    assert [ax.get_title() for ax in gain_figure(df).axes[:3]] == [
+        "qp_cam over zmp_only (%)",
+        "hqp_cam over zmp_only (%)",
+        "busy_arms over zmp_only (%)",
+    ]
+    out = tmp_path / "report"
+    build_report([atlas, busy, other], out)
+    text = (out / "report.md").read_text()
+    assert f"## Push atlas `{atlas}` + `{busy}`" in text and "busy_arms N (N s/kg)" in text
+    assert f"## Push atlas `{other}`" in text  # another grid: its own section
+    assert set(pd.read_csv(out / "atlas.csv")["controller"]) == set(GAIN)

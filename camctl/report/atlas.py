@@ -28,7 +28,8 @@ from camctl.walking.plan import in_place_plan
 AZIMUTH = "push.azimuth_deg"
 ONSETS = ("push.phase", "push.start_s")
 """Axes an atlas's onset may be given on, in order of preference."""
-CONTROLLERS = ("zmp_only", "qp_cam", "hqp_cam")
+BASELINE = "zmp_only"
+"""The controller each cell's gain is taken over."""
 PAPER_AZIMUTH_DEG = 180.0
 PAPER_ONSET_S = 7.5
 
@@ -40,6 +41,28 @@ def is_atlas(table: pd.DataFrame) -> bool:
         and table[AZIMUTH].nunique() >= 2
         and any(axis in table.columns for axis in ONSETS)
     )
+
+
+def controllers_of(table: pd.DataFrame) -> list[str]:
+    """The controllers of an atlas table: the baseline first, then the others in table order."""
+    present = list(dict.fromkeys(table["controller"]))
+    return sorted(present, key=lambda c: c != BASELINE)
+
+
+def same_push_grid(a: Path, b: Path) -> bool:
+    """Whether two atlas folders searched the same pushes on the same configuration.
+
+    Everything but the controllers and the search's settings (``sweep.*``) equal: the two can
+    be drawn as one atlas.
+    """
+    (base_a, axes_a), (base_b, axes_b) = _sweep_config(a), _sweep_config(b)
+
+    def pushed(base: dict, axes: dict[str, list]) -> tuple[dict, dict[str, list]]:
+        """The configuration and axes without the controllers and the search's settings."""
+        kept = {k: v for k, v in base.items() if k not in ("controller", "sweep")}
+        return kept, {k: v for k, v in axes.items() if k != "controller"}
+
+    return pushed(base_a, axes_a) == pushed(base_b, axes_b)
 
 
 def _onset_axis(table: pd.DataFrame) -> str:
@@ -76,32 +99,39 @@ def _support_at(onset_s: np.ndarray, walking: dict) -> list[str]:
     ]
 
 
-def atlas_frame(folder: Path) -> pd.DataFrame:
-    """The atlas table: one row per cell with its onset, max force, impulse and CAM gain.
+def atlas_frame(*folders: Path) -> pd.DataFrame:
+    """The atlas table of one or more folders of the same push grid (``same_push_grid``).
 
-    Columns added to table.csv's: ``onset_s``, ``onset_support`` (single or double support
-    at the onset, from the walking timing), ``max_impulse_ns`` (at the max survived force),
-    ``max_impulse_nskg`` (over the model's mass), ``over_zmp_only_pct`` (the cell's max force
-    over zmp_only's at the same azimuth and onset).
+    One row per cell with its onset, max force, impulse and CAM gain. Columns added to
+    table.csv's: ``onset_s``, ``onset_support`` (single or double support at the onset, from
+    the walking timing), ``max_impulse_ns`` (at the max survived force), ``max_impulse_nskg``
+    (over the model's mass), ``over_zmp_only_pct`` (the cell's max force over zmp_only's at the
+    same azimuth and onset, from whichever folder has it).
     """
+    df = pd.concat([_folder_frame(folder) for folder in folders], ignore_index=True)
+    onset = _onset_axis(df)
+    base = df[df["controller"] == BASELINE].set_index([onset, AZIMUTH])["max_force_n"]
+    keys = list(zip(df[onset], df[AZIMUTH], strict=True))
+    df["over_zmp_only_pct"] = [
+        100.0 * (f / base[k] - 1.0) if k in base.index else math.nan
+        for f, k in zip(df["max_force_n"], keys, strict=True)
+    ]
+    return df
+
+
+def _folder_frame(folder: Path) -> pd.DataFrame:
+    """One atlas folder's table.csv with the onset, support and impulse columns."""
     from camctl.robot.model import load_robot
     from camctl.robot.params import RobotConfig
 
     df = pd.read_csv(folder / "table.csv")
     config, axes = _sweep_config(folder)
-    onset = _onset_axis(df)
     df["onset_s"] = _onset_s(folder, axes).round(4)
     df["onset_support"] = _support_at(df["onset_s"].to_numpy(), config["walking"])
     df["max_impulse_ns"] = df["push_impulse_ns"]
     df["max_impulse_nskg"] = (
         df["max_impulse_ns"] / load_robot(RobotConfig(**config["robot"])).mass_kg
     )
-    base = df[df["controller"] == "zmp_only"].set_index([onset, AZIMUTH])["max_force_n"]
-    keys = list(zip(df[onset], df[AZIMUTH], strict=True))
-    df["over_zmp_only_pct"] = [
-        100.0 * (f / base[k] - 1.0) if k in base.index else math.nan
-        for f, k in zip(df["max_force_n"], keys, strict=True)
-    ]
     return df
 
 
@@ -123,7 +153,7 @@ def polar_figure(df: pd.DataFrame) -> Figure:
         for i, onset in enumerate(onsets):
             ax = cast(PolarAxes, fig.add_subplot(rows, cols, i + 1, projection="polar"))
             ax.set_theta_zero_location("N")  # +x forward up, counter-clockwise: +y left
-            for controller in [c for c in CONTROLLERS if c in set(df["controller"])]:
+            for controller in controllers_of(df):
                 cell = df[(df[axis] == onset) & (df["controller"] == controller)]
                 cell = cell.sort_values(AZIMUTH)
                 theta = np.radians(cell[AZIMUTH].to_numpy(dtype=float))
@@ -133,14 +163,16 @@ def polar_figure(df: pd.DataFrame) -> Figure:
                     np.append(force, force[:1]),
                     "o-",
                     ms=3,
-                    color=COLORS[controller],
+                    color=COLORS.get(controller),
                     label=controller,
                 )
             seconds = float(df.loc[df[axis] == onset, "onset_s"].iloc[0])
             if math.isclose(seconds, PAPER_ONSET_S, abs_tol=1e-3):
-                for controller in CONTROLLERS:
-                    paper = PAPER_TABLE_I_N[(controller, 1.0)]
-                    ax.plot(math.pi, paper, "*", ms=9, color=COLORS[controller], mec="black")
+                for controller in controllers_of(df):
+                    paper = PAPER_TABLE_I_N.get((controller, 1.0))
+                    if paper is not None:
+                        color = COLORS.get(controller)
+                        ax.plot(math.pi, paper, "*", ms=9, color=color, mec="black")
                 ax.plot([], [], "*", color="white", mec="black", label="paper, Table I")
             ax.set_ylim(0.0, r_max)
             ax.set_thetagrids(range(0, 360, 45), ["+x", "", "+y", "", "-x", "", "-y", ""])
@@ -163,7 +195,7 @@ def polar_figure(df: pd.DataFrame) -> Figure:
 def gain_figure(df: pd.DataFrame) -> Figure:
     """Heat maps of each CAM controller's gain over zmp_only (%) over azimuth x onset."""
     axis = _onset_axis(df)
-    cam = [c for c in CONTROLLERS[1:] if c in set(df["controller"])]
+    cam = [c for c in controllers_of(df) if c != BASELINE]
     grids = [
         df[df["controller"] == c].pivot_table(
             index=axis, columns=AZIMUTH, values="over_zmp_only_pct"
@@ -211,7 +243,7 @@ def _is_paper_onset(df: pd.DataFrame, onset: object) -> bool:
 def atlas_markdown(df: pd.DataFrame) -> str:
     """The atlas table in N and N s/kg, one row per (onset, azimuth), a column per controller."""
     axis = _onset_axis(df)
-    present = [c for c in CONTROLLERS if c in set(df["controller"])]
+    present = controllers_of(df)
     rows = []
     for (onset, azimuth), cell in df.groupby([axis, AZIMUTH], sort=False):
         by = cell.set_index("controller")
@@ -221,7 +253,7 @@ def atlas_markdown(df: pd.DataFrame) -> str:
         }
         for c in present:
             r = by.loc[c]
-            gain = "" if c == "zmp_only" else f" ({r['over_zmp_only_pct']:+.1f} %)"
+            gain = "" if c == BASELINE else f" ({r['over_zmp_only_pct']:+.1f} %)"
             flag = "" if bool(r["monotone"]) else " non-monotone"
             row[f"{c} N (N s/kg)"] = (
                 f"{r['max_force_n']:.0f} ({r['max_impulse_nskg']:.3f}){gain}{flag}"

@@ -9,7 +9,14 @@ from pathlib import Path
 import pandas as pd
 
 from camctl.gl import offscreen_problem
-from camctl.report.atlas import atlas_frame, atlas_markdown, gain_figure, is_atlas, polar_figure
+from camctl.report.atlas import (
+    atlas_frame,
+    atlas_markdown,
+    gain_figure,
+    is_atlas,
+    polar_figure,
+    same_push_grid,
+)
 from camctl.report.factors import factor_figure, factor_markdown, factor_table
 from camctl.report.figures import ablation_figure, cam_and_cp_figure, save, table_figure
 from camctl.report.folders import PushScenario, Run, find_folders
@@ -79,15 +86,19 @@ def _factor_section(
     return [f"![]({prefix}factors.png)", "", text.replace("# Factor", "## Factor", 1), ""]
 
 
-def _atlas_section(folder: Path, out: Path, suffix: str, written: list[Path]) -> list[str]:
-    """An atlas's polar plots, gain heat map and table (atlas.csv); the report.md lines."""
-    df = atlas_frame(folder)
+def _atlas_section(folders: list[Path], out: Path, suffix: str, written: list[Path]) -> list[str]:
+    """An atlas's polar plots, gain heat map and table (atlas.csv); the report.md lines.
+
+    ``folders`` share their push grid (``same_push_grid``): their controllers are drawn as one
+    atlas.
+    """
+    df = atlas_frame(*folders)
     df.to_csv(out / f"atlas{suffix}.csv", index=False)
     written.append(out / f"atlas{suffix}.csv")
     written += save(polar_figure(df), out, f"atlas_polar{suffix}")
     written += save(gain_figure(df), out, f"atlas_gain{suffix}")
     return [
-        f"## Push atlas `{folder}`",
+        "## Push atlas " + " + ".join(f"`{folder}`" for folder in folders),
         "",
         f"![](atlas_polar{suffix}.png)",
         "",
@@ -212,8 +223,15 @@ def _sweeps_sections(sweeps: list[Path], out: Path, written: list[Path]) -> list
     """The atlases, then the factor studies, then the other sweeps; the report.md lines."""
     md: list[str] = []
     atlases = [f for f in sweeps if is_atlas(pd.read_csv(f / "table.csv"))]
-    for i, folder in enumerate(atlases):
-        md += _atlas_section(folder, out, "" if i == 0 else f"_{i}", written)
+    groups: list[list[Path]] = []
+    for folder in atlases:  # atlases of the same pushes are drawn together
+        group = next((g for g in groups if same_push_grid(g[0], folder)), None)
+        if group is None:
+            groups.append([folder])
+        else:
+            group.append(folder)
+    for i, group in enumerate(groups):
+        md += _atlas_section(group, out, "" if i == 0 else f"_{i}", written)
     sweeps = [f for f in sweeps if f not in atlases]
     studies = _studies(sweeps)
     for parent, rows in studies.items():

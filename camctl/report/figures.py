@@ -15,7 +15,13 @@ from matplotlib.figure import Figure
 
 from camctl.report.folders import Run
 
-COLORS = {"hqp_cam": "#d62728", "qp_cam": "#1f77b4", "zmp_only": "#2ca02c", "reference": "black"}
+COLORS = {
+    "hqp_cam": "#d62728",
+    "qp_cam": "#1f77b4",
+    "zmp_only": "#2ca02c",
+    "busy_arms": "#9467bd",
+    "reference": "black",
+}
 STYLE: dict[Any, Any] = {
     "figure.dpi": 120,
     "axes.grid": True,
