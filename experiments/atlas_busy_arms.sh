@@ -9,4 +9,5 @@ start=$(date +%s)
 camctl sweep sweep=atlas --out "$out" --jobs "$jobs" \
   --axis controller=busy_arms --axis push.step=3 --axis push.phase=0.1,0.29,0.5,0.97273 \
   --axis push.azimuth_deg=0,45,90,135,180,225,270,315
-echo "atlas_busy_arms: $(( $(date +%s) - start )) s -> $out"
+camctl report reports/atlas "$out" --out "$out"
+echo "atlas_busy_arms: $(( $(date +%s) - start )) s -> $out/report.md"
