@@ -116,6 +116,7 @@ def test_atlases_of_the_same_pushes_are_drawn_as_one(atlas, tmp_path):
     feet = write_atlas(tmp_path / "feet", busy_axes, ["robot.foot_scale=0.7"])
     assert same_push_grid(atlas, busy)  # the search's settings may differ
     assert not same_push_grid(atlas, other) and not same_push_grid(atlas, feet)
+    assert not same_push_grid(atlas, atlas)  # the same controllers twice: not one atlas
 
     df = atlas_frame(atlas, busy)
     busy_rows = df[df["controller"] == "busy_arms"]

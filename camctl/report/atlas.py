@@ -50,10 +50,11 @@ def controllers_of(table: pd.DataFrame) -> list[str]:
 
 
 def same_push_grid(a: Path, b: Path) -> bool:
-    """Whether two atlas folders searched the same pushes on the same configuration.
+    """Whether two atlas folders can be drawn as one atlas.
 
-    Everything but the controllers and the search's settings (``sweep.*``) equal: the two can
-    be drawn as one atlas.
+    They searched the same pushes on the same configuration for different controllers:
+    everything but the controllers and the search's settings (``sweep.*``) equal, and no
+    controller in both.
     """
     (base_a, axes_a), (base_b, axes_b) = _sweep_config(a), _sweep_config(b)
 
@@ -62,7 +63,8 @@ def same_push_grid(a: Path, b: Path) -> bool:
         kept = {k: v for k, v in base.items() if k not in ("controller", "sweep")}
         return kept, {k: v for k, v in axes.items() if k != "controller"}
 
-    return pushed(base_a, axes_a) == pushed(base_b, axes_b)
+    disjoint = not set(axes_a.get("controller", [])) & set(axes_b.get("controller", []))
+    return disjoint and pushed(base_a, axes_a) == pushed(base_b, axes_b)
 
 
 def _onset_axis(table: pd.DataFrame) -> str:
