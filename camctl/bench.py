@@ -276,6 +276,8 @@ def bench(
         _bench_controller(name, overrides, problems, record_every, progress) for name in controllers
     ]
     backends = []
+    if not problems and progress is not None:
+        progress("no QP latency table: it replays the QPs of hqp_cam, not among the controllers")
     for backend in [b for b in BACKENDS if b in INSTALLED]:
         if not problems:
             break

@@ -137,3 +137,14 @@ def test_atlases_of_the_same_pushes_are_drawn_as_one(atlas, tmp_path):
     assert f"## Push atlas `{atlas}` + `{busy}`" in text and "busy_arms N (N s/kg)" in text
     assert f"## Push atlas `{other}`" in text  # another grid: its own section
     assert set(pd.read_csv(out / "atlas.csv")["controller"]) == set(GAIN)
+
+
+def test_an_atlas_without_zmp_only_is_reported_without_gains(tmp_path):
+    (tmp_path / "busy").mkdir()
+    busy = write_atlas(tmp_path / "busy", {**AXES, "controller": ["busy_arms"]})
+    written = build_report([busy], tmp_path / "report")
+    names = {p.name for p in written}
+    assert {"atlas.csv", "atlas_polar.png", "report.md"} <= names and "atlas_gain.png" not in names
+    text = (tmp_path / "report" / "report.md").read_text()
+    assert "No gain maps: none of these folders holds zmp_only's atlas" in text
+    assert "nan" not in text

@@ -203,18 +203,21 @@ def test_the_authors_a_cam_is_larger_in_the_waist_pitch_column_as_the_fact_sheet
 def test_a_new_variant_is_a_level_builder_as_the_readme_shows(robot):
     """The README's HQP-CAM without the posture regulariser: a function, nothing else."""
 
+    from camctl.cam.tolerance import relaxed_cam
+
     def levels(parts, params):
-        cam = parts.task("cam").relaxed(params.eps_max_nms)
+        cam = relaxed_cam(parts.task("cam"), params)  # the tolerance eps(|h_des|) of eq. 14
         return [[cam, parts.limit("velocity_limit")], [parts.task("pose_return")]]
 
     variant = type("Variant", (), {"levels": staticmethod(levels)})
     upper, state = make_upper(robot, variant)
-    h_des = np.array([0.5, -5.0])
+    h_des = np.array([0.3, -1.5])
     upper.update(state, h_des, JointCommand.zeros(robot.joints.n))
     # Level 2 (the pose return) moves the CAM by at most the tolerance this builder gave.
-    assert upper.tolerance == upper.params.eps_max_nms == 0.4
-    assert np.all(np.abs(upper.cam_cmd - h_des) <= 0.4 + 1e-9)
-    assert np.abs(upper.cam_cmd - h_des).max() > 0.1  # and it does use it
+    eps = cam_tolerance(float(np.hypot(*h_des)), 0.4, 1.0, 3.0)
+    assert 0.1 < eps < 0.4 and upper.tolerance == pytest.approx(eps)
+    assert np.all(np.abs(upper.cam_cmd - h_des) <= eps + 1e-6)
+    assert np.abs(upper.cam_cmd - h_des).max() > 0.05  # and it does use it
 
 
 def test_each_part_computes_the_papers_formula_from_the_tick(robot, rng):

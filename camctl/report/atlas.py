@@ -255,7 +255,8 @@ def atlas_markdown(df: pd.DataFrame) -> str:
         }
         for c in present:
             r = by.loc[c]
-            gain = "" if c == BASELINE else f" ({r['over_zmp_only_pct']:+.1f} %)"
+            pct = r["over_zmp_only_pct"]
+            gain = f" ({pct:+.1f} %)" if c != BASELINE and math.isfinite(pct) else ""
             flag = "" if bool(r["monotone"]) else " non-monotone"
             row[f"{c} N (N s/kg)"] = (
                 f"{r['max_force_n']:.0f} ({r['max_impulse_nskg']:.3f}){gain}{flag}"

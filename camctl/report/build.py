@@ -96,14 +96,15 @@ def _atlas_section(folders: list[Path], out: Path, suffix: str, written: list[Pa
     df.to_csv(out / f"atlas{suffix}.csv", index=False)
     written.append(out / f"atlas{suffix}.csv")
     written += save(polar_figure(df), out, f"atlas_polar{suffix}")
-    written += save(gain_figure(df), out, f"atlas_gain{suffix}")
+    md = ["## Push atlas " + " + ".join(f"`{folder}`" for folder in folders), ""]
+    md += [f"![](atlas_polar{suffix}.png)", ""]
+    if df["over_zmp_only_pct"].notna().any():
+        written += save(gain_figure(df), out, f"atlas_gain{suffix}")
+        md += [f"![](atlas_gain{suffix}.png)", ""]
+    else:
+        md += ["No gain maps: none of these folders holds zmp_only's atlas of the same pushes.", ""]
     return [
-        "## Push atlas " + " + ".join(f"`{folder}`" for folder in folders),
-        "",
-        f"![](atlas_polar{suffix}.png)",
-        "",
-        f"![](atlas_gain{suffix}.png)",
-        "",
+        *md,
         "Max withstood force (N), its impulse over the model's mass (N s/kg) and the gain over "
         "zmp_only at the same direction and onset:",
         "",
