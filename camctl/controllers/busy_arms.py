@@ -10,7 +10,6 @@ Not in the paper.
 
 from __future__ import annotations
 
-import dataclasses
 from functools import partial
 
 from camctl.cam.controller import CamParts
@@ -27,7 +26,7 @@ leave the level's Hessian singular but for the stack's 1e-12 regularisation (con
 
 def levels(parts: CamParts, params: CamParams) -> list[list[Item]]:
     """Three levels: the hands, then CAM with the regulariser, then the pose return."""
-    damping = dataclasses.replace(parts.task("posture"), weight=HAND_LEVEL_DAMPING)
+    damping = parts.task("posture").weighted(HAND_LEVEL_DAMPING)
     return [
         [parts.task("hand_hold"), damping, parts.limit("velocity_limit")],
         [relaxed_cam(parts.task("cam"), params), parts.task("posture")],

@@ -62,6 +62,10 @@ class Task:
         """The same task (arrays shared) with another tolerance."""
         return Task(self.A, self.b, self.weight, tolerance)
 
+    def weighted(self, weight: float) -> Task:
+        """The same task (arrays shared) with another weight."""
+        return Task(self.A, self.b, weight, self.tolerance)
+
 
 @dataclass(frozen=True, slots=True)
 class Bounds:
