@@ -5,6 +5,12 @@ first written before the loop's speed work and re-recorded once since, when Algo
 limit took the authors' form (``balance.cmp.damping_limit=mirrored`` still gives the first
 trace to 2e-10). Regenerate it only when a change of results is intended, and say so in the
 commit.
+
+The tolerance is relative 1e-7: the trace was recorded on an Intel machine, and on an AMD EPYC
+(AVX2, no AVX-512) the same code and package versions give the vertical foot forces at
+touchdowns 2.3e-8 apart in relative terms (1.9e-7 N; every other column within 1e-9): the
+contact solver's floating point, not a change of results. A change of a gain by one part in
+a million already moves the trace by more than that.
 """
 
 from pathlib import Path
@@ -33,6 +39,6 @@ def test_the_loop_reproduces_the_golden_trace(solver):
     ts = run_trial(load_config([*OVERRIDES, f"solver={solver}"])).timeseries[golden.columns]
     assert len(ts) == len(golden)
     np.testing.assert_allclose(
-        ts.to_numpy(), golden.to_numpy(), rtol=1e-9, atol=1e-9, equal_nan=True
+        ts.to_numpy(), golden.to_numpy(), rtol=1e-7, atol=1e-9, equal_nan=True
     )
     assert golden["cam_cmd_y_nms"].min() < -1.0  # the trace does exercise the HQP
