@@ -24,8 +24,8 @@ from camctl.walking.pattern import DOUBLE_SUPPORT, WalkingParams, WalkingPattern
 from camctl.walking.support_frame import PlanFrame, SupportFrame
 
 if TYPE_CHECKING:
+    from camctl.balance.params import BalanceConfig
     from camctl.config import CamctlConfig
-    from camctl.schema import BalanceConfig
 
 
 class UpperBody(Protocol):

@@ -21,7 +21,7 @@ from camctl.walking.pattern import WalkingPattern
 from camctl.walking.support_frame import PlanFrame
 
 if TYPE_CHECKING:
-    from camctl.schema import BalanceConfig
+    from camctl.balance.params import BalanceConfig
 
 
 class BalanceStep:

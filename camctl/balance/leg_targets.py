@@ -23,7 +23,7 @@ from camctl.walking.support_frame import PlanFrame
 from camctl.walking.swing import smoothstep
 
 if TYPE_CHECKING:
-    from camctl.schema import BalanceConfig
+    from camctl.balance.params import BalanceConfig
 
 PELVIS_PITCH_LIMIT_RAD = math.radians(5.0)
 """Clip of the integrated pelvis pitch target."""
