@@ -7,7 +7,9 @@ becomes one ``ConfigError`` naming the key and what is allowed.
 
 from __future__ import annotations
 
+import copy
 import dataclasses
+import functools
 import types
 import typing
 from pathlib import Path
@@ -95,9 +97,10 @@ def _writable_schema() -> DictConfig:
 ConfigStore.instance().store(name="camctl_schema", node=_writable_schema())
 
 
-def group_options(group: str) -> list[str]:
+@functools.cache
+def group_options(group: str) -> tuple[str, ...]:
     """The option names of a config group (its YAML files without the suffix)."""
-    return sorted(p.stem for p in (CONF_DIR / group).glob("*.yaml"))
+    return tuple(sorted(p.stem for p in (CONF_DIR / group).glob("*.yaml")))
 
 
 def _schema_type(key: str) -> Any:
@@ -154,15 +157,17 @@ TOP_KEYS = tuple(f.name for f in dataclasses.fields(CamctlConfig))
 def parse_overrides(overrides: list[str] | tuple[str, ...]) -> list[Override]:
     """Parse the overrides with Hydra's parser and refuse what composition would get wrong.
 
-    Refused: a malformed override, adding or deleting keys, an unknown top-level key, and a
-    bool key set to anything but true or false (OmegaConf reads 2 as true). A key given twice
+    Refused: a malformed override, adding or deleting keys, a sweep (``key=a,b``) or a package
+    (``group@pkg=x``), an unknown top-level key, a group set to anything but one of its options
+    (``push=null``, ``push=../push/none``), and a bool key set to anything but true or false
+    (OmegaConf reads 2 as true). A key given twice
     is allowed here (camctl layers a sweep cell's overrides on the base ones); the command
     line refuses it (``reject_repeats``).
 
     Raises:
         ConfigError: Naming the override and what is allowed.
     """
-    parser = OverridesParser.create()
+    parser = _override_parser()
     parsed = []
     for text in overrides:
         if "=" not in text or text.startswith("="):
@@ -177,15 +182,41 @@ def parse_overrides(overrides: list[str] | tuple[str, ...]) -> list[Override]:
                 f"cannot read the value of {text[:60]!r} ({reason[:80]}); values are numbers, "
                 "true / false, names, or [lists] of them",
             ) from None
-        key = override.key_or_group
-        if override.is_add() or override.is_delete() or override.is_force_add():
-            raise ConfigError(key, "adding or deleting keys is not allowed; set an existing key")
-        if key.split(".")[0] not in TOP_KEYS:
-            raise ConfigError(key, f"unknown key; top-level keys: {', '.join(TOP_KEYS)}")
-        if _schema_type(key) is bool and not isinstance(override.value(), bool):
-            raise ConfigError(key, f"must be true or false, got {override.value()!r}")
+        _check_override(override)
         parsed.append(override)
     return parsed
+
+
+_override_parser = functools.cache(OverridesParser.create)
+"""Hydra's override parser, built once."""
+
+
+def _check_override(override: Override) -> None:
+    """Refuse what ``parse_overrides`` lists as refused, naming the key.
+
+    Raises:
+        ConfigError: Naming the key and what is allowed.
+    """
+    key = override.key_or_group
+    if override.is_add() or override.is_delete() or override.is_force_add():
+        raise ConfigError(key, "adding or deleting keys is not allowed; set an existing key")
+    if override.is_sweep_override():
+        raise ConfigError(
+            key,
+            f"{override.input_line!r} lists several values; a list is [a,b], a sweep's axis "
+            "is camctl sweep --axis KEY=a,b",
+        )
+    if override.package is not None:
+        raise ConfigError(key, "a package (@) is not allowed; choose a group option: group=option")
+    if key.split(".")[0] not in TOP_KEYS:
+        raise ConfigError(key, f"unknown key; top-level keys: {', '.join(TOP_KEYS)}")
+    value = override.value()
+    if key in GROUPS and (not isinstance(value, str) or value not in group_options(key)):
+        raise ConfigError(
+            key, f"unknown option {value!r}; choose one of: {', '.join(group_options(key))}"
+        )
+    if _schema_type(key) is bool and not isinstance(value, bool):
+        raise ConfigError(key, f"must be true or false, got {value!r}")
 
 
 def reject_repeats(overrides: list[str] | tuple[str, ...]) -> None:
@@ -202,13 +233,14 @@ def reject_repeats(overrides: list[str] | tuple[str, ...]) -> None:
         seen.add(key)
 
 
-def compose_config(overrides: list[str] | tuple[str, ...] = ()) -> DictConfig:
-    """Compose ``conf/config.yaml`` with Hydra overrides, without validating ranges.
+def hydra_compose(overrides: tuple[str, ...] = ()) -> DictConfig:
+    """Compose ``conf/config.yaml`` with every override through Hydra's compose API (0.3-2 s).
+
+    The plain formulation ``compose_config`` caches; a test holds the two equal.
 
     Raises:
         ConfigError: An unknown key or group option, a wrong type or a malformed override.
     """
-    parse_overrides(overrides)
     GlobalHydra.instance().clear()
     try:
         with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
@@ -219,6 +251,35 @@ def compose_config(overrides: list[str] | tuple[str, ...] = ()) -> DictConfig:
         raise _translate(exc) from exc
     finally:
         GlobalHydra.instance().clear()
+
+
+@functools.lru_cache(maxsize=32)
+def _composed_groups(group_overrides: tuple[str, ...]) -> DictConfig:
+    """``hydra_compose`` of the group choices alone, once per process and set of choices."""
+    return hydra_compose(group_overrides)
+
+
+def compose_config(overrides: list[str] | tuple[str, ...] = ()) -> DictConfig:
+    """Compose ``conf/config.yaml`` with Hydra overrides, without validating ranges.
+
+    Hydra composes the group choices (``push=none``) once per process (``_composed_groups``);
+    the values (``push.force_n=350``) are then merged into a copy of that as Hydra merges them
+    (``OmegaConf.update`` with ``merge=True``, in order, into the struct-mode config), so the
+    result equals ``hydra_compose`` of all the overrides, in milliseconds.
+
+    Raises:
+        ConfigError: An unknown key or group option, a wrong type or a malformed override.
+    """
+    parsed = parse_overrides(overrides)
+    groups = tuple(o.input_line for o in parsed if o.key_or_group in GROUPS)
+    cfg = copy.deepcopy(_composed_groups(groups))
+    for override in parsed:
+        if override.key_or_group not in GROUPS:
+            try:
+                OmegaConf.update(cfg, override.key_or_group, override.value(), merge=True)
+            except OmegaConfBaseException as exc:
+                raise _translate(exc) from exc
+    return cfg
 
 
 def _require(ok: bool, key: str, message: str) -> None:

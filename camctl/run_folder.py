@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import contextlib
+import errno
 import json
 import os
 import platform
 import shutil
 import socket
 import subprocess
+import tempfile
 import time
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -66,6 +68,69 @@ def _remove(staging: Path, created: list[Path]) -> None:
             parent.rmdir()
 
 
+def _writable_ancestor(path: Path) -> None:
+    """Raise unless a file can be created in the nearest existing folder above ``path``.
+
+    Tried with a temporary file that is removed at once: permission bits say nothing to root,
+    and /proc refuses what its bits allow.
+
+    Raises:
+        OSError: No folder above it accepts a file.
+    """
+    existing = next(p for p in [path.parent, *path.parent.parents] if p.exists())
+    if not existing.is_dir():
+        raise NotADirectoryError(errno.ENOTDIR, "not a folder", str(existing))
+    with tempfile.TemporaryFile(dir=existing):
+        pass
+
+
+def check_output(path: Path, kind: str) -> None:
+    """Refuse an output path that cannot be written, before any work is done.
+
+    Args:
+        path: The ``--out`` given.
+        kind: ``file`` (an existing file is replaced) or ``folder`` (an existing folder is
+            written into).
+
+    Raises:
+        OutputError: A symbolic link that leads nowhere, a path of the other kind, a name too
+            long, or no folder above it that accepts a file.
+    """
+    try:
+        if path.is_symlink() and not path.exists():
+            raise OutputError(
+                f"--out {path}: is a symbolic link to {os.readlink(path)}, which does not exist"
+            )
+        other = path.is_dir() if kind == "file" else path.exists() and not path.is_dir()
+        if other:
+            raise OutputError(f"--out {path}: is not a {kind}; give a {kind}")
+        if not path.exists():
+            _writable_ancestor(path)
+    except OSError as exc:
+        reason = exc.strerror or str(exc)
+        raise OutputError(f"--out {path}: cannot write it ({reason})") from exc
+
+
+def check_new_folder(final: Path) -> None:
+    """Refuse an output folder that exists with files in it, or cannot be a folder.
+
+    Raises:
+        OutputError: ``final`` exists and is not empty or not a folder, is a symbolic link,
+            or its name cannot be created (too long, a parent that cannot be read).
+    """
+    try:
+        if final.is_symlink():
+            raise OutputError(
+                f"--out {final}: is a symbolic link (to {os.readlink(final)}); give a folder"
+            )
+        taken = final.exists() and (not final.is_dir() or any(final.iterdir()))
+    except OSError as exc:  # a name too long, a folder that cannot be read
+        raise OutputError(f"--out {final}: cannot create it ({exc.strerror})") from exc
+    if taken:
+        what = "exists and is not empty" if final.is_dir() else "is not a folder"
+        raise OutputError(f"--out {final}: {what}; choose a new folder")
+
+
 @contextmanager
 def staged_dir(final: Path) -> Iterator[Path]:
     """Yield a temporary folder beside ``final``; rename it to ``final`` only on success.
@@ -77,13 +142,7 @@ def staged_dir(final: Path) -> Iterator[Path]:
     Raises:
         OutputError: ``final`` exists and is not empty, or cannot be created.
     """
-    try:
-        taken = final.exists() and (not final.is_dir() or any(final.iterdir()))
-    except OSError as exc:  # a name too long, a folder that cannot be read
-        raise OutputError(f"--out {final}: cannot create it ({exc.strerror})") from exc
-    if taken:
-        what = "exists and is not empty" if final.is_dir() else "is not a folder"
-        raise OutputError(f"--out {final}: {what}; choose a new folder")
+    check_new_folder(final)
     staging = final.parent / f".{final.name}.partial-{os.getpid()}"
     created: list[Path] = []
     try:

@@ -9,7 +9,6 @@ from omegaconf import MISSING
 
 from camctl.balance.params import BalanceConfig
 from camctl.cam.params import CamParams
-from camctl.controllers.registry import REGISTRY
 from camctl.push.params import PushConfig
 from camctl.robot.params import RobotConfig
 from camctl.validation import allowed
@@ -56,14 +55,17 @@ class ControllerConfig:
     """The controller under study.
 
     Attributes:
-        name: A controller of ``camctl.controllers.registry.REGISTRY``.
+        name: A controller of ``camctl.controllers.registry.REGISTRY`` (named, not imported:
+            the schema imports no controller).
         gravity_compensation: Add contact-consistent gravity torques to the joint PD.
         upper_body_init_deg: Initial upper-body pose (deg) by joint name; other joints keep
             the keyframe. The authors' CAM initial pose.
         cam: Parameters of the CAM controllers (qp_cam, hqp_cam).
     """
 
-    name: str = field(default="hqp_cam", metadata=allowed(choices=tuple(REGISTRY)))
+    name: str = field(
+        default="hqp_cam", metadata=allowed(choices_of="camctl.controllers.registry.REGISTRY")
+    )
     gravity_compensation: bool = True
     upper_body_init_deg: dict[str, float] = field(default=MISSING)  # from the preset
     cam: CamParams = field(default_factory=CamParams)

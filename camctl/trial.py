@@ -18,7 +18,8 @@ import pandas as pd
 
 from camctl.cam.params import soft_limits_rad
 from camctl.config import CamctlConfig
-from camctl.controllers import Controller, make_controller
+from camctl.controllers import Controller
+from camctl.controllers.registry import make_controller
 from camctl.errors import ConfigError
 from camctl.log_spec import Column, LogSpec, xy, xyz
 from camctl.metrics import (

@@ -10,6 +10,7 @@ element.
 from __future__ import annotations
 
 import dataclasses
+import importlib
 import math
 import types
 import typing
@@ -28,6 +29,9 @@ class Allowed:
     Attributes:
         gt, ge, lt, le: Bounds (exclusive, inclusive); None for none.
         choices: The allowed strings, if the field is a name.
+        choices_of: Or the dotted path of a registry (a dict) whose keys are the allowed
+            names, imported when a value is checked (``camctl.controllers.registry.REGISTRY``):
+            the schema names a registry without importing what it registers.
         length: The required number of elements of a list.
         hint: Appended to the message (for example the paper's values).
     """
@@ -37,8 +41,16 @@ class Allowed:
     lt: float | None = None
     le: float | None = None
     choices: tuple[str, ...] | None = None
+    choices_of: str | None = None
     length: int | None = None
     hint: str = ""
+
+    def names(self) -> tuple[str, ...] | None:
+        """The allowed names: ``choices``, or the keys of the ``choices_of`` registry."""
+        if self.choices_of is None:
+            return self.choices
+        module, _, name = self.choices_of.rpartition(".")
+        return tuple(getattr(importlib.import_module(module), name))
 
     def describe(self) -> str:
         """The rule in words, e.g. "in (0, 2]" or "> 0"."""
@@ -100,10 +112,9 @@ def _check_value(key: str, value: object, hint: Any, rule: Allowed) -> None:
     elif hint is str:
         if not isinstance(value, str):
             raise ConfigError(key, f"must be a name, got {value!r}")
-        if rule.choices is not None and value not in rule.choices:
-            raise ConfigError(
-                key, f"unknown name '{value}'; choose one of: {', '.join(rule.choices)}"
-            )
+        names = rule.names()
+        if names is not None and value not in names:
+            raise ConfigError(key, f"unknown name '{value}'; choose one of: {', '.join(names)}")
     elif origin is list:
         if not isinstance(value, list | tuple):
             raise ConfigError(key, f"must be a list, got {value!r}")
@@ -145,8 +156,9 @@ def _rule_text(hint: Any, rule: Allowed) -> str:
     if hint is bool:
         return "true or false"
     words = []
-    if rule.choices is not None:
-        words.append(f"one of {', '.join(rule.choices)}")
+    names = rule.names()
+    if names is not None:
+        words.append(f"one of {', '.join(names)}")
     elif "float" in name or "int" in name:
         each = "each " if typing.get_origin(hint) in (list, dict) else ""
         words.append(each + rule.describe())

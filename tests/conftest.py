@@ -2,7 +2,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from camctl.robot import Robot, load_robot
+from camctl.robot.model import Robot, load_robot
 from camctl.robot.params import RobotConfig
 
 

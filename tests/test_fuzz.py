@@ -165,7 +165,7 @@ def test_a_malformed_command_line_is_one_line_exit_2_and_writes_nothing(tmp_path
 
 @pytest.mark.parametrize("direction", ["[1e300,1e300,0]", "[1e-300,0,0]"])
 def test_a_huge_or_tiny_direction_is_normalised_without_overflow(direction):
-    from camctl.robot import load_robot
+    from camctl.robot.model import load_robot
     from camctl.trial import _push
 
     cfg = load_config([f"push.direction={direction}", "push.force_n=350"])

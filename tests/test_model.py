@@ -7,8 +7,8 @@ import pytest
 from conftest import random_qpos
 
 from camctl.errors import ConfigError
-from camctl.robot import load_robot
 from camctl.robot.joints import CAM_JOINTS
+from camctl.robot.model import load_robot
 from camctl.robot.params import RobotConfig
 from camctl.robot.state import StateConverter
 

@@ -23,8 +23,6 @@ def test_every_config_group_has_options():
 
 def test_every_public_name_imports():
     import camctl.hqp
-    import camctl.robot
 
-    for module in (camctl.hqp, camctl.robot):
-        for name in module.__all__:
-            assert hasattr(module, name), (module.__name__, name)
+    for name in camctl.hqp.__all__:
+        assert hasattr(camctl.hqp, name), name

@@ -20,9 +20,6 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-A_CAM_FORMS = ("cmm", "authors")
-"""Forms of A_cam (``controller.cam.a_cam``)."""
-
 
 class AuthorsCmm:
     """The authors' mass-matrix A_cam (the module docstring), for a set of joint columns.

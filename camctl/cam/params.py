@@ -7,9 +7,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from camctl.cam.a_cam import A_CAM_FORMS
 from camctl.errors import ConfigError
-from camctl.robot.joints import CAM_JOINTS
+from camctl.robot.joint_names import CAM_JOINTS
 from camctl.validation import allowed
 
 CAM_SOFT_RANGES_DEG: dict[str, list[float]] = {
@@ -23,6 +22,8 @@ CAM_SOFT_RANGES_DEG: dict[str, list[float]] = {
     "R_Elbow_Joint": [-40.0, 110.0],
 }
 """The authors' soft position ranges of the 8 CAM joints in the HQP (deg)."""
+A_CAM_FORMS = ("cmm", "authors")
+"""Forms of A_cam (``controller.cam.a_cam``, ``camctl.cam.a_cam``)."""
 ON_FAILURE = ("hold", "zero")
 """What the CAM controller does when its first level fails (``controller.cam.on_failure``)."""
 

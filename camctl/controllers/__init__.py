@@ -1,4 +1,4 @@
-"""The controller interface of a trial, and building one by name from ``REGISTRY``.
+"""The controller interface of a trial; ``registry.py`` builds one by name.
 
 A controller variant is a module of this package with a ``build`` function (a
 ``ControllerFactory``) and one line in ``registry.py``; ``controller.name`` accepts exactly the
@@ -10,15 +10,13 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Protocol
 
-import numpy as np
-
-from camctl.errors import ConfigError
-from camctl.robot.model import Robot
-from camctl.sim.pd import JointCommand
-from camctl.sim.sensors import ModelState
-
 if TYPE_CHECKING:
-    from camctl.config import CamctlConfig
+    import numpy as np
+
+    from camctl.robot.model import Robot
+    from camctl.schema import CamctlConfig
+    from camctl.sim.pd import JointCommand
+    from camctl.sim.sensors import ModelState
 
 
 class Controller(Protocol):
@@ -43,30 +41,5 @@ class Controller(Protocol):
         """Scalar outcomes of the controller for metrics.csv (QP statistics, ...)."""
 
 
-ControllerFactory = Callable[["CamctlConfig", Robot, np.ndarray, int], Controller]
+ControllerFactory = Callable[["CamctlConfig", "Robot", "np.ndarray", int], Controller]
 """build(cfg, robot, q_init_rad, n_ticks): a controller variant's constructor."""
-
-
-def make_controller(
-    cfg: CamctlConfig, robot: Robot, q_init_rad: np.ndarray, n_ticks: int
-) -> Controller:
-    """Build the controller named by ``controller.name``.
-
-    Args:
-        cfg: The configuration.
-        robot: The loaded robot.
-        q_init_rad: Initial joint positions and targets (actuator order).
-        n_ticks: Ticks of the trial.
-
-    Raises:
-        ConfigError: No controller of that name.
-    """
-    from camctl.controllers.registry import REGISTRY
-
-    factory = REGISTRY.get(cfg.controller.name)
-    if factory is None:
-        raise ConfigError(
-            "controller.name",
-            f"unknown controller '{cfg.controller.name}'; choose one of: {', '.join(REGISTRY)}",
-        )
-    return factory(cfg, robot, q_init_rad, n_ticks)

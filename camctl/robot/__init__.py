@@ -1,7 +1,5 @@
-"""The TOCABI model: MuJoCo and Pinocchio loading, foot scaling, joint groups, state conversion."""
+"""The TOCABI model.
 
-from camctl.robot.joints import JointGroups, JointMap
-from camctl.robot.model import MODELS_DIR, Robot, load_robot
-from camctl.robot.state import StateConverter
-
-__all__ = ["MODELS_DIR", "JointGroups", "JointMap", "Robot", "StateConverter", "load_robot"]
+MuJoCo and Pinocchio loading (``model``), foot scaling, joint groups (``joints``, their names in
+``joint_names``), state conversion (``state``).
+"""

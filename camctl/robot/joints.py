@@ -9,39 +9,13 @@ import numpy as np
 import pinocchio as pin
 
 from camctl.errors import ModelError
-
-LEG_JOINTS: tuple[str, ...] = tuple(
-    f"{side}_{name}_Joint"
-    for side in ("L", "R")
-    for name in ("HipYaw", "HipRoll", "HipPitch", "Knee", "AnklePitch", "AnkleRoll")
+from camctl.robot.joint_names import (
+    ARM_JOINTS,
+    CAM_JOINTS,
+    LEG_JOINTS,
+    NECK_JOINTS,
+    WAIST_JOINTS,
 )
-WAIST_JOINTS: tuple[str, ...] = ("Waist1_Joint", "Waist2_Joint", "Upperbody_Joint")
-ARM_JOINTS: tuple[str, ...] = tuple(
-    f"{side}_{name}_Joint"
-    for side in ("L", "R")
-    for name in (
-        "Shoulder1",
-        "Shoulder2",
-        "Shoulder3",
-        "Armlink",
-        "Elbow",
-        "Forearm",
-        "Wrist1",
-        "Wrist2",
-    )
-)
-NECK_JOINTS: tuple[str, ...] = ("Neck_Joint", "Head_Joint")
-CAM_JOINTS: tuple[str, ...] = (
-    "Waist2_Joint",  # waist pitch
-    "Upperbody_Joint",  # waist roll
-    "L_Shoulder2_Joint",  # left shoulder pitch
-    "L_Shoulder3_Joint",  # left shoulder roll
-    "L_Elbow_Joint",
-    "R_Shoulder2_Joint",
-    "R_Shoulder3_Joint",
-    "R_Elbow_Joint",
-)
-"""The 8 upper-body joints the CAM controllers drive (authors' fact sheet 7.1)."""
 
 
 def as_index(idx: np.ndarray) -> slice | np.ndarray:

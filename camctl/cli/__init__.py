@@ -1,0 +1,11 @@
+"""The camctl command line (typer): one module per command, ``app`` the application.
+
+The only package that imports typer. Importing it registers every command and imports no
+simulation library: each command imports what it needs when it runs.
+"""
+
+# The help lists the commands in the order they are imported.
+from camctl.cli import run, sweep, report, bench, show_config, budget  # noqa: I001
+from camctl.cli.app import app
+
+__all__ = ["app", "bench", "budget", "report", "run", "show_config", "sweep"]

@@ -1,0 +1,84 @@
+"""``camctl sweep --axis KEY=V1,V2,...``: the grid's axes from the command line."""
+
+from __future__ import annotations
+
+from camctl.errors import ConfigError
+
+
+def parse_axes(axes: list[str], overrides: list[str]) -> dict[str, list[object]]:
+    """The --axis options as sweep axes.
+
+    Raises:
+        ConfigError: A malformed axis, a key given twice (as two axes, or as an axis and an
+            override), or a value listed twice.
+    """
+    from camctl.config import parse_overrides
+
+    parsed: dict[str, list[object]] = {}
+    given = {o.key_or_group for o in parse_overrides(overrides)}
+    for text in axes:
+        key, values = _parse_axis(text)
+        if key in parsed or key in given:
+            raise ConfigError(
+                f"--axis {key}", "given twice; give each key once, as an axis or an override"
+            )
+        if key.split(".")[0] == "sweep":
+            raise ConfigError(
+                f"--axis {key}", "sweep.* keys set the search itself and cannot be an axis"
+            )
+        if len(set(map(_identity, values))) != len(values):
+            raise ConfigError(f"--axis {key}", f"lists a value twice: {values}")
+        parsed[key] = values
+    return parsed
+
+
+def _identity(value: object) -> object:
+    """What makes two axis values the same cell: numbers by value (1 and 1.0), else the text."""
+    if isinstance(value, int | float) and not isinstance(value, bool):
+        return float(value)
+    return repr(value)
+
+
+YAML_MARKS = ("!", "&", "*", "@", "`", "[", "{", "|", ">", "%")
+"""How a YAML tag, anchor, alias, reserved mark, collection or block begins: no axis value."""
+
+
+def _parse_axis(axis: str) -> tuple[str, list[object]]:
+    """KEY=V1,V2,... -> (KEY, [V1, V2, ...]) with YAML-typed values.
+
+    Raises:
+        ConfigError: The axis is not KEY=V1,V2,...
+    """
+    key, sep, values = axis.partition("=")
+    if not sep or not key or not values:
+        raise ConfigError(
+            "--axis", f"'{axis}' is not KEY=V1,V2,...; e.g. robot.foot_scale=1.0,0.85,0.7"
+        )
+    return key, [_axis_value(key, text) for text in values.split(",")]
+
+
+def _axis_value(key: str, text: str) -> object:
+    """One value of an axis read as YAML (safely): a number, true / false or a name.
+
+    Raises:
+        ConfigError: An empty value, or one YAML cannot read as a scalar (a list, an alias,
+            a tag, a stray bracket).
+    """
+    import yaml
+
+    unreadable = ConfigError(
+        f"--axis {key}",
+        f"cannot read the value {text[:60]!r}; values are numbers, true / false or names "
+        "(a list-valued key cannot be an axis)",
+    )
+    if text.lstrip().startswith(YAML_MARKS):
+        raise unreadable
+    try:
+        value = yaml.safe_load(text)
+    except yaml.YAMLError:
+        raise unreadable from None
+    if value is None:
+        raise ConfigError(f"--axis {key}", "has an empty or null value; give KEY=V1,V2,...")
+    if not isinstance(value, int | float | str | bool):
+        raise unreadable
+    return value

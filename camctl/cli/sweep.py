@@ -1,0 +1,188 @@
+"""``camctl sweep``: the largest survived push in every cell of a grid, resumable."""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+from typing import Annotated, Any
+
+import typer
+
+from camctl.cli.app import (
+    OverridesArg,
+    Terminated,
+    command,
+    console,
+    err_console,
+    interrupted,
+    out_option,
+    timestamped_output,
+)
+from camctl.cli.axes import parse_axes
+from camctl.errors import ConfigError
+
+JobsOption = Annotated[
+    list[int] | None, typer.Option("--jobs", help="Local worker processes (default: cores).")
+]
+ExecutorOption = Annotated[
+    list[str] | None, typer.Option("--executor", help="local (default) or dask.")
+]
+SchedulerOption = Annotated[
+    list[str] | None,
+    typer.Option("--scheduler", help="Dask scheduler address; none starts a LocalCluster."),
+]
+AxisOption = Annotated[
+    list[str] | None,
+    typer.Option("--axis", help="KEY=V1,V2,... ; repeat for more axes; replaces sweep.axes."),
+]
+
+
+@command
+def sweep(
+    overrides: OverridesArg = None,
+    out: Annotated[
+        list[Path] | None,
+        out_option("Sweep folder; an existing one is resumed (default: outputs/sweep-<time>)."),
+    ] = None,
+    jobs: JobsOption = None,
+    executor: ExecutorOption = None,
+    scheduler: SchedulerOption = None,
+    axis: AxisOption = None,
+    quiet: Annotated[
+        bool, typer.Option("--quiet", "-q", help="No progress (the table is still printed).")
+    ] = False,
+) -> None:
+    """The largest survived push (sweep.key, the force by default) in every cell of a grid.
+
+    The default grid is the paper's Table I; conf/sweep/atlas.yaml is the push atlas.
+
+    Writes trials.csv (every trial, appended as it finishes), table.csv and table.md; a killed
+    sweep resumes when rerun into the same folder. Axes: sweep.axes in conf/sweep/.
+
+    Example: camctl sweep --out outputs/table1 --jobs 2
+
+    Example: camctl sweep controller=hqp_cam --axis push.duration_s=0.05,0.1,0.2
+    """
+    from camctl.config import load_config, reject_repeats
+    from camctl.sweep.table import is_papers_push, write_tables
+
+    args = sweep_args(overrides or [], jobs, executor, scheduler)
+    folder = out[0] if out else timestamped_output("sweep")
+    reject_repeats(args)
+    axes = parse_axes(axis, args) if axis else None
+    cfg = load_config(args)
+    resumed = (folder / "trials.csv").is_file()
+    grid_axes = axes if axes is not None else cfg.sweep.axes
+    started = time.perf_counter()
+    study: dict[str, object] = {"overrides": args, "axes": grid_axes}
+    try:
+        results = _sweep_with_bar(args, folder, grid_axes, study, quiet)
+        _write_sweep_meta(folder / "meta.json", time.perf_counter() - started, resumed, study)
+        table = write_tables(results, folder, cfg.sweep.key, is_papers_push(cfg))
+    except (KeyboardInterrupt, Terminated) as exc:
+        _sweep_meta_interrupted(folder / "meta.json")
+        raise interrupted("sweep interrupted; rerun the same command to resume", exc) from None
+    _print_sweep_summary(folder, len(table), resumed, started)
+
+
+def _print_sweep_summary(folder: Path, cells: int, resumed: bool, started: float) -> None:
+    """Print a finished sweep's table.md and one line: its cells, time taken and folder.
+
+    Args:
+        folder: The sweep folder.
+        cells: Cells in its table.
+        resumed: Whether the sweep resumed an earlier attempt.
+        started: ``time.perf_counter()`` when this attempt started (s).
+    """
+    note = " (resumed)" if resumed else ""
+    console.print((folder / "table.md").read_text(), highlight=False, markup=False)
+    console.print(
+        f"{cells} cells{note} in {time.perf_counter() - started:.0f} s -> {folder}",
+        highlight=False,
+    )
+
+
+def sweep_args(
+    overrides: list[str],
+    jobs: list[int] | None,
+    executor: list[str] | None,
+    scheduler: list[str] | None,
+) -> list[str]:
+    """The overrides, then --jobs, --executor and --scheduler as sweep.* overrides.
+
+    Raises:
+        ConfigError: An option given twice.
+    """
+    extra = []
+    for key, values in (("jobs", jobs), ("executor", executor), ("scheduler", scheduler)):
+        if values and len(values) > 1:
+            raise ConfigError(f"--{key}", f"given {len(values)} times; give it once")
+        if values:
+            extra.append(f"sweep.{key}={values[0]}")
+    return [*overrides, *extra]
+
+
+def _sweep_with_bar(
+    args: list[str],
+    folder: Path,
+    axes: dict[str, list[object]],
+    study: dict[str, object],
+    quiet: bool,
+) -> list[Any]:
+    """run_sweep with its progress on stderr, redrawn only when a trial or cell finishes.
+
+    meta.json records the attempt as running as soon as the folder is claimed.
+    """
+    from camctl.progress_display import ProgressDisplay
+    from camctl.sweep.runner import grid, run_sweep
+
+    with ProgressDisplay(err_console, "sweep", len(grid(axes)), "cells", quiet) as bar:
+
+        def progress(event: str, cells: int, trials: int) -> None:
+            if event == "start":
+                _sweep_meta_started(folder / "meta.json", study)
+            bar.update(cells, f"{trials} trials")
+
+        return run_sweep(args, folder, progress=progress, axes=axes)
+
+
+def _sweep_meta_started(path: Path, study: dict[str, object]) -> None:
+    """meta.json of a sweep attempt that starts: ``status: running``, the earlier attempts kept.
+
+    An earlier attempt still marked running was killed; it is kept as ``interrupted``.
+    ``study`` (the overrides and axes the sweep was run with) is written at the top level.
+    """
+    from camctl.run_folder import run_meta, write_json
+
+    earlier: list[object] = []
+    if path.is_file():
+        previous = json.loads(path.read_text())
+        earlier = previous.pop("earlier_runs", [])
+        if previous.get("status") == "running":
+            previous["status"] = "interrupted"
+        earlier.append(previous)
+    write_json(path, {**run_meta({}), **study, "status": "running", "earlier_runs": earlier})
+
+
+def _sweep_meta_interrupted(path: Path) -> None:
+    """Mark a sweep attempt stopped by Ctrl-C or SIGTERM as ``interrupted`` in meta.json."""
+    from camctl.run_folder import write_json
+
+    if path.is_file():
+        meta = json.loads(path.read_text())
+        if meta.get("status") == "running":
+            write_json(path, {**meta, "status": "interrupted"})
+
+
+def _write_sweep_meta(path: Path, total_s: float, resumed: bool, study: dict[str, object]) -> None:
+    """meta.json of a sweep attempt that finished, after its earlier attempts."""
+    from camctl.run_folder import run_meta, write_json
+
+    current = json.loads(path.read_text()) if path.is_file() else {}
+    meta = run_meta({"total": total_s})
+    meta.update(study)
+    meta["resumed"] = resumed
+    meta["status"] = "finished"
+    meta["earlier_runs"] = current.get("earlier_runs", [])
+    write_json(path, meta)

@@ -1,0 +1,48 @@
+"""The cached composition equals Hydra's composition of every override, value for value."""
+
+import pytest
+from omegaconf import OmegaConf
+from test_fuzz import COMMAND_LINES, SWEEP_LINES
+
+from camctl.config import GROUPS, compose_config, group_options, hydra_compose, parse_overrides
+from camctl.errors import ConfigError
+
+PRESETS = [[f"{group}={option}"] for group in GROUPS for option in group_options(group)]
+MIXED = [
+    ["push.force_n=300", "controller=qp_cam", "controller.cam.w_cam=2", "controller=zmp_only"],
+    ["controller=qp_cam", "push.force_n=1", "push.force_n=2", "push=none"],
+    ["gains=stiff_elbows", "gains.joints.L_Knee_Joint=[1,2]", "robot.foot_scale=0.7"],
+    ["controller.cam.soft_ranges_deg={Waist2_Joint:[-30,30]}", "controller=busy_arms"],
+]
+FUZZ = [argv for argv, _ in [*COMMAND_LINES, *SWEEP_LINES] if not argv[0].startswith("--")]
+
+
+def _outcome(compose, overrides):
+    """The composed config as YAML (NaN equal to NaN), or the ConfigError's message."""
+    try:
+        return OmegaConf.to_yaml(compose(overrides))
+    except ConfigError as exc:
+        return f"error: {exc}"
+
+
+def _reference(overrides):
+    """Before the cache: the checks of parse_overrides, then Hydra with every override."""
+    parse_overrides(overrides)
+    return hydra_compose(tuple(overrides))
+
+
+@pytest.mark.parametrize("overrides", [*PRESETS[:3], *MIXED], ids=str)
+def test_the_cached_composition_equals_hydras(overrides):
+    assert _outcome(compose_config, overrides) == _outcome(_reference, overrides)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("overrides", [*PRESETS[3:], *FUZZ], ids=str)
+def test_the_cached_composition_equals_hydras_for_every_preset_and_fuzz_case(overrides):
+    assert _outcome(compose_config, overrides) == _outcome(_reference, overrides)
+
+
+def test_a_composition_is_a_copy_a_caller_cannot_change_for_the_next():
+    first = compose_config(["push=none"])
+    first.push.force_n = 123.0
+    assert compose_config(["push=none"]).push.force_n != 123.0
