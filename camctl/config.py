@@ -10,6 +10,7 @@ from __future__ import annotations
 import copy
 import dataclasses
 import functools
+import importlib.resources
 import types
 import typing
 from pathlib import Path
@@ -58,8 +59,8 @@ __all__ = [
     "validate",
 ]
 
-CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
-"""The ``conf/`` folder of the project."""
+CONF_DIR = Path(str(importlib.resources.files("camctl") / "conf"))
+"""The configuration's groups, ``camctl/conf/``: package data, there in a wheel's install too."""
 GROUPS = (
     "robot",
     "sim",
@@ -167,14 +168,22 @@ def parse_overrides(overrides: list[str] | tuple[str, ...]) -> list[Override]:
     Raises:
         ConfigError: Naming the override and what is allowed.
     """
-    parser = _override_parser()
+    if len(overrides) > MAX_OVERRIDES:
+        raise ConfigError(
+            "overrides", f"{len(overrides)} given; at most {MAX_OVERRIDES}, one per key"
+        )
     parsed = []
     for text in overrides:
         if "=" not in text or text.startswith("="):
             shown = text if text else "''"
             raise ConfigError("overrides", f"{shown} is not key=value, e.g. push.force_n=350")
+        if len(text) > MAX_OVERRIDE_CHARS:
+            raise ConfigError(
+                text.split("=", 1)[0][:60],
+                f"the override is {len(text)} characters long; at most {MAX_OVERRIDE_CHARS}",
+            )
         try:
-            override = parser.parse_override(text)
+            override = _parse_override(text)
         except (HydraException, ValueError) as exc:
             reason = "".join(c if c.isprintable() else "?" for c in str(exc).splitlines()[0])
             raise ConfigError(
@@ -185,6 +194,18 @@ def parse_overrides(overrides: list[str] | tuple[str, ...]) -> list[Override]:
         _check_override(override)
         parsed.append(override)
     return parsed
+
+
+MAX_OVERRIDES = 1000
+"""More overrides than this repeat a key: the configuration has fewer (refused unparsed)."""
+MAX_OVERRIDE_CHARS = 4096
+"""The longest override read (Hydra's parser takes about 1 ms per list element)."""
+
+
+@functools.lru_cache(maxsize=4096)
+def _parse_override(text: str) -> Override:
+    """One override parsed by Hydra's parser, once per text and process."""
+    return _override_parser().parse_override(text)
 
 
 _override_parser = functools.cache(OverridesParser.create)
@@ -226,6 +247,12 @@ def reject_repeats(overrides: list[str] | tuple[str, ...]) -> None:
         ConfigError: Naming the repeated key.
     """
     seen: set[str] = set()
+    for text in overrides:  # a repeat is refused before thousands of overrides are parsed
+        key = text.partition("=")[0].strip()
+        if key in seen:
+            raise ConfigError(key, "given twice; give each key or group once")
+        seen.add(key)
+    seen.clear()
     for override in parse_overrides(overrides):
         key = override.key_or_group
         if key in seen:
@@ -313,9 +340,33 @@ def validate(cfg: CamctlConfig) -> CamctlConfig:
     sw = cfg.sweep
     _check_search_key(cfg)
     _require(sw.lo < sw.hi, "sweep.lo", f"must be below sweep.hi, got {sw.lo} >= {sw.hi}")
-    for key, values in sw.axes.items():
-        _require(len(values) > 0, f"sweep.axes.{key}", "must list at least one value")
+    check_grid_size(sw.axes, "sweep.axes")
     return cfg
+
+
+MAX_CELLS = 1000
+"""The most cells a sweep's grid may have (at some 14 trials a cell, 1000 cells is weeks)."""
+
+
+def check_grid_size(axes: dict[str, list[Any]], key: str) -> None:
+    """Every axis lists a value, and the grid (their product) has at most ``MAX_CELLS`` cells.
+
+    Args:
+        axes: Config key -> its values.
+        key: What the axes were given as (``sweep.axes``, ``--axis``), for the message.
+
+    Raises:
+        ConfigError: An empty axis, or too many cells.
+    """
+    cells = 1
+    for name, values in axes.items():
+        _require(len(values) > 0, f"{key}.{name}", "must list at least one value")
+        cells *= len(values)
+    _require(
+        cells <= MAX_CELLS,
+        key,
+        f"the grid has {cells} cells; at most {MAX_CELLS} per sweep (split the study)",
+    )
 
 
 def _is_optional(hint: Any) -> bool:

@@ -1,4 +1,4 @@
-"""The configuration schema: typed, frozen dataclasses; the values live in ``conf/``."""
+"""The configuration schema: typed, frozen dataclasses; the values live in ``camctl/conf/``."""
 
 from __future__ import annotations
 

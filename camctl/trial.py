@@ -118,6 +118,10 @@ def _push(cfg: CamctlConfig, robot: Robot) -> Push:
     body = mujoco.mj_name2id(robot.mj_model, mujoco.mjtObj.mjOBJ_BODY, p.body)
     if body < 0:
         raise ConfigError("push.body", f"the model has no body '{p.body}'")
+    if robot.mj_model.body_rootid[body] == 0:  # the world, or a body fixed to it
+        raise ConfigError(
+            "push.body", f"'{p.body}' does not move with the robot; a push on it never acts"
+        )
     return Push.from_config(p, cfg.walking, cfg.sim.dt_s, body)
 
 

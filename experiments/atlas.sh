@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The push-recovery atlas: max withstood 0.1 s pelvis push over 8 directions x 4 onsets of
-# step 3, for zmp_only, qp_cam and hqp_cam, foot 1.0, to 2 N (conf/sweep/atlas.yaml); then the
+# step 3, for zmp_only, qp_cam and hqp_cam, foot 1.0, to 2 N (camctl/conf/sweep/atlas.yaml); then the
 # paper's cell (azimuth 180 at 7.5 s) to 1 N with Table I's search, and the report.
 # Resumable: rerun the same command after an interruption. Usage: atlas.sh [FOLDER] [JOBS]
 set -euo pipefail

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Beyond the paper: the push atlas's grid (conf/sweep/atlas.yaml) for busy_arms, hqp_cam with
+# Beyond the paper: the push atlas's grid (camctl/conf/sweep/atlas.yaml) for busy_arms, hqp_cam with
 # both hands held still above CAM; then the report that draws it with reports/atlas (the same
 # push grid). Resumable. Usage: atlas_busy_arms.sh [FOLDER] [JOBS]
 set -euo pipefail

@@ -135,6 +135,16 @@ COMMAND_LINES = [
     (["~push"], "~push"),
     (["+push.extra=1"], "push.extra: adding or deleting keys is not allowed"),
     (["push.body=nobody"], "push.body: the model has no body 'nobody'"),
+    (["push.body=world"], "push.body: 'world' does not move with the robot"),
+    (["push=null"], "push: unknown option None; choose one of: none, paper_317n"),
+    (["controller=null"], "controller: unknown option None; choose one of: busy_arms"),
+    (["push=../push/none"], "push: unknown option '../push/none'"),
+    (["push=[none]"], "push: unknown option ['none']"),
+    (["push.force_n=1,2"], "push.force_n: 'push.force_n=1,2' lists several values"),
+    (["push@other=none"], "push: a package (@) is not allowed"),
+    (["push.force_n=300"] * 10_000, "push.force_n: given twice"),
+    ([f"push.key{i}=1" for i in range(10_000)], "given; at most 1000, one per key"),
+    (["sim.snapshot_times_s=[" + ",".join(["1.0"] * 20_000) + "]"], "sim.snapshot_times_s: the"),
 ]
 SWEEP_LINES = [
     (["--axis", "push.force_n=100,200"], "--axis push.force_n: is what the sweep searches"),
@@ -148,16 +158,28 @@ SWEEP_LINES = [
     (["--axis", "robot.foot_scale"], "--axis: 'robot.foot_scale' is not KEY=V1,V2,..."),
     (["sweep.hi=inf"], "sweep.hi: must be a finite number"),
     (["sweep.retries=-1"], "sweep.retries: must be a finite number in [0, 10]"),
+    (["--axis", "robot.foot_scale=[1.0,0.7]"], "--axis robot.foot_scale: cannot read the value"),
+    (["--axis", "robot.foot_scale=@"], "--axis robot.foot_scale: cannot read the value '@'"),
+    (["--axis", "robot.foot_scale=*a"], "--axis robot.foot_scale: cannot read the value '*a'"),
+    (["--axis", "robot.foot_scale=!!python/object/apply:os.system [id]"], "cannot read"),
+    (["--axis", "robot.foot_scale=1.0,,0.7"], "--axis robot.foot_scale: has an empty or null"),
+    (["--axis", "robot.foot_scale=1,1.0"], "--axis robot.foot_scale: lists a value twice"),
+    (["--axis", "sweep.lo=100,200"], "--axis sweep.lo: sweep.* keys set the search itself"),
+    (
+        ["--axis", "robot.foot_scale=" + ",".join(f"{0.5 + i * 1e-4:.4f}" for i in range(5000))],
+        "--axis: the grid has 5000 cells; at most 1000",
+    ),
+    (["--jobs", "1", "--jobs", "2"], "--jobs: given 2 times; give it once"),
 ]
 
 
-@pytest.mark.parametrize(("argv", "message"), SWEEP_LINES, ids=[m for _, m in SWEEP_LINES])
+@pytest.mark.parametrize(("argv", "message"), SWEEP_LINES, ids=[m[:60] for _, m in SWEEP_LINES])
 def test_a_malformed_sweep_is_one_line_exit_2_and_writes_nothing(tmp_path, argv, message):
     result = runner.invoke(app, ["sweep", *argv, "--out", str(tmp_path / "sweep")])
     _assert_one_line_exit_2(result, message, tmp_path)
 
 
-@pytest.mark.parametrize(("argv", "message"), COMMAND_LINES, ids=[m for _, m in COMMAND_LINES])
+@pytest.mark.parametrize(("argv", "message"), COMMAND_LINES, ids=[m[:60] for _, m in COMMAND_LINES])
 def test_a_malformed_command_line_is_one_line_exit_2_and_writes_nothing(tmp_path, argv, message):
     result = runner.invoke(app, ["run", *BASE, *argv, "-q", "--out", str(tmp_path / "run")])
     _assert_one_line_exit_2(result, message, tmp_path)

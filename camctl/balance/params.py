@@ -1,7 +1,7 @@
 """Parameters of the balance blocks: CP feedback, Algorithm 1, ZMP control, pelvis target.
 
-The ``balance`` group of the configuration (``conf/balance/``), beside its blocks as the other
-blocks' parameters are (``CmpParams``, ``ZmpParams``).
+The ``balance`` group of the configuration (``camctl/conf/balance/``), beside its blocks as the
+other blocks' parameters are (``CmpParams``, ``ZmpParams``).
 """
 
 from __future__ import annotations

@@ -1,5 +1,5 @@
 """``python -m camctl.cli``: the command line."""
 
-from camctl.cli import app
+from camctl.cli.app import main
 
-app()
+main()

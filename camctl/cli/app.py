@@ -40,7 +40,9 @@ app = typer.Typer(
 )
 err_console = Console(stderr=True, soft_wrap=True)  # one line per message, also in a log
 # Tables at their full width in a log or a pipe (rich would cut them to 80 columns there).
-console = Console(soft_wrap=True, width=None if sys.stdout.isatty() else 160)
+console = Console(
+    soft_wrap=True, width=160 if sys.stdout is None or not sys.stdout.isatty() else None
+)
 
 OverridesArg = Annotated[
     list[str] | None,
@@ -89,15 +91,39 @@ def interrupted(what: str, exc: BaseException) -> typer.Exit:
     return typer.Exit(code=143 if isinstance(exc, Terminated) else 130)
 
 
-def _output_failed(exc: OSError) -> typer.Exit:
-    """Standard output is closed or full: one line on stderr, and stdout muted for the exit."""
-    with contextlib.suppress(OSError):
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())  # the interpreter's last flush must not fail too
-    reason = os.strerror(exc.errno) if exc.errno else str(exc)
-    with contextlib.suppress(OSError):
-        err_console.print(f"camctl: error: cannot write the output: {reason}", highlight=False)
-    return typer.Exit(code=2)
+OUTPUT_ERRNOS = (errno.EPIPE, errno.ENOSPC, errno.EBADF, errno.EIO, errno.EDQUOT)
+"""Why writing standard output fails: a closed pipe, a full disk or quota, a closed file."""
+
+
+def main() -> None:
+    """The ``camctl`` entry point: the app, and one line when standard output cannot be written.
+
+    Click exits 1 in silence on a closed pipe and lets a full device (``>/dev/full``) end in a
+    traceback, either while it prints the help or at the interpreter's last flush; here every
+    such failure is one line on stderr and exit code 2.
+    """
+    if sys.stdout is None:  # started with standard output closed (>&-)
+        print("camctl: error: standard output is closed", file=sys.stderr)
+        raise SystemExit(2)
+    try:
+        try:
+            app()
+        finally:
+            sys.stdout.flush()
+    except OSError as exc:
+        if exc.errno not in OUTPUT_ERRNOS:
+            raise
+        _mute_stdout()
+        reason = os.strerror(exc.errno) if exc.errno else str(exc)
+        with contextlib.suppress(OSError):
+            print(f"camctl: error: cannot write the output: {reason}", file=sys.stderr)
+        raise SystemExit(2) from None
+
+
+def _mute_stdout() -> None:
+    """Point standard output at /dev/null, so that the interpreter's last flush cannot fail."""
+    with contextlib.suppress(OSError, ValueError):
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
 
 
 F = TypeVar("F", bound=Callable[..., Any])
@@ -107,8 +133,8 @@ def command(func: F) -> F:
     """Register a command that SIGTERM stops like Ctrl-C, with a one-line exit for the rest.
 
     The command's own handlers say what was kept; anything else that stops it (Ctrl-C,
-    SIGTERM, a closed or full standard output, a working directory that no longer exists)
-    ends with one line and its exit code, never a traceback.
+    SIGTERM, a camctl error, a working directory that no longer exists) ends with one line
+    and its exit code, never a traceback (standard output that cannot be written: ``main``).
     """
 
     @functools.wraps(func)
@@ -117,17 +143,11 @@ def command(func: F) -> F:
         try:
             with sigterm_raises():
                 _require_working_directory()
-                result = func(*args, **kwargs)
-                sys.stdout.flush()
-                return result
+                return func(*args, **kwargs)
         except (KeyboardInterrupt, Terminated) as exc:
             raise interrupted(f"{name} interrupted", exc) from None
         except CamctlError as exc:
             raise fail(exc) from None
-        except OSError as exc:
-            if exc.errno in (errno.EPIPE, errno.ENOSPC, errno.EBADF, errno.EIO):
-                raise _output_failed(exc) from None
-            raise
 
     app.command(name=func.__name__.rstrip("_").replace("_", "-"))(wrapper)
     return func
@@ -170,5 +190,5 @@ def out_option(help_text: str) -> Any:
 
 
 @app.callback()
-def main() -> None:
+def _callback() -> None:
     """camctl: humanoid push-recovery experiments: run, sweep, report, bench."""

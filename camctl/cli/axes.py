@@ -12,7 +12,7 @@ def parse_axes(axes: list[str], overrides: list[str]) -> dict[str, list[object]]
         ConfigError: A malformed axis, a key given twice (as two axes, or as an axis and an
             override), or a value listed twice.
     """
-    from camctl.config import parse_overrides
+    from camctl.config import check_grid_size, parse_overrides
 
     parsed: dict[str, list[object]] = {}
     given = {o.key_or_group for o in parse_overrides(overrides)}
@@ -29,6 +29,7 @@ def parse_axes(axes: list[str], overrides: list[str]) -> dict[str, list[object]]
         if len(set(map(_identity, values))) != len(values):
             raise ConfigError(f"--axis {key}", f"lists a value twice: {values}")
         parsed[key] = values
+    check_grid_size(parsed, "--axis")
     return parsed
 
 

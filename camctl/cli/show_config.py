@@ -23,7 +23,7 @@ def config(
     """The configuration groups with their options, then the resolved configuration as YAML.
 
     What every key is set to for these overrides (the defaults without any), so that nobody
-    needs to read conf/ to know what can be set; --keys lists each key's type and rule too.
+    needs to read camctl/conf/ to know what can be set; --keys lists each key's type and rule too.
 
     Example: camctl config controller=qp_cam robot.foot_scale=0.7 --keys
     """

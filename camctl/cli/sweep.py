@@ -55,10 +55,10 @@ def sweep(
 ) -> None:
     """The largest survived push (sweep.key, the force by default) in every cell of a grid.
 
-    The default grid is the paper's Table I; conf/sweep/atlas.yaml is the push atlas.
+    The default grid is the paper's Table I; camctl/conf/sweep/atlas.yaml is the push atlas.
 
     Writes trials.csv (every trial, appended as it finishes), table.csv and table.md; a killed
-    sweep resumes when rerun into the same folder. Axes: sweep.axes in conf/sweep/.
+    sweep resumes when rerun into the same folder. Axes: sweep.axes in camctl/conf/sweep/.
 
     Example: camctl sweep --out outputs/table1 --jobs 2
 

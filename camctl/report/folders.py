@@ -126,13 +126,80 @@ def find_folders(paths: list[Path]) -> tuple[list[Run], list[Path]]:
 
 
 def read_run(folder: Path) -> Run:
-    """Read one run folder."""
-    config = yaml.safe_load((folder / "config.yaml").read_text())
+    """Read one run folder, refusing one whose files are damaged.
+
+    Raises:
+        ReportError: Naming the folder's file that is unreadable, empty, cut short, or lacks
+            a key the report needs.
+    """
+    config = _read_config(folder / "config.yaml")
+    metrics = _read_metrics(folder / "metrics.csv")
+    sim = config.get("sim", {})
+    row_period_s = float(sim.get("dt_s", 0.0005)) * int(sim.get("log_every", 10))
     return Run(
         path=folder,
         controller=str(config["controller"]["name"]),
         force_n=float(config["push"]["force_n"]),
         config=config,
-        timeseries=pd.read_csv(folder / "timeseries.csv"),
-        metrics=pd.read_csv(folder / "metrics.csv").iloc[0],
+        timeseries=_read_timeseries(folder / "timeseries.csv", metrics, row_period_s),
+        metrics=metrics,
     )
+
+
+def _read_config(path: Path) -> dict:
+    """A run's config.yaml as a nested dict with ``controller.name`` and ``push.force_n``."""
+    try:
+        config = yaml.safe_load(path.read_text())
+    except (yaml.YAMLError, UnicodeDecodeError) as exc:
+        raise ReportError(f"{path}: not YAML ({str(exc).splitlines()[0]})") from None
+    for section, key in (("controller", "name"), ("push", "force_n")):
+        if not isinstance(config, dict) or not isinstance(config.get(section), dict):
+            raise ReportError(f"{path}: has no '{section}' section; not a camctl run's config")
+        if key not in config[section]:
+            raise ReportError(f"{path}: has no {section}.{key}; not a camctl run's config")
+    return config
+
+
+def _complete_csv(path: Path) -> pd.DataFrame:
+    """A CSV file that ends with a whole line, every row as long as the header."""
+    text = path.read_bytes()
+    if not text.strip():
+        raise ReportError(f"{path}: is empty")
+    if not text.endswith(b"\n"):
+        raise ReportError(f"{path}: its last line is cut short (a run that was stopped?)")
+    try:
+        table = pd.read_csv(path, on_bad_lines="error")
+    except (pd.errors.ParserError, UnicodeDecodeError) as exc:
+        raise ReportError(f"{path}: not a CSV table ({str(exc).splitlines()[0]})") from None
+    fields = text.rstrip(b"\n").rsplit(b"\n", 1)[-1].count(b",") + 1
+    if fields != len(table.columns):
+        raise ReportError(f"{path}: its last row has {fields} of {len(table.columns)} fields")
+    return table
+
+
+def _read_metrics(path: Path) -> pd.Series:
+    """A run's metrics.csv: one whole row with ``survived`` and ``simulated_s``."""
+    table = _complete_csv(path)
+    if len(table) != 1 or not {"survived", "simulated_s"} <= set(table.columns):
+        raise ReportError(f"{path}: is not one row of a run's metrics")
+    return table.iloc[0]
+
+
+def _read_timeseries(path: Path, metrics: pd.Series, row_period_s: float) -> pd.DataFrame:
+    """A run's timeseries.csv, refused if it ends before the trial did.
+
+    Args:
+        path: The file.
+        metrics: The run's metrics (``simulated_s``: how long the trial ran, s).
+        row_period_s: Time between two rows (s).
+    """
+    table = _complete_csv(path)
+    simulated_s = float(metrics["simulated_s"])
+    if "t_s" not in table.columns or not len(table):
+        raise ReportError(f"{path}: has no rows of a run's time series")
+    if float(table["t_s"].iloc[-1]) < simulated_s - 2.0 * row_period_s:
+        raise ReportError(
+            f"{path}: ends at {float(table['t_s'].iloc[-1]):.3f} s, the trial at "
+            f"{simulated_s:.3f} s (a file cut short)"
+        )
+    return table

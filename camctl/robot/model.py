@@ -8,6 +8,7 @@ Pinocchio model, so both always describe the same rigid bodies.
 
 from __future__ import annotations
 
+import importlib.resources
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import partial
@@ -23,8 +24,8 @@ from camctl.robot.joints import JointMap, build_joint_map
 from camctl.robot.params import RobotConfig
 from camctl.validation import check_fields
 
-MODELS_DIR = Path(__file__).resolve().parents[2] / "models"
-"""Folder holding one subfolder per robot model (``models/tocabi/tocabi.xml``)."""
+MODELS_DIR = Path(str(importlib.resources.files("camctl") / "models"))
+"""One subfolder per robot model (``camctl/models/tocabi/tocabi.xml``): package data."""
 
 SIDES = ("L", "R")
 
@@ -73,7 +74,7 @@ class Robot:
 
 
 def model_path(name: str) -> Path:
-    """Path of the MJCF file of a model under ``models/``.
+    """Path of the MJCF file of a model under ``camctl/models/``.
 
     Raises:
         ConfigError: No such model.

@@ -11,7 +11,7 @@ ACTUATOR_SETS = ("paper_era", "catalog")
 ``catalog``: per-joint torque limits and friction classes of the newest public model."""
 INERTIAL_SETS = ("paper_era", "latest")
 """``paper_era``: the bodies as the paper's model. ``latest``: the newest public model's body
-inertials where they differ (``models/<model>/inertials_latest.yaml``: a heavier head)."""
+inertials where they differ (``camctl/models/<model>/inertials_latest.yaml``: a heavier head)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -19,7 +19,7 @@ class RobotConfig:
     """Which robot model and how it is modified at load time.
 
     Attributes:
-        model: Model folder under ``models/``.
+        model: Model folder under ``camctl/models/``.
         foot_scale: Scale of both sole boxes (length, width, forward offset); Algorithm 1's
             support margin follows the loaded soles.
         actuators: Actuator set, one of ``ACTUATOR_SETS``.
