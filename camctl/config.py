@@ -41,6 +41,7 @@ from camctl.schema import (
     SimConfig,
     SweepConfig,
 )
+from camctl.sweep.scheduler import check_scheduler
 from camctl.validation import check_fields
 
 __all__ = [
@@ -340,6 +341,7 @@ def validate(cfg: CamctlConfig) -> CamctlConfig:
     sw = cfg.sweep
     _check_search_key(cfg)
     _require(sw.lo < sw.hi, "sweep.lo", f"must be below sweep.hi, got {sw.lo} >= {sw.hi}")
+    check_scheduler(sw.executor, sw.scheduler)
     check_grid_size(sw.axes, "sweep.axes")
     return cfg
 

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import functools
 import json
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Annotated, Any
 
@@ -20,7 +22,7 @@ from camctl.cli.app import (
     timestamped_output,
 )
 from camctl.cli.axes import parse_axes
-from camctl.errors import ConfigError
+from camctl.errors import ConfigError, OutputError
 
 JobsOption = Annotated[
     list[int] | None, typer.Option("--jobs", help="Local worker processes (default: cores).")
@@ -65,6 +67,7 @@ def sweep(
     Example: camctl sweep controller=hqp_cam --axis push.duration_s=0.05,0.1,0.2
     """
     from camctl.config import load_config, reject_repeats
+    from camctl.run_folder import check_output
     from camctl.sweep.table import is_papers_push, write_tables
 
     args = sweep_args(overrides or [], jobs, executor, scheduler)
@@ -72,12 +75,15 @@ def sweep(
     reject_repeats(args)
     axes = parse_axes(axis, args) if axis else None
     cfg = load_config(args)
+    check_output(folder, "folder")
+    previous = _read_meta(folder / "meta.json")  # before anything is written
     resumed = (folder / "trials.csv").is_file()
     grid_axes = axes if axes is not None else cfg.sweep.axes
     started = time.perf_counter()
     study: dict[str, object] = {"overrides": args, "axes": grid_axes}
+    started_meta = functools.partial(_sweep_meta_started, folder / "meta.json", study, previous)
     try:
-        results = _sweep_with_bar(args, folder, grid_axes, study, quiet)
+        results = _sweep_with_bar(args, grid_axes, folder, started_meta, quiet)
         _write_sweep_meta(folder / "meta.json", time.perf_counter() - started, resumed, study)
         table = write_tables(results, folder, cfg.sweep.key, is_papers_push(cfg))
     except (KeyboardInterrupt, Terminated) as exc:
@@ -111,11 +117,14 @@ def sweep_args(
 ) -> list[str]:
     """The overrides, then --jobs, --executor and --scheduler as sweep.* overrides.
 
+    The address is quoted, as Hydra needs for an IPv6 host's brackets (``tcp://[::1]:8786``).
+
     Raises:
         ConfigError: An option given twice.
     """
+    address = ["'" + a.replace("'", "\\'") + "'" for a in scheduler or []]
     extra = []
-    for key, values in (("jobs", jobs), ("executor", executor), ("scheduler", scheduler)):
+    for key, values in (("jobs", jobs), ("executor", executor), ("scheduler", address)):
         if values and len(values) > 1:
             raise ConfigError(f"--{key}", f"given {len(values)} times; give it once")
         if values:
@@ -125,14 +134,14 @@ def sweep_args(
 
 def _sweep_with_bar(
     args: list[str],
-    folder: Path,
     axes: dict[str, list[object]],
-    study: dict[str, object],
+    folder: Path,
+    started: Callable[[], None],
     quiet: bool,
 ) -> list[Any]:
     """run_sweep with its progress on stderr, redrawn only when a trial or cell finishes.
 
-    meta.json records the attempt as running as soon as the folder is claimed.
+    ``started`` is called as soon as the folder is claimed (to record the attempt as running).
     """
     from camctl.progress_display import ProgressDisplay
     from camctl.sweep.runner import grid, run_sweep
@@ -141,23 +150,47 @@ def _sweep_with_bar(
 
         def progress(event: str, cells: int, trials: int) -> None:
             if event == "start":
-                _sweep_meta_started(folder / "meta.json", study)
+                started()
             bar.update(cells, f"{trials} trials")
 
         return run_sweep(args, folder, progress=progress, axes=axes)
 
 
-def _sweep_meta_started(path: Path, study: dict[str, object]) -> None:
+def _read_meta(path: Path) -> dict[str, Any]:
+    """A sweep folder's meta.json ({} if there is none).
+
+    Raises:
+        OutputError: It cannot be read, or is not a sweep's (a JSON object whose
+            ``earlier_runs``, if any, is a list).
+    """
+    if not path.exists():
+        return {}
+    try:
+        meta = json.loads(path.read_text())
+    except (OSError, UnicodeDecodeError, ValueError) as exc:
+        raise OutputError(
+            f"--out {path.parent}: its meta.json cannot be read as JSON ({exc}); "
+            "choose a new folder"
+        ) from exc
+    if not isinstance(meta, dict) or not isinstance(meta.get("earlier_runs", []), list):
+        raise OutputError(
+            f"--out {path.parent}: its meta.json is not a sweep's; choose a new folder"
+        )
+    return meta
+
+
+def _sweep_meta_started(path: Path, study: dict[str, object], previous: dict[str, Any]) -> None:
     """meta.json of a sweep attempt that starts: ``status: running``, the earlier attempts kept.
 
-    An earlier attempt still marked running was killed; it is kept as ``interrupted``.
-    ``study`` (the overrides and axes the sweep was run with) is written at the top level.
+    ``previous`` is the folder's meta.json before ({} for none). An earlier attempt still
+    marked running was killed; it is kept as ``interrupted``. ``study`` (the overrides and axes
+    the sweep was run with) is written at the top level.
     """
     from camctl.run_folder import run_meta, write_json
 
     earlier: list[object] = []
-    if path.is_file():
-        previous = json.loads(path.read_text())
+    if previous:
+        previous = dict(previous)
         earlier = previous.pop("earlier_runs", [])
         if previous.get("status") == "running":
             previous["status"] = "interrupted"
@@ -169,17 +202,16 @@ def _sweep_meta_interrupted(path: Path) -> None:
     """Mark a sweep attempt stopped by Ctrl-C or SIGTERM as ``interrupted`` in meta.json."""
     from camctl.run_folder import write_json
 
-    if path.is_file():
-        meta = json.loads(path.read_text())
-        if meta.get("status") == "running":
-            write_json(path, {**meta, "status": "interrupted"})
+    meta = _read_meta(path)
+    if meta.get("status") == "running":
+        write_json(path, {**meta, "status": "interrupted"})
 
 
 def _write_sweep_meta(path: Path, total_s: float, resumed: bool, study: dict[str, object]) -> None:
     """meta.json of a sweep attempt that finished, after its earlier attempts."""
     from camctl.run_folder import run_meta, write_json
 
-    current = json.loads(path.read_text()) if path.is_file() else {}
+    current = _read_meta(path)
     meta = run_meta({"total": total_s})
     meta.update(study)
     meta["resumed"] = resumed

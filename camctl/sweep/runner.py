@@ -21,6 +21,7 @@ import yaml
 
 from camctl.config import CamctlConfig, load_config, to_yaml
 from camctl.errors import ConfigError, OutputError
+from camctl.run_folder import check_output
 from camctl.schema import SweepConfig
 from camctl.sweep.executors import Executor, make_executor
 from camctl.sweep.search import SearchResult, ThresholdSearch
@@ -72,14 +73,11 @@ def grid(axes: dict[str, list[Any]]) -> list[Cell]:
     ]
 
 
-def _claim(folder: Path, cfg: CamctlConfig, axes: dict[str, list[Any]]) -> None:
-    """Record the sweep's configuration in the folder, or check a resumed folder holds the same.
+def _signature(cfg: CamctlConfig, axes: dict[str, list[Any]]) -> str:
+    """What config.yaml of the sweep folder holds: the configuration and the grid.
 
     The workers (``sweep.jobs``, ``executor``, ``scheduler``, ``retries``) are left out: a sweep
     may resume on other workers.
-
-    Raises:
-        OutputError: The folder holds trials of a different configuration or grid.
     """
     how = SweepConfig()  # how many workers run where is not what a sweep is
     what = dataclasses.replace(
@@ -89,32 +87,49 @@ def _claim(folder: Path, cfg: CamctlConfig, axes: dict[str, list[Any]]) -> None:
         scheduler=how.scheduler,
         retries=how.retries,
     )
-    signature = (
+    return (
         to_yaml(dataclasses.replace(cfg, sweep=what))
         + "\n# axes\n"
         + yaml.safe_dump({"axes": axes}, sort_keys=False)
     )
-    path = folder / "config.yaml"
-    if path.is_file() and path.read_text() != signature:
+
+
+def _check_folder(folder: Path, signature: str) -> None:
+    """Refuse a sweep folder that cannot be this sweep's, before anything is started or written.
+
+    Raises:
+        OutputError: A path that cannot be a folder (a file, a symbolic link to nothing, a name
+            too long, nowhere writable above it), or a folder of trials of another sweep (a
+            config.yaml that differs) or of no sweep camctl can tell (no config.yaml).
+    """
+    check_output(folder, "folder")
+    config, trials = folder / "config.yaml", folder / "trials.csv"
+    try:
+        held = config.read_text() if config.is_file() else None
+    except OSError as exc:
+        raise OutputError(f"--out {folder}: cannot read its config.yaml ({exc.strerror})") from exc
+    if held is not None and held != signature:
         raise OutputError(
             f"--out {folder}: holds a sweep of a different configuration or grid; "
             "choose a new folder, or rerun with the same overrides to resume"
         )
-    path.write_text(signature)
+    if held is None and trials.exists():
+        raise OutputError(
+            f"--out {folder}: holds a trials.csv but no config.yaml, so not trials of this "
+            "sweep; choose a new folder"
+        )
 
 
-def _open_folder(folder: Path, cfg: CamctlConfig, axes: dict[str, list[Any]]) -> TrialLog:
-    """Create (or reopen) the sweep folder, claim it for this sweep; its trial log.
+def _open_folder(folder: Path, signature: str, key: str) -> TrialLog:
+    """Create (or reopen) the checked sweep folder, record its config.yaml; its trial log.
 
     Raises:
-        OutputError: The folder cannot be created, is not a folder, or holds another sweep.
+        OutputError: The folder or its files cannot be written.
     """
     try:
-        if folder.exists() and not folder.is_dir():
-            raise OutputError(f"--out {folder}: is not a folder; choose a new one")
         folder.mkdir(parents=True, exist_ok=True)
-        _claim(folder, cfg, axes)
-        return TrialLog(folder / "trials.csv", cfg.sweep.key)
+        (folder / "config.yaml").write_text(signature)
+        return TrialLog(folder / "trials.csv", key)
     except OSError as exc:
         raise OutputError(f"--out {folder}: cannot create it ({exc.strerror})") from exc
 
@@ -177,20 +192,23 @@ def _workers_and_log(
 ) -> tuple[Executor, TrialLog]:
     """The workers (``executor``, or new ones from ``sweep.*``) and the claimed folder's log.
 
-    The workers come first: a scheduler that cannot be reached leaves no folder behind. Workers
-    started here are closed again if the folder cannot be claimed.
+    The folder is checked first, the workers started next: a folder that is refused or a
+    scheduler that cannot be reached leaves nothing behind. Workers started here are closed
+    again if the folder cannot be written.
 
     Raises:
-        OutputError: The folder cannot be created, is not a folder, or holds another sweep.
+        OutputError: The folder cannot be this sweep's (``_check_folder``) or be written.
     """
     sw = cfg.sweep
+    signature = _signature(cfg, axes)
+    _check_folder(folder, signature)
     pool = (
         executor
         if executor is not None
         else make_executor(sw.executor, sw.jobs, sw.scheduler, sw.retries)
     )
     try:
-        return pool, _open_folder(folder, cfg, axes)
+        return pool, _open_folder(folder, signature, sw.key)
     except BaseException:
         if executor is None:
             pool.close()
