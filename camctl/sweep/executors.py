@@ -2,14 +2,18 @@
 
 Both expose ``submit(fn, *args)`` and ``wait()`` (the calls that finished), so the rounds of
 many searches share the workers; a worker that dies costs a retried call, not the sweep.
+``close()`` ends workers that have finished their work; ``abort()`` ends a sweep that was stopped
+(Ctrl-C, SIGTERM, an error) at once, its calls in flight with it.
 """
 
 from __future__ import annotations
 
 import concurrent.futures as cf
 import itertools
+import logging
 import multiprocessing
 import os
+import signal
 import threading
 import time
 from collections.abc import Callable, Iterator, Sequence
@@ -40,6 +44,9 @@ class Executor(Protocol):
 
     def close(self) -> None:
         """Stop the workers (cancelling what has not started)."""
+
+    def abort(self) -> None:
+        """Stop the workers at once, the calls in flight with them."""
 
 
 def run_all(
@@ -74,6 +81,41 @@ def exit_with_parent(parent_pid: int) -> None:
     threading.Thread(target=watch, name="exit-with-parent", daemon=True).start()
 
 
+def start_worker(parent_pid: int) -> None:
+    """Run in each local worker as it starts: Ctrl-C is the parent's; exit with the parent.
+
+    Ctrl-C in a terminal reaches every process of its group: the sweep stops its workers
+    itself (``LocalExecutor.abort``), so a worker ignores it rather than print a traceback.
+    """
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    exit_with_parent(parent_pid)
+
+
+def dask_setup(worker: object) -> None:
+    """Run by Dask in each LocalCluster worker as it starts (a preload): ignore Ctrl-C.
+
+    As for a local worker (``start_worker``): the sweep closes its cluster itself.
+    """
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+STOP_GRACE_S = 5.0
+"""How long a terminated local worker has to exit before it is killed (s)."""
+
+
+def stop_processes(processes: Sequence[multiprocessing.process.BaseProcess]) -> None:
+    """Terminate the processes (SIGTERM); kill those still running ``STOP_GRACE_S`` later."""
+    for process in processes:
+        process.terminate()
+    deadline = time.monotonic() + STOP_GRACE_S
+    for process in processes:
+        process.join(max(0.0, deadline - time.monotonic()))
+    for process in processes:
+        if process.is_alive():
+            process.kill()
+            process.join()
+
+
 class LocalExecutor:
     """A pool of local processes (spawned, so no state leaks from the parent).
 
@@ -99,7 +141,7 @@ class LocalExecutor:
         return cf.ProcessPoolExecutor(
             self.workers,
             mp_context=multiprocessing.get_context("spawn"),
-            initializer=exit_with_parent,
+            initializer=start_worker,
             initargs=(os.getpid(),),
         )
 
@@ -149,6 +191,16 @@ class LocalExecutor:
         """Cancel pending work and stop the workers."""
         self._pool.shutdown(wait=False, cancel_futures=True)
 
+    def abort(self) -> None:
+        """Cancel pending work and terminate the workers, their calls in flight with them.
+
+        ``shutdown`` alone returns at once, but the interpreter's exit would then wait for
+        every call in flight to finish.
+        """
+        workers = list((self._pool._processes or {}).values())  # no public API (3.14 has one)
+        self._pool.shutdown(wait=False, cancel_futures=True)
+        stop_processes(workers)
+
 
 class DaskExecutor:
     """A Dask distributed client: an existing scheduler, or a LocalCluster.
@@ -172,9 +224,15 @@ class DaskExecutor:
                 self._client = Client(scheduler, timeout="10s")
             else:
                 n = jobs if jobs > 0 else (os.cpu_count() or 1)
-                self._cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True)
+                self._cluster = LocalCluster(
+                    n_workers=n,
+                    threads_per_worker=1,
+                    processes=True,
+                    silence_logs=logging.ERROR,  # not a warning per task cancelled by a Ctrl-C
+                    preload=[__name__],  # dask_setup: Ctrl-C is the sweep's
+                )
                 self._client = Client(self._cluster)
-        except OSError as exc:
+        except (OSError, TypeError, ValueError) as exc:  # unreachable; TLS or UCX not set up
             raise ExecutorError(f"sweep.scheduler: cannot reach '{scheduler}' ({exc})") from exc
         self.workers = max(1, len(self._client.scheduler_info().get("workers", {})))
         self._retries = retries
@@ -200,6 +258,17 @@ class DaskExecutor:
         self._client.close()
         if self._cluster is not None:
             self._cluster.close()
+
+    def abort(self) -> None:
+        """Cancel this client's tasks, then close as ``close`` does.
+
+        A LocalCluster's close does not wait for the tasks running on its workers: their
+        processes are killed. On an external scheduler a task already running runs on (the
+        workers are not this sweep's to stop), but nothing of this sweep starts any more.
+        """
+        self._client.cancel(list(self._futures), force=True)
+        self._futures.clear()
+        self.close()
 
 
 def make_executor(name: str, jobs: int, scheduler: str, retries: int) -> Executor:

@@ -259,6 +259,7 @@ class _Sweep:
 
     def run(self) -> None:
         """Start every cell's search and feed the workers until every search is done."""
+        self._notify("start")
         for run in self.runs:
             self._advance(run)
         while self.in_flight:
@@ -366,12 +367,13 @@ def run_sweep(
     grid_axes = axes if axes is not None else sw.axes
     cells = _checked_grid(overrides, sw.key, grid_axes)
     pool, log = _workers_and_log(folder, cfg, grid_axes, executor)
-    if progress is not None:
-        progress("start", 0, len(log.rows))
     sweep = _Sweep(pool, log, sw, progress, _cell_runs(overrides, sw, cells))
     try:
         sweep.run()
-    finally:
+    except BaseException:  # Ctrl-C, SIGTERM, an error: the trials in flight are of no use
         if executor is None:  # the workers are the sweep's own
-            pool.close()
+            pool.abort()
+        raise
+    if executor is None:
+        pool.close()
     return sweep.results()
