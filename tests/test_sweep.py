@@ -4,6 +4,7 @@ import contextlib
 import itertools
 import json
 import os
+import shutil
 import signal
 import socket
 import subprocess
@@ -38,11 +39,15 @@ def quick_table(folder, executor):
 
 
 @pytest.fixture(scope="module")
-def reference(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("reference")
+def reference_folder(tmp_path_factory):
+    return tmp_path_factory.mktemp("reference")
+
+
+@pytest.fixture(scope="module")
+def reference(reference_folder):
     pool = LocalExecutor(2)
     try:
-        return quick_table(folder, pool)
+        return quick_table(reference_folder, pool)
     finally:
         pool.close()
 
@@ -58,9 +63,10 @@ def test_the_sweep_brackets_each_cell_to_its_resolution(reference):
     assert not trials.duplicated(["cell", "force_n"]).any()
 
 
-def test_a_rerun_into_a_finished_folder_runs_nothing(reference, tmp_path):
+def test_a_rerun_into_a_finished_folder_runs_nothing(reference, reference_folder, tmp_path):
     table, trials = reference
     trials.to_csv(tmp_path / "trials.csv", index=False)
+    shutil.copy(reference_folder / "config.yaml", tmp_path)  # trials alone are no sweep's
 
     class NoWork:
         workers = 2
