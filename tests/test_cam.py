@@ -260,3 +260,33 @@ def test_a_part_that_no_level_lists_is_neither_built_nor_computed(robot):
     assert set(upper.parts) == {"cam", "posture", "velocity_limit", "pose_return"}
     with pytest.raises(KeyError, match="no CAM part 'hands'; parts: cam, "):
         upper.part("hands")
+
+
+@pytest.mark.parametrize("policy", ["hold", "zero"])
+def test_when_the_first_level_fails_hold_keeps_the_last_velocity_and_zero_stops(robot, policy):
+    """``controller.cam.on_failure``: a tick whose first level is infeasible (bounds lb > ub)
+    commands the last tick's q_dot* (``hold``) or q_dot* = 0 (``zero``), and q_cmd integrates it."""
+    from camctl.hqp import Bounds
+
+    infeasible = [False]
+
+    def levels(parts, params):
+        stack = hqp_cam.levels(parts, params)
+        if infeasible[0]:
+            n = len(CAM_JOINTS)
+            stack[0].append(Bounds(np.full(n, 1.0), np.full(n, -1.0)))
+        return stack
+
+    variant = type("Variant", (), {"levels": staticmethod(levels)})
+    upper, state = make_upper(robot, variant, on_failure=policy)
+    cmd, h_des = JointCommand.zeros(robot.joints.n), np.array([0.5, -5.0])
+    upper.update(state, h_des, cmd)
+    qd_last, q_last = upper.qd_cmd.copy(), upper.q_cmd.copy()
+    assert upper.failures == 0 and np.abs(qd_last).max() > 0.1
+    infeasible[0] = True
+    upper.update(state, h_des, cmd)
+    assert upper.failures == 1
+    expected = qd_last if policy == "hold" else np.zeros(len(CAM_JOINTS))
+    np.testing.assert_array_equal(upper.qd_cmd, expected)
+    np.testing.assert_array_equal(cmd.qd_des_rad_s[upper.idx], expected)
+    np.testing.assert_array_equal(cmd.q_des_rad[upper.idx], q_last + expected * upper.dt)

@@ -132,14 +132,32 @@ def test_the_mirrored_damping_limit_pushes_a_zmp_behind_the_margin_further_out(a
 
 
 def test_the_authors_damping_limit_is_their_formula_with_the_x_zmp_sign_flipped():
-    from camctl.balance.cmp import damping_limit_bounds
+    from camctl.balance.cmp import DAMPING_LIMIT_FORMS
 
-    mg, z = MASS * G, -0.03
-    authors = damping_limit_bounds("authors", *MARGIN_X, z, mg)
-    mirrored_of_flipped = damping_limit_bounds("mirrored", *MARGIN_X, -z, mg)
+    forms, mg, z = DAMPING_LIMIT_FORMS, MASS * G, -0.03
+    authors = forms["authors"](*MARGIN_X, z, mg)
+    mirrored_of_flipped = forms["mirrored"](*MARGIN_X, -z, mg)
     assert authors == pytest.approx(mirrored_of_flipped)
     assert authors == pytest.approx(((-0.096 + z) * mg, (0.144 + z) * mg))  # fact sheet 4.3
-    assert damping_limit_bounds("off", *MARGIN_X, z, mg) == (-np.inf, np.inf)
+    assert forms["off"](*MARGIN_X, z, mg) == (-np.inf, np.inf)
+
+
+def test_algorithm_1_limits_the_x_damping_by_the_form_it_was_built_with():
+    """Damping torques of +-70 N m wanted with the measured ZMP 4 mm behind the back edge: each
+    form clips them to its own bounds, and no two forms give the same pair."""
+    from camctl.balance.cmp import DAMPING_LIMIT_FORMS
+
+    zmp_x, outcomes = -0.1, {}
+    for form, bounds in DAMPING_LIMIT_FORMS.items():
+        low, high = bounds(*MARGIN_X, zmp_x, MASS * G)
+        torques = []
+        for h_y_nms in (-10.0, 10.0):  # tau_y = -k_d h_y = +-70 N m
+            cmp = make_cmp(damping_limit=form)
+            cmp.out.h_des_nms[:] = [0.0, h_y_nms]
+            torques.append(cmp.update(np.zeros(2), np.array([zmp_x, 0.0])).dtau_nm[1])
+        np.testing.assert_allclose(torques, np.clip([70.0, -70.0], low, high), rtol=1e-12)
+        outcomes[form] = tuple(np.round(torques, 6))
+    assert len(set(outcomes.values())) == len(outcomes), outcomes
 
 
 def test_h_des_is_capped():
@@ -179,3 +197,12 @@ def test_the_y_damping_limit_holds_still_in_double_support_without_a_push():
         overrides = ["controller=zmp_only", "push=none", "sim.duration_s=0.3"]
         ts = run_trial(load_config([*overrides, f"balance.cmp.damping_limit_y={form}"])).timeseries
         assert np.abs(ts["h_des_x_nms"]).max() < 1e-6, form
+
+
+def test_the_admittance_takes_the_measured_moment_about_the_point_it_names():
+    from camctl.balance.zmp_control import MEASURED_MOMENTS
+    from camctl.sim.sensors import ModelState
+
+    state = ModelState(moment_at_sole_nm=np.full((2, 2), 1.0), moment_at_ft_nm=np.full((2, 2), 2.0))
+    assert MEASURED_MOMENTS["sole"](state) is state.moment_at_sole_nm
+    assert MEASURED_MOMENTS["sensor"](state) is state.moment_at_ft_nm

@@ -15,7 +15,7 @@ import numpy as np
 
 from camctl.balance.cmp import CmpDecomposer
 from camctl.balance.cp_feedback import CpFeedback
-from camctl.balance.zmp_control import ZmpController, ZmpInput
+from camctl.balance.zmp_control import MEASURED_MOMENTS, ZmpController, ZmpInput
 from camctl.sim.sensors import GRAVITY_MPS2, ModelState
 from camctl.walking.pattern import WalkingPattern
 from camctl.walking.support_frame import PlanFrame
@@ -43,7 +43,7 @@ class BalanceStep:
         self.cp = CpFeedback(cp_gain, 1.0, b.cp_velocity_cutoff_hz, dt_s)
         self.cmp = CmpDecomposer(b.cmp, foot_scale, mass_kg, GRAVITY_MPS2, dt_s)
         self.zmp = ZmpController(b.zmp, mass_kg, GRAVITY_MPS2, dt_s)
-        self._moment_at_sole = b.zmp.admittance_moment_point == "sole"
+        self._measured_moment = MEASURED_MOMENTS[b.zmp.admittance_moment_point]
         self.zmp_des_m = np.zeros(2)
         self._com_rel = np.zeros(2)
 
@@ -66,7 +66,6 @@ class BalanceStep:
         com_rel = self._com_rel
         com_rel[0] = com[0] - feet[stance, 0]
         com_rel[1] = com[1] - 0.5 * (feet[0, 1] + feet[1, 1])
-        moment = state.moment_at_sole_nm if self._moment_at_sole else state.moment_at_ft_nm
         self.zmp.update(
             ZmpInput(
                 zmp_des_in_plan_m=self.zmp_des_m,
@@ -75,7 +74,7 @@ class BalanceStep:
                 support=frame.support,
                 feet_in_plan_m=feet[:, :2],
                 fz_n=state.fz_n,
-                moment_nm=moment,
+                moment_nm=self._measured_moment(state),
                 com_rel_m=com_rel,
                 com_vel_ref_m_s=pat.com_vel_ref_m_s[k],
                 com_y_in_plan_m=float(com[1]),

@@ -3,7 +3,7 @@
 The support margin is a box around the reference ZMP (x forward ``margin_front_m``, backward
 ``margin_back_m``, lateral ``+-margin_side_m``), tested per axis on dp_c itself. Inside, the ZMP
 takes the whole correction and a damping torque -k_d h_des brings the CAM back to zero, limited
-by the measured ZMP's distance to the margin (``damping_limit_bounds``). Outside, the ZMP
+by the measured ZMP's distance to the margin (``DAMPING_LIMIT_FORMS``). Outside, the ZMP
 saturates at the margin and the rest becomes a centroidal moment dtau = m g (dp_c - dp_z). Sign:
 the paper's p_c = p_z + tau_y / (m g), so tau_y goes with x and tau_x with -y.
 """
@@ -11,53 +11,63 @@ the paper's p_c = p_z + tau_y / (m g), so tau_y goes with x and tau_x with -y.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from camctl.errors import ConfigError
 from camctl.validation import allowed
 
-DAMPING_LIMITS = ("physical", "authors", "mirrored", "off")
-"""Forms of the damping-torque limit (``balance.cmp.damping_limit``): ``damping_limit_bounds``."""
+DampingLimit = Callable[[float, float, float, float], tuple[float, float]]
+"""bounds(lo_m, hi_m, zmp_m, mg_n): (lower, upper) on the ZMP-shifting damping torque of one axis.
+
+A torque u = m g (p_c - p_z) moves the ZMP from the measured ``zmp_m`` to p_z = zmp_m - u / (m g);
+in x, u = tau_y, in y, u = -tau_x. ``lo_m``, ``hi_m`` are the margin's edges and ``zmp_m`` the
+measured ZMP, relative to the same point (m); ``mg_n`` is the weight (N); the bounds are in N m.
+"""
+
+
+def physical_limit(lo_m: float, hi_m: float, zmp_m: float, mg_n: float) -> tuple[float, float]:
+    """p_z stays in [lo, hi]: u in [(z - hi) m g, (z - lo) m g] (N m).
+
+    The paper's intent: "limited in consideration of the distance from the current ZMP to the
+    support margin".
+    """
+    return (zmp_m - hi_m) * mg_n, (zmp_m - lo_m) * mg_n
+
+
+def authors_limit(lo_m: float, hi_m: float, zmp_m: float, mg_n: float) -> tuple[float, float]:
+    """The authors' u in [(lo - p) m g, (hi - p) m g] with their measured ZMP p = -z (N m).
+
+    Their simulated measured ZMP has its x sign flipped (fact sheet sections 4 and 5.4).
+    """
+    return (lo_m + zmp_m) * mg_n, (hi_m + zmp_m) * mg_n
+
+
+def mirrored_limit(lo_m: float, hi_m: float, zmp_m: float, mg_n: float) -> tuple[float, float]:
+    """The authors' formula with p = z (N m): the mirror image of ``physical_limit``.
+
+    It pushes a ZMP behind the margin further out (camctl before the fix).
+    """
+    return (lo_m - zmp_m) * mg_n, (hi_m - zmp_m) * mg_n
+
+
+def no_limit(lo_m: float, hi_m: float, zmp_m: float, mg_n: float) -> tuple[float, float]:
+    """No limit: (-inf, inf) (N m)."""
+    return -math.inf, math.inf
+
+
+DAMPING_LIMIT_FORMS: dict[str, DampingLimit] = {
+    "physical": physical_limit,
+    "authors": authors_limit,
+    "mirrored": mirrored_limit,
+    "off": no_limit,
+}
+"""The forms of the damping-torque limit by name (``balance.cmp.damping_limit``)."""
+DAMPING_LIMITS = tuple(DAMPING_LIMIT_FORMS)
+"""The names ``balance.cmp.damping_limit`` allows."""
 DAMPING_LIMITS_Y = ("physical", "mirrored", "off")
 """Forms allowed in y (``balance.cmp.damping_limit_y``): the authors' y limit is commented out."""
-
-
-def damping_limit_bounds(
-    form: str, lo_m: float, hi_m: float, zmp_m: float, mg_n: float
-) -> tuple[float, float]:
-    """Bounds on the ZMP-shifting damping torque u = m g (p_c - p_z) of one axis (N m).
-
-    A torque u moves the ZMP from the measured ``zmp_m`` to p_z = zmp_m - u / (m g). In x,
-    u = tau_y; in y, u = -tau_x. ``lo_m``, ``hi_m`` are the margin's edges and ``zmp_m`` the
-    measured ZMP, both relative to the support ankle (m).
-
-    Forms:
-        physical: p_z stays in [lo, hi]: u in [(z - hi) m g, (z - lo) m g] (the paper's
-            intent, "limited in consideration of the distance from the current ZMP to the
-            support margin").
-        authors: the authors' formula u in [(lo - p) m g, (hi - p) m g] with their simulated
-            measured ZMP p = -z, whose x sign is flipped (fact sheet sections 4 and 5.4).
-        mirrored: the same formula with p = z: the mirror image of the physical form, which
-            pushes a ZMP behind the margin further out (camctl before the fix).
-        off: no limit.
-
-    Returns:
-        (lower, upper) in N m; (-inf, inf) for ``off``.
-    """
-    if form == "physical":
-        return (zmp_m - hi_m) * mg_n, (zmp_m - lo_m) * mg_n
-    if form == "authors":
-        return (lo_m + zmp_m) * mg_n, (hi_m + zmp_m) * mg_n
-    if form == "mirrored":
-        return (lo_m - zmp_m) * mg_n, (hi_m - zmp_m) * mg_n
-    if form == "off":
-        return -math.inf, math.inf
-    raise ConfigError(
-        "balance.cmp.damping_limit",
-        f"unknown form '{form}'; choose one of: {', '.join(DAMPING_LIMITS)}",
-    )
 
 
 @dataclass(frozen=True, slots=True)
@@ -75,7 +85,7 @@ class CmpParams:
         cam_cap_nms: Cap on each component of h_des (15 N m s).
         damping_gain_per_s: k_d of the CAM damping inside the margin (7 s^-1).
         damping_limit: Form of the x damping-torque limit by the measured ZMP's distance to the
-            margin, one of ``DAMPING_LIMITS`` (``damping_limit_bounds``).
+            margin, one of ``DAMPING_LIMITS`` (``DAMPING_LIMIT_FORMS``).
         damping_limit_y: The same in y, one of ``DAMPING_LIMITS_Y`` (the authors' code has it
             commented out: ``off``).
     """
@@ -132,6 +142,8 @@ class CmpDecomposer:
         self._hi = scale * np.array([params.foot_toe_m, params.foot_half_width_m])
         self._pre_lo = self._lo - cap
         self._pre_hi = self._hi + cap
+        self._limit_x = DAMPING_LIMIT_FORMS[params.damping_limit]
+        self._limit_y = DAMPING_LIMIT_FORMS[params.damping_limit_y]
         self.out = CmpOutput(np.zeros(2), np.zeros(2), np.zeros(2), np.zeros(2, dtype=bool))
 
     def reset(self) -> None:
@@ -164,14 +176,14 @@ class CmpDecomposer:
         else:
             tau_y = -p.damping_gain_per_s * h_y
             if math.isfinite(z_x):
-                low, high = damping_limit_bounds(p.damping_limit, lo_x, hi_x, z_x, mg)
+                low, high = self._limit_x(lo_x, hi_x, z_x, mg)
                 tau_y = min(max(tau_y, low), high)
         if excess_y != 0.0:
             tau_x = -excess_y * mg
         else:
             tau_x = -p.damping_gain_per_s * h_x
             if math.isfinite(z_y):
-                low, high = damping_limit_bounds(p.damping_limit_y, lo_y, hi_y, z_y, mg)
+                low, high = self._limit_y(lo_y, hi_y, z_y, mg)
                 tau_x = -min(max(-tau_x, low), high)
         cap = p.cam_cap_nms
         out.dp_z_m[:] = (p_x, p_y)

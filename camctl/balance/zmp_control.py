@@ -8,14 +8,25 @@ authors' direct ankle feed-forward torque F * dp_z.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from operator import attrgetter
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from camctl.balance.filters import LowPass
 from camctl.validation import allowed
 
-MOMENT_POINTS = ("sole", "sensor")
+if TYPE_CHECKING:
+    from camctl.sim.sensors import ModelState
+
+MEASURED_MOMENTS: dict[str, Callable[[ModelState], np.ndarray]] = {
+    "sole": attrgetter("moment_at_sole_nm"),
+    "sensor": attrgetter("moment_at_ft_nm"),
+}
+"""Each point's measured ground-reaction moments (N m, 2x2) in the tick's ``ModelState``."""
+MOMENT_POINTS = tuple(MEASURED_MOMENTS)
 """Points about which the admittance may take the measured foot moment."""
 
 

@@ -17,15 +17,42 @@ pre-multiplied by the pelvis rotation (the support-foot yaw frame is the world h
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Protocol
+
 import numpy as np
 import pinocchio as pin
+
+if TYPE_CHECKING:
+    from camctl.sim.sensors import ModelState
 
 A_CAM_FORMS = ("cmm", "authors")
 """Forms of A_cam (``controller.cam.a_cam``)."""
 
 
+class ACamForm(Protocol):
+    """A form of A_cam, chosen when the CAM task is built."""
+
+    def write(self, state: ModelState, out: np.ndarray) -> None:
+        """A_cam (2 x columns, N m s per rad/s) of this tick's state, written into ``out``."""
+
+
+class CmmColumns:
+    """``cmm``: A_cam is the state's CMM, its x, y angular rows at the columns.
+
+    Args:
+        columns_v: Pinocchio ``v`` index of each column of A_cam (the CAM joints).
+    """
+
+    def __init__(self, columns_v: np.ndarray) -> None:
+        self.columns_v = columns_v
+
+    def write(self, state: ModelState, out: np.ndarray) -> None:
+        """A_cam of this tick's state (N m s per rad/s), written into ``out``."""
+        np.take(state.cmm[3:5], self.columns_v, axis=1, out=out)
+
+
 class AuthorsCmm:
-    """The authors' mass-matrix A_cam (the module docstring), for a set of joint columns.
+    """``authors``: the authors' mass-matrix A_cam (the module docstring), for a set of columns.
 
     Args:
         model: Pinocchio model with a free-flyer base.
@@ -59,3 +86,7 @@ class AuthorsCmm:
         a_g = m_rm - m_rt @ m_tm / m
         cmm = m_r @ np.linalg.solve(inertia_at_com, a_g)
         return (base_rot_in_world @ cmm)[0:2]
+
+    def write(self, state: ModelState, out: np.ndarray) -> None:
+        """A_cam at this tick's measured joints (N m s per rad/s), written into ``out``."""
+        out[:] = self.rows_xy(state.q_rad, state.base_rot_in_world)

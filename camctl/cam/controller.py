@@ -14,6 +14,7 @@ from collections.abc import Callable
 
 import numpy as np
 
+from camctl.cam.on_failure import FAILURE_POLICIES
 from camctl.cam.params import CamParams, soft_limits_rad
 from camctl.cam.tasks import CamPart, CamSetup, CamTick
 from camctl.cam.tasks.registry import PARTS
@@ -124,6 +125,7 @@ class CamUpperBody:
         self.tolerance = 0.0
         self._workspace: list[DaqpLevel] = []  # the native backend's buffers, one per level
         self.failures = 0
+        self._on_failure = FAILURE_POLICIES[params.on_failure]
         self.solve_times_s: list[float] = []
         self.log_columns = CAM_LOG.headers
         self.recorder: Callable[[list[list[Item]]], None] | None = None
@@ -162,8 +164,8 @@ class CamUpperBody:
             self.failures += 1
         if result.levels[0].found:
             self.qd_cmd[:] = result.x
-        elif self.params.on_failure == "zero":
-            self.qd_cmd[:] = 0.0
+        else:
+            self._on_failure(self.qd_cmd)
         self.q_cmd += self.qd_cmd * self.dt
         self.cam_cmd[:] = parts.task("cam").values(self.qd_cmd)
         command.q_des_rad[self.idx] = self.q_cmd

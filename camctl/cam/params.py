@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from camctl.cam.a_cam import A_CAM_FORMS
+from camctl.cam.on_failure import FAILURE_POLICIES
 from camctl.errors import ConfigError
 from camctl.robot.joints import CAM_JOINTS
 from camctl.validation import allowed
@@ -23,8 +24,9 @@ CAM_SOFT_RANGES_DEG: dict[str, list[float]] = {
     "R_Elbow_Joint": [-40.0, 110.0],
 }
 """The authors' soft position ranges of the 8 CAM joints in the HQP (deg)."""
-ON_FAILURE = ("hold", "zero")
-"""What the CAM controller does when its first level fails (``controller.cam.on_failure``)."""
+ON_FAILURE = tuple(FAILURE_POLICIES)
+"""What the CAM controller does when its first level fails (``controller.cam.on_failure``):
+the names of ``camctl.cam.on_failure.FAILURE_POLICIES``."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -42,7 +44,8 @@ class CamParams:
         eps_max_nms: HQP tolerance for small |h_des|.
         eps_h_min_nms: |h_des| up to which the tolerance is eps_max.
         eps_h_max_nms: |h_des| from which the tolerance is 0.
-        on_failure: "hold" (keep the last q_dot*) or "zero" when the first level fails.
+        on_failure: "hold" (keep the last q_dot*) or "zero" (q_dot* = 0) when the first level
+            fails (``camctl.cam.on_failure``).
         a_cam: "cmm" (Pinocchio's centroidal momentum matrix, the paper) or "authors" (the
             authors' mass-matrix formula), see ``camctl.cam.a_cam``.
     """

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from camctl.cam.a_cam import AuthorsCmm
+from camctl.cam.a_cam import ACamForm, AuthorsCmm, CmmColumns
 from camctl.cam.tasks import CamSetup, CamTick
 from camctl.hqp import Task
 
@@ -19,10 +19,10 @@ class CamTracking:
 
     def __init__(self, setup: CamSetup) -> None:
         robot, self.pin_v = setup.robot, setup.pin_v
-        self._authors = (
+        self._form: ACamForm = (
             AuthorsCmm(robot.pin_model, robot.joints.pin_q, self.pin_v)
             if setup.params.a_cam == "authors"
-            else None
+            else CmmColumns(self.pin_v)
         )
         self.a_cam = np.zeros((2, len(self.pin_v)))
         """A_cam (N m s per rad/s), rewritten every tick."""
@@ -30,10 +30,6 @@ class CamTracking:
 
     def compute(self, tick: CamTick) -> Task:
         """A_cam of this tick's state and b = h_des."""
-        A, state = self.a_cam, tick.state
-        if self._authors is None:
-            np.take(state.cmm[3:5], self.pin_v, axis=1, out=A)
-        else:
-            A[:] = self._authors.rows_xy(state.q_rad, state.base_rot_in_world)
+        self._form.write(tick.state, self.a_cam)
         self.task.b[:] = tick.h_des_nms
         return self.task
