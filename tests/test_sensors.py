@@ -123,3 +123,45 @@ def test_omega_is_the_lipm_frequency_of_the_initial_com_height_and_stays(robot, 
         state.com_in_world_m[:2] + state.com_vel_in_world_m_s[:2] / omega,
         rtol=1e-9,
     )
+
+
+def _arrays(state):
+    """The state's arrays by field name."""
+    from dataclasses import fields
+
+    values = {f.name: getattr(state, f.name) for f in fields(state)}
+    return {name: v for name, v in values.items() if isinstance(v, np.ndarray)}
+
+
+@pytest.mark.parametrize("copy_of", ["itself", "deepcopy", "pickle"])
+def test_a_block_cannot_write_into_the_state_and_a_copy_follows_its_own_reads(robot, rng, copy_of):
+    """Every array of the state is read-only to its readers, and the sensors of a copied trial
+    (a sweep's branch, a trial sent to a worker) still refresh the state they hand out."""
+    import copy
+    import pickle
+
+    from conftest import random_qpos, standing_data
+
+    data = standing_data(robot)
+    original, reference = Sensors(robot, data), Sensors(robot, standing_data(robot))
+    sensors = {
+        "itself": lambda s: s,
+        "deepcopy": copy.deepcopy,
+        "pickle": lambda s: pickle.loads(pickle.dumps(s)),
+    }[copy_of](original)
+    state = sensors.read(data)
+    arrays = _arrays(state)
+    assert len(arrays) == 16
+    for name, array in arrays.items():
+        with pytest.raises(ValueError, match="read-only"):
+            array[...] = 0.0
+        with pytest.raises(ValueError, match="read-only"):
+            np.add(array, 1.0, out=array)
+        assert not array.flags.writeable, name
+    assert state.lipm_omega_rad_s == original.state.lipm_omega_rad_s
+    data.qpos[:] = random_qpos(robot, rng)
+    mujoco.mj_forward(robot.mj_model, data)
+    fresh = reference.read(data)  # the same data read by sensors never copied
+    assert sensors.read(data) is state
+    for name, array in arrays.items():
+        np.testing.assert_array_equal(array, getattr(fresh, name), err_msg=name)

@@ -8,7 +8,8 @@ frame, so in stance ``F_z`` is negative. The ground reaction seen at the sensor 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
+from typing import Any
 
 import mujoco
 import numpy as np
@@ -39,7 +40,8 @@ class ModelState:
     """Everything the blocks of a tick read: measured state, centroidal quantities, feet.
 
     Built by ``Sensors`` once per tick and handed to every block. ``Sensors`` owns it: its
-    arrays are overwritten in place every tick, and no block writes into them.
+    arrays are read-only views of buffers that only ``Sensors`` writes, overwritten in place
+    every tick (a block that writes into one gets a ``ValueError``).
 
     World frame: z up, origin on the floor. Foot index 0 is left, 1 right.
 
@@ -89,6 +91,18 @@ class ModelState:
     lipm_omega_rad_s: float = math.nan
 
 
+def read_only_views(state: ModelState) -> ModelState:
+    """A ``ModelState`` whose arrays are read-only views of ``state``'s, its floats copied."""
+    values: dict[str, Any] = {}
+    for f in fields(state):
+        value = getattr(state, f.name)
+        if isinstance(value, np.ndarray):
+            value = value.view()
+            value.flags.writeable = False
+        values[f.name] = value
+    return ModelState(**values)
+
+
 class Sensors:
     """Fill the ``ModelState`` from MuJoCo data with one Pinocchio pass per tick.
 
@@ -97,6 +111,10 @@ class Sensors:
     Jacobians for the two sole Jacobians. The few-element quantities (feet, CoP, ZMP, CP) are
     computed on Python floats: on 2- and 3-vectors that is several times cheaper than a NumPy
     call per operation.
+
+    ``state`` is what the blocks read: its arrays are read-only views of ``_buffers``, the
+    arrays ``read`` writes. A copy of the sensors (``copy.deepcopy``, pickle) makes its views
+    again on its own buffers.
 
     Args:
         robot: The loaded robot.
@@ -108,12 +126,14 @@ class Sensors:
         self._pin_data = robot.pin_model.createData()
         self.converter = StateConverter(robot.joints, robot.mj_model.nq, robot.mj_model.nv)
         jm, nv = robot.joints, robot.pin_model.nv
-        self.state = ModelState(
+        self._buffers = ModelState(
             q_rad=np.zeros(jm.n),
             qd_rad_s=np.zeros(jm.n),
             cmm=np.zeros((6, nv)),
             sole_jacobian_in_world=np.zeros((2, 6, nv)),
         )
+        self.state = read_only_views(self._buffers)
+        """This tick's state, read-only; its floats are set on it, its arrays in ``_buffers``."""
         m = robot.mj_model
         # Height of each F/T site above its sole plane, in the foot frame (m).
         self.ft_height_m = np.array(
@@ -132,10 +152,17 @@ class Sensors:
         )
         self.read(initial)
 
+    def __setstate__(self, copied: dict[str, Any]) -> None:
+        """Restore a copy (``copy.deepcopy``, pickle) with the views made on its own buffers."""
+        self.__dict__.update(copied)
+        floats = self.state  # its arrays were copied as arrays: they no longer follow the buffers
+        self.state = read_only_views(self._buffers)
+        self.state.t_s, self.state.lipm_omega_rad_s = floats.t_s, floats.lipm_omega_rad_s
+
     def read(self, data: mujoco.MjData) -> ModelState:
         """Update and return the state (the same object every call)."""
-        robot, s = self.robot, self.state
-        s.t_s = data.time
+        robot, s = self.robot, self._buffers
+        self.state.t_s = data.time
         qpos = data.qpos
         converter = self.converter
         s.q_rad[:] = qpos[converter.mj_qpos]
@@ -153,13 +180,13 @@ class Sensors:
         vel = s.com_vel_in_world_m_s
         np.multiply(hg.linear, 1.0 / robot.mass_kg, out=vel)
         s.cam_in_world_nms[:] = hg.angular
-        s.cp_in_world_m[:] = com[:2] + vel[:2] / s.lipm_omega_rad_s
+        s.cp_in_world_m[:] = com[:2] + vel[:2] / self.state.lipm_omega_rad_s
         pin.computeJointJacobians(pm, pd)  # from the placements ccrba computed
         for foot, frame in enumerate(robot.sole_frames):  # only the two frames read, not all
             s.sole_pos_in_world_m[foot] = pin.updateFramePlacement(pm, pd, frame).translation
             s.sole_jacobian_in_world[foot] = pin.getFrameJacobian(pm, pd, frame, _WORLD_ALIGNED)
         self._read_feet(data)
-        return s
+        return self.state
 
     def _read_feet(self, data: mujoco.MjData) -> None:
         """Foot moments, vertical forces, per-foot CoP and the measured ZMP from the F/T sensors.
@@ -169,7 +196,7 @@ class Sensors:
         height above the sole, the moment about the sole point is (m_x - d f_y, m_y + d f_x) and
         the CoP in the site frame is (-(m_y + d f_x) / f_z, (m_x - d f_y) / f_z, -d).
         """
-        s = self.state
+        s = self._buffers
         sd = data.sensordata.tolist()
         xmat, xpos = data.site_xmat, data.site_xpos
         moment, moment_ft = s.moment_at_sole_nm, s.moment_at_ft_nm
