@@ -32,7 +32,7 @@ from camctl.push import Push
 from camctl.robot.joints import CAM_JOINTS
 from camctl.robot.model import Robot, load_robot
 from camctl.sim.fall import FallDetector, route_mujoco_warnings
-from camctl.sim.pd import JointCommand, JointPD
+from camctl.sim.pd import JointPD
 from camctl.sim.sensors import GRAVITY_MPS2, ModelState, Sensors
 from camctl.sim.slip import FootSlip
 from camctl.timeseries import TimeSeriesLog
@@ -43,7 +43,6 @@ class LoggedTick(NamedTuple):
 
     t_s: float
     state: ModelState
-    command: JointCommand
     push_in_world_n: np.ndarray
 
 
@@ -54,14 +53,14 @@ BASE_LOG: LogSpec[LoggedTick] = LogSpec(
         Column(xyz("com"), "m", lambda r: r.state.com_in_world_m),
         Column(xy("com_vel"), "m_s", lambda r: r.state.com_vel_in_world_m_s[:2]),
         Column(xy("cp"), "m", lambda r: r.state.cp_in_world_m),
-        Column(xy("cp_ref"), "m", lambda r: r.command.cp_ref_in_world_m),
         Column(xy("zmp"), "m", lambda r: r.state.zmp_in_world_m[:2]),
         Column(xyz("cam"), "nms", lambda r: r.state.cam_in_world_nms),
         Column(("fz_left", "fz_right"), "n", lambda r: r.state.fz_n),
         Column(("push_fx", "push_fy", "push_fz"), "n", lambda r: r.push_in_world_n),
     ]
 )
-"""Time-series columns every trial logs; positions and momenta in the world frame."""
+"""Time-series columns every trial logs; positions and momenta in the world frame. The CP
+reference is the controller's own column (``cp_ref``), after these."""
 BASE_COLUMNS = BASE_LOG.headers
 
 
@@ -266,7 +265,7 @@ class Trial:
             log.snapshot(tick, tick * dt, data.qpos)
             row = log.row_for(tick)
             if row is not None:
-                BASE_LOG.write(LoggedTick(tick * dt, state, command, push_n), row)
+                BASE_LOG.write(LoggedTick(tick * dt, state, push_n), row)
                 controller.log_values(row[n_base:])
             t3 = clock()
             mujoco.mj_step(model, data)

@@ -155,7 +155,6 @@ class WalkingController:
         )
         com = self._com_plan
         np.subtract(state.com_in_world_m[:2], offset, out=com)
-        self.command.cp_ref_in_world_m[:] = pat.cp_ref_m[k] + offset
         return PlanFrame(k, int(pat.support[k]), stance, feet, offset, com)
 
     def _leg_targets(self, state: ModelState, frame: PlanFrame) -> None:
@@ -211,6 +210,7 @@ def _frame(w: WalkingController) -> PlanFrame:
 
 WALKER_LOG: LogSpec[WalkingController] = LogSpec(
     [
+        Column(xy("cp_ref"), "m", lambda w: w._world(_plan(w).cp_ref_m[_frame(w).k])),
         Column(("support",), "", lambda w: _frame(w).support),
         Column(("step",), "", lambda w: _plan(w).step_index[_frame(w).k]),
         Column(xy("zmp_ref"), "m", lambda w: w._world(_plan(w).zmp_ref_m[_frame(w).k])),
@@ -225,8 +225,9 @@ WALKER_LOG: LogSpec[WalkingController] = LogSpec(
     ]
 )
 """The walking controller's time-series columns: plan and balance quantities, world frame
-(positions translated from plan coordinates by the support frame's offset); dp_c is the CP
-feedback's CMP correction (m) and h_des the desired CAM (N m s)."""
+(positions translated from plan coordinates by the support frame's offset); cp_ref is the
+capture-point reference, dp_c the CP feedback's CMP correction (m) and h_des the desired CAM
+(N m s)."""
 
 
 def make_walking_controller(

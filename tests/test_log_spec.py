@@ -62,3 +62,20 @@ def test_a_trial_with_its_log_pickles_and_resumes_identically():
     clone = pickle.loads(pickle.dumps(trial))
     a, b = trial.run().result().timeseries, clone.run().result().timeseries
     np.testing.assert_array_equal(a.to_numpy(), b.to_numpy())
+
+
+def test_the_cp_reference_is_the_controllers_column_right_after_the_base_columns():
+    """The walker logs its plan's CP reference, stand its initial CoM, under the same names."""
+    from camctl.trial import run_trial
+
+    for name in ("stand", "zmp_only"):
+        cfg = load_config([f"controller={name}", "push=none", "sim.duration_s=0.1"])
+        ts = run_trial(cfg).timeseries
+        assert list(ts.columns[len(BASE_LOG) : len(BASE_LOG) + 2]) == ["cp_ref_x_m", "cp_ref_y_m"]
+        cp_ref = ts[["cp_ref_x_m", "cp_ref_y_m"]].to_numpy()
+        assert np.isfinite(cp_ref).all()
+        if name == "stand":
+            com_0 = ts[["com_x_m", "com_y_m"]].to_numpy()[0]
+            np.testing.assert_array_equal(cp_ref, np.tile(com_0, (len(ts), 1)))
+        else:
+            assert np.ptp(cp_ref[:, 0]) > 1e-5  # the plan's reference moves

@@ -19,18 +19,16 @@ class JointCommand:
         q_des_rad: Desired joint positions.
         qd_des_rad_s: Desired joint velocities.
         tau_ff_nm: Feed-forward torques added to the PD output.
-        cp_ref_in_world_m: The controller's capture-point reference (x, y), for logging and metrics.
     """
 
     q_des_rad: np.ndarray
     qd_des_rad_s: np.ndarray
     tau_ff_nm: np.ndarray
-    cp_ref_in_world_m: np.ndarray
 
     @classmethod
     def zeros(cls, n: int) -> JointCommand:
         """A command for n joints, all zero."""
-        return cls(np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(2))
+        return cls(np.zeros(n), np.zeros(n), np.zeros(n))
 
 
 class JointPD:
