@@ -2,19 +2,22 @@
 
 One tick (``WalkingController.update``): plan frame -> CP feedback, Algorithm 1, ZMP controller
 -> pelvis target and leg IK (``balance/leg_targets.py``) -> upper body -> contact-consistent
-gravity compensation. The upper body (the CAM variant) is given by an
-``UpperBody``; ``zmp_only`` holds the initial pose.
+gravity compensation. Each block returns its own output record; the joint command is made from
+them in one place (``JointCommandMerge``). The upper body (the CAM variant) is
+given by an ``UpperBody``; ``zmp_only`` holds the initial pose.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 
 from camctl.balance.balance_step import BalanceStep
-from camctl.balance.gravity import GravityCompensation
-from camctl.balance.leg_targets import LegTargets
+from camctl.balance.gravity import GravityCompensation, GravityTorques
+from camctl.balance.leg_targets import LegCommand, LegTargets
+from camctl.balance.zmp_control import ZmpOutput
 from camctl.log_spec import Column, LogSpec, xy
 from camctl.robot.model import Robot
 from camctl.sim.pd import JointCommand
@@ -28,6 +31,21 @@ if TYPE_CHECKING:
     from camctl.config import CamctlConfig
 
 
+@dataclass(frozen=True, slots=True)
+class UpperBodyCommand:
+    """What an upper body commands each tick; its arrays are rewritten in place.
+
+    Attributes:
+        joints: The commanded joints' actuator indices.
+        q_des_rad: Their position targets (rad), in ``joints`` order.
+        qd_des_rad_s: Their velocity targets (rad/s).
+    """
+
+    joints: np.ndarray
+    q_des_rad: np.ndarray
+    qd_des_rad_s: np.ndarray
+
+
 class UpperBody(Protocol):
     """The upper-body policy: joint targets of the CAM joints from the desired CAM.
 
@@ -37,8 +55,8 @@ class UpperBody(Protocol):
 
     log_columns: tuple[str, ...]
 
-    def update(self, state: ModelState, h_des_nms: np.ndarray, command: JointCommand) -> None:
-        """Write upper-body targets into the command."""
+    def update(self, state: ModelState, h_des_nms: np.ndarray) -> UpperBodyCommand:
+        """This tick's upper-body targets for the desired CAM (x, y; N m s, world axes)."""
 
     def log_values(self, out: np.ndarray) -> None:
         """Write the values of ``log_columns``."""
@@ -52,8 +70,13 @@ class HoldPose:
 
     log_columns: tuple[str, ...] = ()
 
-    def update(self, state: ModelState, h_des_nms: np.ndarray, command: JointCommand) -> None:
-        """Nothing to do: the initial targets stay."""
+    def __init__(self) -> None:
+        none = np.zeros(0, dtype=np.intp)
+        self.command = UpperBodyCommand(none, np.zeros(0), np.zeros(0))
+
+    def update(self, state: ModelState, h_des_nms: np.ndarray) -> UpperBodyCommand:
+        """No joints commanded: the initial targets stay."""
+        return self.command
 
     def log_values(self, out: np.ndarray) -> None:
         """No columns."""
@@ -61,6 +84,48 @@ class HoldPose:
     def metrics(self) -> dict[str, float]:
         """No metrics."""
         return {}
+
+
+class JointCommandMerge:
+    """The one place where the walking blocks' output records become the joint command.
+
+    Positions: the leg joints from the leg IK, the upper body's joints from its command, every
+    other joint at its initial target; velocities: the upper body's, 0 elsewhere; feed-forward
+    torques: the ZMP controller's ankle torques plus gravity compensation.
+
+    Args:
+        q_init_rad: Initial joint targets (actuator order, rad).
+        leg_joints: The leg joints' actuator indices, in ``LegCommand.q_legs_rad`` order.
+        ankle_joints: The ankle joints' actuator indices, in ``ZmpOutput.ankle_torque_nm`` order.
+
+    Attributes:
+        command: The joint command (the same object every tick).
+    """
+
+    def __init__(
+        self, q_init_rad: np.ndarray, leg_joints: np.ndarray, ankle_joints: np.ndarray
+    ) -> None:
+        self.command = JointCommand.zeros(len(q_init_rad))
+        self.command.q_des_rad[:] = q_init_rad
+        self.leg_joints, self.ankle_joints = leg_joints, ankle_joints
+
+    def merge(
+        self,
+        legs: LegCommand,
+        zmp: ZmpOutput,
+        upper: UpperBodyCommand,
+        gravity: GravityTorques | None,
+    ) -> JointCommand:
+        """This tick's joint command from the blocks' records (``gravity`` None: without it)."""
+        cmd, tau = self.command, self.command.tau_ff_nm
+        cmd.q_des_rad[self.leg_joints] = legs.q_legs_rad
+        cmd.q_des_rad[upper.joints] = upper.q_des_rad
+        cmd.qd_des_rad_s[upper.joints] = upper.qd_des_rad_s
+        tau[:] = 0.0
+        tau[self.ankle_joints] = zmp.ankle_torque_nm.ravel()
+        if gravity is not None:
+            tau += gravity.tau_nm
+        return cmd
 
 
 class WalkingController:
@@ -101,8 +166,7 @@ class WalkingController:
         self.legs.reset(q_init_rad[self.legs.joints], 0.0)
         self.upper_body = upper_body
         self.log_columns = WALKER_LOG.headers + upper_body.log_columns
-        self.command = JointCommand.zeros(jm.n)
-        self.command.q_des_rad[:] = q_init_rad
+        self.joint_command = JointCommandMerge(q_init_rad, self.legs.joints, self.legs.ankle_joints)
         self.pattern: WalkingPattern | None = None
         self.tick = 0
         self.frame: PlanFrame | None = None
@@ -111,8 +175,9 @@ class WalkingController:
         self._com_plan = np.zeros(2)
         self.support_frame = SupportFrame(round(balance.support_switch_blend_s / dt_s))
         self.clock = StageClock("walking", "balance", "upper_body")
-        """Wall time (s) in walking (plan frame, pelvis target, leg IK), in balance (CP
-        feedback, Algorithm 1, the ZMP controller, gravity compensation) and in the upper body."""
+        """Wall time (s) in walking (plan frame, pelvis target, leg IK, the joint command), in
+        balance (CP feedback, Algorithm 1, the ZMP controller, gravity compensation) and in the
+        upper body."""
 
     def reset(self, state: ModelState) -> None:
         """Build the walking pattern from the first measured state."""
@@ -129,16 +194,19 @@ class WalkingController:
         """One control tick: the design's steps 3-9, each block timed by the stage clock."""
         pat = self.pattern
         assert pat is not None, "reset() builds the pattern before the first update"
-        run = self.clock.run
-        frame = run("walking", self._plan_frame, state, min(self.tick, len(pat.support) - 1))
+        run, tick = self.clock.run, self.tick
+        frame = run("walking", self._plan_frame, state, min(tick, len(pat.support) - 1))
         self.frame = frame
-        h_des_nms = run("balance", self.balance.update, state, frame, pat)
-        run("walking", self._leg_targets, state, frame)
-        run("upper_body", self.upper_body.update, state, h_des_nms, self.command)
+        balance = run("balance", self.balance.update, state, frame, pat)
+        com_ref = pat.com_ref_m[frame.k]
+        legs = run("walking", self.legs.update, state, frame, com_ref, balance.zmp, tick)
+        upper = run("upper_body", self.upper_body.update, state, balance.cmp.h_des_nms)
+        gravity = None
         if self.gravity is not None:
-            run("balance", self._gravity_torques, state, frame)
+            gravity = run("balance", self._gravity_torques, state, frame)
+        command = run("walking", self.joint_command.merge, legs, balance.zmp, upper, gravity)
         self.tick += 1
-        return self.command
+        return command
 
     def _plan_frame(self, state: ModelState, k: int) -> PlanFrame:
         """Step 3: this tick's plan references and the measured CoM in plan coordinates.
@@ -157,17 +225,7 @@ class WalkingController:
         np.subtract(state.com_in_world_m[:2], offset, out=com)
         return PlanFrame(k, int(pat.support[k]), stance, feet, offset, com)
 
-    def _leg_targets(self, state: ModelState, frame: PlanFrame) -> None:
-        """Step 7: pelvis target, leg joints by IK (``LegTargets``), the ankle torques."""
-        pat, cmd = self.pattern, self.command
-        assert pat is not None
-        legs = self.legs
-        com_ref = pat.com_ref_m[frame.k]
-        cmd.q_des_rad[legs.joints] = legs.update(state, frame, com_ref, self.balance.zmp, self.tick)
-        cmd.tau_ff_nm[:] = 0.0
-        cmd.tau_ff_nm[legs.ankle_joints] = self.balance.zmp.ankle_torque_nm.ravel()
-
-    def _gravity_torques(self, state: ModelState, frame: PlanFrame) -> None:
+    def _gravity_torques(self, state: ModelState, frame: PlanFrame) -> GravityTorques:
         """Step 9: contact-consistent gravity torques, the weight shared as the plan says."""
         pat = self.pattern
         assert pat is not None and self.gravity is not None
@@ -176,7 +234,7 @@ class WalkingController:
         if frame.support != DOUBLE_SUPPORT:
             share[:] = 0.0
             share[frame.support] = 1.0
-        self.command.tau_ff_nm += self.gravity.compute(state, share)
+        return self.gravity.compute(state, share)
 
     def _world(self, plan_m: np.ndarray) -> np.ndarray:
         """Plan coordinates (x, y) in the world, with the support frame's current offset."""
@@ -214,12 +272,12 @@ WALKER_LOG: LogSpec[WalkingController] = LogSpec(
         Column(("support",), "", lambda w: _frame(w).support),
         Column(("step",), "", lambda w: _plan(w).step_index[_frame(w).k]),
         Column(xy("zmp_ref"), "m", lambda w: w._world(_plan(w).zmp_ref_m[_frame(w).k])),
-        Column(xy("zmp_des"), "m", lambda w: w._world(w.balance.zmp_des_m)),
+        Column(xy("zmp_des"), "m", lambda w: w._world(w.balance.out.zmp_des_in_plan_m)),
         Column(xy("com_ref"), "m", lambda w: w._world(_plan(w).com_ref_m[_frame(w).k])),
-        Column(xy("cp_fb"), "m", lambda w: w._world(w.balance.cp.cp_m)),
-        Column(xy("dp_c"), "m", lambda w: w.balance.cp.dp_c_m),
-        Column(xy("h_des"), "nms", lambda w: w.balance.cmp.out.h_des_nms),
-        Column(xy("zmp_saturated"), "", lambda w: w.balance.cmp.out.saturated),
+        Column(xy("cp_fb"), "m", lambda w: w._world(w.balance.out.cp.cp_in_plan_m)),
+        Column(xy("dp_c"), "m", lambda w: w.balance.out.cp.dp_c_m),
+        Column(xy("h_des"), "nms", lambda w: w.balance.out.cmp.h_des_nms),
+        Column(xy("zmp_saturated"), "", lambda w: w.balance.out.cmp.saturated),
         Column(xy("left_foot"), "m", lambda w: w._world(_frame(w).feet[0, :2])),
         Column(xy("right_foot"), "m", lambda w: w._world(_frame(w).feet[1, :2])),
     ]

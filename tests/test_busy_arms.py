@@ -14,7 +14,6 @@ from camctl.cam.tolerance import cam_tolerance
 from camctl.config import load_config
 from camctl.controllers import busy_arms, hqp_cam
 from camctl.hqp import solve_stack
-from camctl.sim.pd import JointCommand
 from camctl.trial import Trial
 
 
@@ -49,11 +48,10 @@ def test_the_hand_task_is_the_finite_difference_of_the_wrists_in_the_pelvis_fram
 def test_the_hands_keep_priority_and_the_cam_keeps_its_tolerance_over_the_pose_return(robot):
     upper, state = make_upper(robot, busy_arms)
     hands = upper.part("hand_hold")
-    cmd = JointCommand.zeros(robot.joints.n)
     h_des = np.array([0.3, -2.0])  # between 1 and 3 N m s: a tolerance between 0 and eps_max
     recorded = []
     upper.recorder = lambda levels: recorded.append(copy.deepcopy(levels))
-    upper.update(state, h_des, cmd)
+    upper.update(state, h_des)
     stack = solve_stack(recorded[0], initvals=np.zeros(8))
     np.testing.assert_array_equal(stack.x, upper.qd_cmd)  # the stack the controller solved
     x1, x2, x3 = (level.x for level in stack.levels)
@@ -66,7 +64,7 @@ def test_the_hands_keep_priority_and_the_cam_keeps_its_tolerance_over_the_pose_r
     assert np.all(np.abs(A_cam @ x3 - A_cam @ x2) <= eps + 1e-6)
     # Only the two directions the hands leave free: less CAM than hqp_cam commands.
     free, _ = make_upper(robot, hqp_cam)
-    free.update(state, h_des, JointCommand.zeros(robot.joints.n))
+    free.update(state, h_des)
     assert np.abs(upper.cam_cmd - h_des).max() > np.abs(free.cam_cmd - h_des).max()
 
 

@@ -12,7 +12,6 @@ from camctl.cam.params import CamParams
 from camctl.cam.tolerance import cam_tolerance
 from camctl.controllers import hqp_cam, qp_cam
 from camctl.robot.joints import CAM_JOINTS
-from camctl.sim.pd import JointCommand
 from camctl.sim.sensors import Sensors
 
 
@@ -119,20 +118,20 @@ def test_the_hqp_tracks_a_feasible_h_des_closer_than_the_1_to_1_qp(robot):
     errors = {}
     for variant in (hqp_cam, qp_cam):
         upper, state = make_upper(robot, variant)
-        cmd = JointCommand.zeros(robot.joints.n)
-        upper.update(state, h_des, cmd)
+        cmd = upper.update(state, h_des)
         errors[variant] = float(np.linalg.norm(upper.cam_cmd - h_des))
         assert np.all(np.abs(upper.qd_cmd) <= upper.params.velocity_limit_rad_s + 1e-9)
-        np.testing.assert_allclose(cmd.qd_des_rad_s[upper.idx], upper.qd_cmd)
+        np.testing.assert_array_equal(cmd.joints, robot.joints.index(list(CAM_JOINTS)))
+        np.testing.assert_array_equal(cmd.qd_des_rad_s, upper.qd_cmd)
+        np.testing.assert_array_equal(cmd.q_des_rad, upper.q_cmd)
     assert errors[hqp_cam] < 0.01  # only the w_q regulariser keeps level 1 off h_des
     assert errors[qp_cam] > 5 * errors[hqp_cam]  # the 1:1 return task pulls the QP off h_des
 
 
 def test_the_position_bounds_keep_q_cmd_inside_the_soft_ranges(robot):
     upper, state = make_upper(robot, hqp_cam)
-    cmd = JointCommand.zeros(robot.joints.n)
     for _ in range(4000):  # 2 s of a large constant h_des: the joints run into their ranges
-        upper.update(state, np.array([0.0, -15.0]), cmd)
+        upper.update(state, np.array([0.0, -15.0]))
     assert np.all(upper.q_cmd >= upper.part("velocity_limit").q_min_rad - 1e-6)
     assert np.all(upper.q_cmd <= upper.part("velocity_limit").q_max_rad + 1e-6)
     assert np.any(
@@ -143,10 +142,9 @@ def test_the_position_bounds_keep_q_cmd_inside_the_soft_ranges(robot):
 
 def test_with_small_h_des_the_hqp_returns_to_the_initial_pose(robot):
     upper, state = make_upper(robot, hqp_cam)
-    cmd = JointCommand.zeros(robot.joints.n)
     upper.q_cmd += 0.1  # displaced from the initial pose
     for _ in range(8000):  # 4 s
-        upper.update(state, np.zeros(2), cmd)
+        upper.update(state, np.zeros(2))
     np.testing.assert_allclose(
         upper.q_cmd, upper.part("pose_return").q_init_rad, atol=math.radians(1.0)
     )
@@ -182,9 +180,9 @@ def test_the_authors_a_cam_is_their_mass_matrix_formula_on_pinocchios_centroidal
 def test_the_authors_a_cam_is_larger_in_the_waist_pitch_column_as_the_fact_sheet_says(robot):
     upper, state = make_upper(robot, hqp_cam)
     authors, _ = make_upper(robot, hqp_cam, a_cam="authors")
-    h_des, command = np.zeros(2), JointCommand.zeros(robot.joints.n)
-    upper.update(state, h_des, command)
-    authors.update(state, h_des, command)
+    h_des = np.zeros(2)
+    upper.update(state, h_des)
+    authors.update(state, h_des)
     waist = list(CAM_JOINTS).index("Waist2_Joint")
     assert upper.part("cam").a_cam[1, waist] == pytest.approx(4.31, abs=0.01)  # exact CMM
     assert authors.part("cam").a_cam[1, waist] == pytest.approx(
@@ -212,7 +210,7 @@ def test_a_new_variant_is_a_level_builder_as_the_readme_shows(robot):
     variant = type("Variant", (), {"levels": staticmethod(levels)})
     upper, state = make_upper(robot, variant)
     h_des = np.array([0.3, -1.5])
-    upper.update(state, h_des, JointCommand.zeros(robot.joints.n))
+    upper.update(state, h_des)
     # Level 2 (the pose return) moves the CAM by at most the tolerance this builder gave.
     eps = cam_tolerance(float(np.hypot(*h_des)), 0.4, 1.0, 3.0)
     assert 0.1 < eps < 0.4 and upper.tolerance == pytest.approx(eps)
@@ -255,7 +253,7 @@ def test_each_part_computes_the_papers_formula_from_the_tick(robot, rng):
 
 def test_a_part_that_no_level_lists_is_neither_built_nor_computed(robot):
     upper, state = make_upper(robot, hqp_cam)
-    upper.update(state, np.array([0.5, -5.0]), JointCommand.zeros(robot.joints.n))
+    upper.update(state, np.array([0.5, -5.0]))
     assert np.abs(upper.cam_cmd - [0.5, -5.0]).max() < 0.01
     assert set(upper.parts) == {"cam", "posture", "velocity_limit", "pose_return"}
     with pytest.raises(KeyError, match="no CAM part 'hands'; parts: cam, "):
@@ -279,14 +277,13 @@ def test_when_the_first_level_fails_hold_keeps_the_last_velocity_and_zero_stops(
 
     variant = type("Variant", (), {"levels": staticmethod(levels)})
     upper, state = make_upper(robot, variant, on_failure=policy)
-    cmd, h_des = JointCommand.zeros(robot.joints.n), np.array([0.5, -5.0])
-    upper.update(state, h_des, cmd)
-    qd_last, q_last = upper.qd_cmd.copy(), upper.q_cmd.copy()
+    h_des = np.array([0.5, -5.0])
+    last = upper.update(state, h_des)
+    qd_last, q_last = last.qd_des_rad_s.copy(), last.q_des_rad.copy()
     assert upper.failures == 0 and np.abs(qd_last).max() > 0.1
     infeasible[0] = True
-    upper.update(state, h_des, cmd)
+    cmd = upper.update(state, h_des)
     assert upper.failures == 1
     expected = qd_last if policy == "hold" else np.zeros(len(CAM_JOINTS))
-    np.testing.assert_array_equal(upper.qd_cmd, expected)
-    np.testing.assert_array_equal(cmd.qd_des_rad_s[upper.idx], expected)
-    np.testing.assert_array_equal(cmd.q_des_rad[upper.idx], q_last + expected * upper.dt)
+    np.testing.assert_array_equal(cmd.qd_des_rad_s, expected)
+    np.testing.assert_array_equal(cmd.q_des_rad, q_last + expected * upper.dt)

@@ -37,9 +37,9 @@ def test_the_torques_leave_a_residual_the_loaded_feet_can_carry(robot, rng, shar
     comp = GravityCompensation(model, robot.joints.pin_v)
     for _ in range(10):
         q, state = _pass(robot, rng)
-        tau = comp.compute(state, np.array(shares))
+        out = comp.compute(state, np.array(shares))
         full = np.zeros(model.nv)
-        full[robot.joints.pin_v] = tau
+        full[robot.joints.pin_v] = out.tau_nm
         g = pin.computeGeneralizedGravity(model, model.createData(), q)
         jacobians = [
             pin.computeFrameJacobian(model, model.createData(), q, f, pin.LOCAL_WORLD_ALIGNED)
@@ -49,9 +49,16 @@ def test_the_torques_leave_a_residual_the_loaded_feet_can_carry(robot, rng, shar
         Jt = np.hstack([J.T for J in jacobians])
         wrenches, *_ = np.linalg.lstsq(Jt, g - full, rcond=None)
         np.testing.assert_allclose(Jt @ wrenches, g - full, atol=1e-8)
-        # Each loaded foot carries its share of the weight (world z force, N).
+        # The record's foot wrenches are such wrenches, and a free foot's is zero.
+        loaded = np.array(shares) > 0
+        given = out.foot_wrench_in_world[loaded].ravel()
+        np.testing.assert_allclose(Jt @ given, g - full, atol=1e-8)
+        assert not out.foot_wrench_in_world[~loaded].any()
+        # The loaded feet carry the weight (world z force, N).
+        weight_n = robot.mass_kg * comp.gravity_mps2
+        assert out.foot_wrench_in_world[:, 2].sum() == pytest.approx(weight_n, rel=1e-9)
         if len(jacobians) == 1:
-            assert wrenches[2] == pytest.approx(robot.mass_kg * comp.gravity_mps2, rel=1e-9)
+            assert wrenches[2] == pytest.approx(weight_n, rel=1e-9)
 
 
 def test_lu_solve_is_numpys_solve_and_refuses_a_singular_matrix(rng):

@@ -40,7 +40,7 @@ def test_cp_feedback_makes_the_cp_error_decay_at_rate_kp_on_a_lip():
     fb.reset(cd)
     xi0 = c + cd / omega
     for _ in range(2000):  # 1 s of LIP dynamics driven by the commanded ZMP (reference at 0)
-        dp = fb.update(c, cd, np.zeros(2))
+        dp = fb.update(c, cd, np.zeros(2)).dp_c_m
         cdd = omega**2 * (c - dp)
         cd = cd + cdd * DT
         c = c + cd * DT

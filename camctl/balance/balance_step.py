@@ -9,19 +9,37 @@ about each sole point or F/T site (``balance.zmp.admittance_moment_point``).
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
 
-from camctl.balance.cmp import CmpDecomposer
-from camctl.balance.cp_feedback import CpFeedback
-from camctl.balance.zmp_control import MEASURED_MOMENTS, ZmpController, ZmpInput
+from camctl.balance.cmp import CmpDecomposer, CmpOutput
+from camctl.balance.cp_feedback import CpFeedback, CpFeedbackOutput
+from camctl.balance.zmp_control import MEASURED_MOMENTS, ZmpController, ZmpInput, ZmpOutput
 from camctl.sim.sensors import GRAVITY_MPS2, ModelState
 from camctl.walking.pattern import WalkingPattern
 from camctl.walking.support_frame import PlanFrame
 
 if TYPE_CHECKING:
     from camctl.balance.params import BalanceConfig
+
+
+@dataclass(frozen=True, slots=True)
+class BalanceOutput:
+    """What steps 4-6 give each tick: their blocks' outputs, rewritten in place.
+
+    Attributes:
+        cp: The CP feedback's (measured CP, dp_c).
+        cmp: Algorithm 1's (dp_z, dtau, h_des).
+        zmp_des_in_plan_m: The desired ZMP p_z_des = p_z_ref + dp_z (x, y), plan coordinates (m).
+        zmp: The ZMP controller's (ankle lifts, foot angles, CoM shift, ankle torques).
+    """
+
+    cp: CpFeedbackOutput
+    cmp: CmpOutput
+    zmp_des_in_plan_m: np.ndarray
+    zmp: ZmpOutput
 
 
 class BalanceStep:
@@ -32,9 +50,6 @@ class BalanceStep:
         foot_scale: Scale of the soles, for Algorithm 1's support margin.
         mass_kg: The robot's mass.
         dt_s: Tick.
-
-    Attributes:
-        zmp_des_m: This tick's desired ZMP p_z_des (plan coordinates, m).
     """
 
     def __init__(self, balance: BalanceConfig, foot_scale: float, mass_kg: float, dt_s: float):
@@ -44,7 +59,8 @@ class BalanceStep:
         self.cmp = CmpDecomposer(b.cmp, foot_scale, mass_kg, GRAVITY_MPS2, dt_s)
         self.zmp = ZmpController(b.zmp, mass_kg, GRAVITY_MPS2, dt_s)
         self._measured_moment = MEASURED_MOMENTS[b.zmp.admittance_moment_point]
-        self.zmp_des_m = np.zeros(2)
+        self.out = BalanceOutput(self.cp.out, self.cmp.out, np.zeros(2), self.zmp.out)
+        """This tick's output (the same object every tick)."""
         self._com_rel = np.zeros(2)
 
     def reset(self, omega_rad_s: float, com_vel_in_world_m_s: np.ndarray) -> None:
@@ -54,21 +70,22 @@ class BalanceStep:
         self.cmp.reset()
         self.zmp.reset()
 
-    def update(self, state: ModelState, frame: PlanFrame, pat: WalkingPattern) -> np.ndarray:
-        """This tick's CP feedback, Algorithm 1 and ZMP control; returns h_des (N m s)."""
+    def update(self, state: ModelState, frame: PlanFrame, pat: WalkingPattern) -> BalanceOutput:
+        """This tick's CP feedback, Algorithm 1 and ZMP control."""
         k, feet, stance, com = frame.k, frame.feet, frame.stance, frame.com
-        dp_c = self.cp.update(com, state.com_vel_in_world_m_s[:2], pat.cp_ref_m[k])
+        cp = self.cp.update(com, state.com_vel_in_world_m_s[:2], pat.cp_ref_m[k])
         zmp_rel = state.zmp_in_world_m[:2] - frame.offset_m
         zmp_rel[0] -= feet[stance, 0]
         zmp_rel[1] -= pat.zmp_ref_plain_m[k, 1]
-        out = self.cmp.update(dp_c, zmp_rel)
-        self.zmp_des_m[:] = pat.zmp_ref_plain_m[k] + out.dp_z_m
+        out = self.cmp.update(cp.dp_c_m, zmp_rel)
+        zmp_des = self.out.zmp_des_in_plan_m
+        zmp_des[:] = pat.zmp_ref_plain_m[k] + out.dp_z_m
         com_rel = self._com_rel
         com_rel[0] = com[0] - feet[stance, 0]
         com_rel[1] = com[1] - 0.5 * (feet[0, 1] + feet[1, 1])
         self.zmp.update(
             ZmpInput(
-                zmp_des_in_plan_m=self.zmp_des_m,
+                zmp_des_in_plan_m=zmp_des,
                 dp_z_m=out.dp_z_m,
                 alpha=float(pat.alpha[k]),
                 support=frame.support,
@@ -80,4 +97,4 @@ class BalanceStep:
                 com_y_in_plan_m=float(com[1]),
             )
         )
-        return out.h_des_nms
+        return self.out

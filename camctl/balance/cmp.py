@@ -102,14 +102,15 @@ class CmpParams:
     damping_limit_y: str = field(default="off", metadata=allowed(choices=DAMPING_LIMITS_Y))
 
 
-@dataclass(slots=True)
+@dataclass(frozen=True, slots=True)
 class CmpOutput:
-    """What Algorithm 1 returns for one tick.
+    """What Algorithm 1 gives each tick; its arrays are rewritten in place.
 
     Attributes:
-        dp_z_m: ZMP correction (x, y).
-        dtau_nm: Centroidal moment (tau_x, tau_y).
-        h_des_nms: Desired CAM after integration (h_x, h_y).
+        dp_z_m: ZMP correction (x, y; m), plan axes.
+        dtau_nm: Centroidal moment (tau_x, tau_y; N m).
+        h_des_nms: Desired CAM after integration (h_x, h_y; N m s), world axes; Algorithm 1's
+            state.
         saturated: Whether each axis (x, y) left the margin.
     """
 

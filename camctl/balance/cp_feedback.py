@@ -2,9 +2,27 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from camctl.balance.filters import LowPass
+
+
+@dataclass(frozen=True, slots=True)
+class CpFeedbackOutput:
+    """What the CP feedback gives each tick; its arrays are rewritten in place (x, y, m).
+
+    Attributes:
+        cp_in_plan_m: The measured CP xi = c + c_dot / omega, c_dot low-passed, in the
+            coordinates of the CoM it was given (plan coordinates in the walker).
+        cp_error_m: xi - xi_ref.
+        dp_c_m: The CMP correction dp_c = (1 - k_p / omega) (xi - xi_ref).
+    """
+
+    cp_in_plan_m: np.ndarray
+    cp_error_m: np.ndarray
+    dp_c_m: np.ndarray
 
 
 class CpFeedback:
@@ -23,9 +41,8 @@ class CpFeedback:
         self.gain = np.asarray(gain, dtype=float)
         self.omega_rad_s = omega_rad_s
         self._velocity = LowPass(velocity_cutoff_hz, dt_s, np.zeros(2))
-        self.cp_m = np.zeros(2)
-        self.cp_error_m = np.zeros(2)
-        self.dp_c_m = np.zeros(2)
+        self.out = CpFeedbackOutput(np.zeros(2), np.zeros(2), np.zeros(2))
+        """This tick's output (the same object every tick)."""
 
     def reset(self, com_vel_m_s: np.ndarray) -> None:
         """Start the velocity filter at the measured CoM velocity (x, y)."""
@@ -33,10 +50,10 @@ class CpFeedback:
 
     def update(
         self, com_m: np.ndarray, com_vel_m_s: np.ndarray, cp_ref_m: np.ndarray
-    ) -> np.ndarray:
-        """The CMP correction dp_c (m, x and y) for this tick."""
-        vel = self._velocity.update(com_vel_m_s)
-        np.add(com_m, vel / self.omega_rad_s, out=self.cp_m)
-        np.subtract(self.cp_m, cp_ref_m, out=self.cp_error_m)
-        np.multiply(self.gain, self.cp_error_m, out=self.dp_c_m)
-        return self.dp_c_m
+    ) -> CpFeedbackOutput:
+        """The measured CP and the CMP correction dp_c (m, x and y) for this tick."""
+        vel, out = self._velocity.update(com_vel_m_s), self.out
+        np.add(com_m, vel / self.omega_rad_s, out=out.cp_in_plan_m)
+        np.subtract(out.cp_in_plan_m, cp_ref_m, out=out.cp_error_m)
+        np.multiply(self.gain, out.cp_error_m, out=out.dp_c_m)
+        return out

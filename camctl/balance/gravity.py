@@ -11,6 +11,8 @@ the sole Jacobians are the state's.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import pinocchio as pin
 from scipy.linalg import lapack
@@ -32,6 +34,21 @@ def lu_solve(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
     return x
 
 
+@dataclass(frozen=True, slots=True)
+class GravityTorques:
+    """What gravity compensation gives each tick; its arrays are rewritten in place.
+
+    Attributes:
+        tau_nm: The joint torques that hold the robot against gravity (actuator order, N m).
+        foot_wrench_in_world: The contact wrench each foot carries in that balance (left, right;
+            force in N then moment in N m about the sole point, world axes; 2x6); zero for a
+            free foot.
+    """
+
+    tau_nm: np.ndarray
+    foot_wrench_in_world: np.ndarray
+
+
 class GravityCompensation:
     """tau = g_joints - sum_i J_joints,i' f_i with sum_i J_base,i' f_i = g_base.
 
@@ -50,29 +67,34 @@ class GravityCompensation:
         self.gravity_mps2 = float(-model.gravity.linear[2])
         self.joint_v = joint_v
         self.min_share = min_share
-        self.tau_nm = np.zeros(len(joint_v))
+        self.out = GravityTorques(np.zeros(len(joint_v)), np.zeros((2, 6)))
+        """This tick's output (the same object every tick)."""
 
-    def compute(self, state: ModelState, shares: np.ndarray) -> np.ndarray:
-        """Gravity torques in actuator order (N m) for shares (left, right) of the weight.
+    def compute(self, state: ModelState, shares: np.ndarray) -> GravityTorques:
+        """Gravity torques and foot wrenches for shares (left, right) of the weight.
 
         Args:
             state: This tick's state (its CMM and sole Jacobians).
             shares: Fraction of the weight on each foot; below ``min_share`` a foot is free.
         """
-        g = self.gravity_mps2 * state.cmm[2]
+        g, out = self.gravity_mps2 * state.cmm[2], self.out
         feet = [
-            (w, J)
-            for w, J in zip(shares, state.sole_jacobian_in_world, strict=True)
+            (w, J, wrench)
+            for w, J, wrench in zip(
+                shares, state.sole_jacobian_in_world, out.foot_wrench_in_world, strict=True
+            )
             if w > self.min_share
         ]
         normal = feet[0][0] * feet[0][1][:, :6].T @ feet[0][1][:, :6]
-        for w, J in feet[1:]:
+        for w, J, _ in feet[1:]:
             normal += w * J[:, :6].T @ J[:, :6]
         try:
             lam = lu_solve(normal, g[:6])
         except np.linalg.LinAlgError as exc:
             raise np.linalg.LinAlgError("the feet's base Jacobians are singular") from exc
-        for w, J in feet:
-            g -= J.T @ (w * (J[:, :6] @ lam))
-        self.tau_nm[:] = g[self.joint_v]
-        return self.tau_nm
+        out.foot_wrench_in_world[:] = 0.0
+        for w, J, wrench in feet:
+            np.multiply(w, J[:, :6] @ lam, out=wrench)
+            g -= J.T @ wrench
+        out.tau_nm[:] = g[self.joint_v]
+        return out

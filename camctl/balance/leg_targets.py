@@ -10,14 +10,14 @@ than the arithmetic). Over the first ``leg_blend_s`` the targets blend from the 
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
 
 from camctl.balance.leg_ik import leg_ik
-from camctl.balance.zmp_control import ZmpController
+from camctl.balance.zmp_control import ZmpOutput
 from camctl.robot.model import Robot
-from camctl.robot.rotations import Matrix3, Vector3, pitch_of, rot_y, rot_y_x
+from camctl.robot.rotations import Vector3, pitch_of, rot_y, rot_y_x
 from camctl.sim.sensors import ModelState
 from camctl.walking.support_frame import PlanFrame
 from camctl.walking.swing import smoothstep
@@ -33,6 +33,24 @@ LEG_NAMES = ("HipYaw", "HipRoll", "HipPitch", "Knee", "AnklePitch", "AnkleRoll")
 """The six joints of each leg, hip to ankle (``L_<name>_Joint``, ``R_<name>_Joint``)."""
 
 
+class LegCommand(NamedTuple):
+    """Step 7's output for one tick: the pelvis and ankle targets and the leg joints reaching them.
+
+    Attributes:
+        pelvis_in_plan_m: Pelvis target position (x, y, z), plan coordinates (m).
+        pelvis_pitch_rad: Pelvis target pitch (rad); its roll and yaw are 0.
+        ankles_in_plan_m: Each ankle's target position (left, right; x, y, z), plan coordinates
+            (m): the planned ankle raised or lowered by the ZMP controller's ankle lift.
+        q_legs_rad: The 12 leg joints' targets (rad), left then right, ``LEG_NAMES`` order (the
+            order of ``LegTargets.joints``).
+    """
+
+    pelvis_in_plan_m: Vector3
+    pelvis_pitch_rad: float
+    ankles_in_plan_m: tuple[Vector3, Vector3]
+    q_legs_rad: np.ndarray
+
+
 class LegTargets:
     """The pelvis target and the 12 leg joint targets of each tick.
 
@@ -46,7 +64,7 @@ class LegTargets:
     Attributes:
         joints: The 12 leg joints' actuator indices (left then right, ``LEG_NAMES`` order).
         ankle_joints: Ankle pitch and roll of each foot (the order of
-            ``ZmpController.ankle_torque_nm``).
+            ``ZmpOutput.ankle_torque_nm``).
     """
 
     def __init__(self, robot: Robot, balance: BalanceConfig, dt_s: float) -> None:
@@ -77,48 +95,51 @@ class LegTargets:
         state: ModelState,
         frame: PlanFrame,
         com_ref_in_plan_m: np.ndarray,
-        zmp: ZmpController,
+        zmp: ZmpOutput,
         tick: int,
-    ) -> np.ndarray:
-        """The leg joint targets (rad, left then right, LEG_NAMES order) of this tick.
+    ) -> LegCommand:
+        """The pelvis and ankle targets and the leg joint targets of this tick.
 
         Args:
             state: The measured state (world frame).
             frame: This tick's plan frame (offset, measured CoM and planned ankles, plan
                 coordinates).
             com_ref_in_plan_m: The preview CoM reference, plan coordinates (x, y).
-            zmp: The ZMP controller of this tick (CoM shift, ankle height offset, foot angles).
+            zmp: The ZMP controller's output of this tick (CoM shift, ankle lifts, foot angles).
             tick: Ticks since the start.
         """
-        pelvis_m, rot_pelvis = self._pelvis_target(state, frame, com_ref_in_plan_m, zmp)
+        pelvis_m, pitch_rad = self._pelvis_target(state, frame, com_ref_in_plan_m, zmp)
+        rot_pelvis = rot_y(pitch_rad)
         p_x, p_y, p_z = pelvis_m
         c_p, s_p = rot_pelvis[0][0], rot_pelvis[0][2]
         q_legs: list[float] = []
-        lift = 0.5 * zmp.height_offset_m
-        for (o_x, o_y, o_z), (a_x, a_y, a_z), sign, f_pitch, f_roll in zip(
+        ankles: list[Vector3] = []
+        for (o_x, o_y, o_z), (a_x, a_y, a_z), lift, f_pitch, f_roll in zip(
             self.hip_offsets_m,
             frame.feet.tolist(),
-            (-1.0, 1.0),
+            zmp.ankle_lift_m.tolist(),
             zmp.foot_pitch_rad.tolist(),
             zmp.foot_roll_rad.tolist(),
             strict=True,
         ):
             hip = (p_x + c_p * o_x + s_p * o_z, p_y + o_y, p_z - s_p * o_x + c_p * o_z)
-            ankle = (a_x, a_y, a_z + sign * lift)
+            ankle = (a_x, a_y, a_z + lift)
             rot_foot = rot_y_x(f_pitch, f_roll)
             q_legs += leg_ik(hip, rot_pelvis, ankle, rot_foot, self.thigh_m, self.shank_m)
+            ankles.append(ankle)
         blend = smoothstep(min(1.0, tick / self.blend_ticks))
         q_start = self.q_start_rad
-        return q_start + blend * (np.array(q_legs) - q_start)
+        q_legs_rad = q_start + blend * (np.array(q_legs) - q_start)
+        return LegCommand(pelvis_m, pitch_rad, (ankles[0], ankles[1]), q_legs_rad)
 
     def _pelvis_target(
         self,
         state: ModelState,
         frame: PlanFrame,
         com_ref_in_plan_m: np.ndarray,
-        zmp: ZmpController,
-    ) -> tuple[Vector3, Matrix3]:
-        """The pelvis target position (plan coordinates, m) and orientation (pitch only).
+        zmp: ZmpOutput,
+    ) -> tuple[Vector3, float]:
+        """The pelvis target position (plan coordinates, m) and pitch (rad).
 
         The pitch integrates the IMU pitch feedback, clipped to +-5 deg.
         """
@@ -132,4 +153,4 @@ class LegTargets:
             + self.com_feedback_gain * (com_ref_in_plan_m - zmp.com_shift_m - frame.com)
         )
         p_x, p_y = pelvis_xy.tolist()
-        return (p_x, p_y, self.ground_ankle_z_m + self.pelvis_height_m), rot_y(pitch)
+        return (p_x, p_y, self.ground_ankle_z_m + self.pelvis_height_m), pitch

@@ -120,6 +120,26 @@ class ZmpInput:
     com_y_in_plan_m: float
 
 
+@dataclass(frozen=True, slots=True)
+class ZmpOutput:
+    """What the ZMP controller gives each tick; its arrays are rewritten in place.
+
+    Attributes:
+        ankle_lift_m: Height offset of each ankle target (left, right; m): (-h / 2, h / 2), h the
+            force-difference control's offset.
+        foot_roll_rad: Each foot's roll target from the admittance (left, right; rad).
+        foot_pitch_rad: Each foot's pitch target from the admittance (left, right; rad).
+        com_shift_m: The CoM-reference shift (x, y; m), plan axes.
+        ankle_torque_nm: The ankle feed-forward torque of each foot, [pitch, roll] (2x2; N m).
+    """
+
+    ankle_lift_m: np.ndarray
+    foot_roll_rad: np.ndarray
+    foot_pitch_rad: np.ndarray
+    com_shift_m: np.ndarray
+    ankle_torque_nm: np.ndarray
+
+
 class ZmpController:
     """State and per-tick update of the four ZMP mechanisms.
 
@@ -138,10 +158,10 @@ class ZmpController:
         self._shift_x = LowPass(params.com_shift_cutoff_hz[0], dt_s)
         self._shift_y = LowPass(params.com_shift_cutoff_hz[1], dt_s)
         self.height_offset_m = 0.0
-        self.foot_roll_rad = np.zeros(2)
-        self.foot_pitch_rad = np.zeros(2)
-        self.com_shift_m = np.zeros(2)
-        self.ankle_torque_nm = np.zeros((2, 2))  # per foot: [pitch, roll]
+        """The force-difference control's state h (m)."""
+        self.out = ZmpOutput(np.zeros(2), np.zeros(2), np.zeros(2), np.zeros(2), np.zeros((2, 2)))
+        """This tick's output (the same object every tick); the foot angles are also the
+        admittance's state."""
 
     def reset(self) -> None:
         """Zero every state."""
@@ -149,12 +169,14 @@ class ZmpController:
         self._shift_x.reset(0.0)
         self._shift_y.reset(0.0)
         self.height_offset_m = 0.0
-        self.foot_roll_rad[:] = 0.0
-        self.foot_pitch_rad[:] = 0.0
-        self.com_shift_m[:] = 0.0
+        out = self.out
+        out.ankle_lift_m[:] = 0.0
+        out.foot_roll_rad[:] = 0.0
+        out.foot_pitch_rad[:] = 0.0
+        out.com_shift_m[:] = 0.0
 
-    def update(self, tick: ZmpInput) -> None:
-        """One tick of all four mechanisms; results in the attributes."""
+    def update(self, tick: ZmpInput) -> ZmpOutput:
+        """One tick of all four mechanisms."""
         p, mg, alpha = self.p, self.mg, tick.alpha
         f_des = (alpha * mg, (1.0 - alpha) * mg)
         feet = tick.feet_in_plan_m.tolist()
@@ -164,9 +186,10 @@ class ZmpController:
         if p.ankle_feedforward:
             self._ankle_feedforward(tick.com_y_in_plan_m, feet[0][1], feet[1][1], dp_x, dp_y)
         else:
-            self.ankle_torque_nm[:] = 0.0
+            self.out.ankle_torque_nm[:] = 0.0
         if p.com_shift:
             self._com_shift(tick.com_rel_m, tick.com_vel_ref_m_s, dp_x, dp_y)
+        return self.out
 
     def _force_difference(self, fz_n: list[float], f_des_n: tuple[float, float]) -> None:
         """(b) Foot force-difference control: lower the leg that carries too little (m)."""
@@ -174,7 +197,9 @@ class ZmpController:
         err = (fz_n[0] - fz_n[1]) - (f_des_n[0] - f_des_n[1])
         z = self.height_offset_m
         z += self.dt * (-p.force_gain_m_per_ns * err - p.force_leak_per_s * z)
-        self.height_offset_m = min(max(z, -p.force_limit_m), p.force_limit_m)
+        self.height_offset_m = z = min(max(z, -p.force_limit_m), p.force_limit_m)
+        lift = 0.5 * z
+        self.out.ankle_lift_m[:] = (-lift, lift)
 
     def _admittance(
         self, tick: ZmpInput, feet: list[list[float]], f_des_n: tuple[float, float]
@@ -190,7 +215,7 @@ class ZmpController:
         m_y_all = min(max(m_y_all, -p.moment_limit_nm), p.moment_limit_nm)
         measured = self._moment.update(tick.moment_nm.ravel()).tolist()
         lim, gain = p.admittance_limit_rad, p.admittance_gain
-        rolls, pitches = self.foot_roll_rad.tolist(), self.foot_pitch_rad.tolist()
+        rolls, pitches = self.out.foot_roll_rad.tolist(), self.out.foot_pitch_rad.tolist()
         for foot in range(2):
             swing = tick.support == 1 - foot
             leak = p.admittance_leak_swing_per_s if swing else p.admittance_leak_per_s
@@ -199,8 +224,8 @@ class ZmpController:
             pitch += dt * (-gain * (share[foot] * m_y_all - measured[2 * foot + 1]) - leak * pitch)
             rolls[foot] = min(max(roll, -lim), lim)
             pitches[foot] = min(max(pitch, -lim), lim)
-        self.foot_roll_rad[:] = rolls
-        self.foot_pitch_rad[:] = pitches
+        self.out.foot_roll_rad[:] = rolls
+        self.out.foot_pitch_rad[:] = pitches
 
     def _ankle_feedforward(
         self, com_y_m: float, y_left_m: float, y_right_m: float, dp_x_m: float, dp_y_m: float
@@ -208,7 +233,7 @@ class ZmpController:
         """(d) The direct ankle torque F dp_z (N m), F split by the CoM's lateral position."""
         alpha_c = min(max((com_y_m - y_right_m) / (y_left_m - y_right_m), 0.0), 1.0)
         force_l, force_r = alpha_c * self.mg, (1.0 - alpha_c) * self.mg
-        self.ankle_torque_nm[:] = (
+        self.out.ankle_torque_nm[:] = (
             (force_l * dp_x_m, -force_l * dp_y_m),
             (force_r * dp_x_m, -force_r * dp_y_m),
         )
@@ -226,7 +251,7 @@ class ZmpController:
         sx = self._shift_x.update(u_x)
         sy = self._shift_y.update(u_y)
         lx, ly = p.com_shift_limit_m
-        self.com_shift_m[:] = (
+        self.out.com_shift_m[:] = (
             p.com_shift_scale[0] * min(max(sx, -lx), lx),
             p.com_shift_scale[1] * min(max(sy, -ly), ly),
         )

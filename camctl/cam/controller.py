@@ -25,8 +25,8 @@ from camctl.hqp.stack import check_solver
 from camctl.log_spec import Column, LogSpec, xy
 from camctl.robot.joints import CAM_JOINTS
 from camctl.robot.model import Robot
-from camctl.sim.pd import JointCommand
 from camctl.sim.sensors import ModelState
+from camctl.walker import UpperBodyCommand
 
 
 class CamParts:
@@ -120,6 +120,8 @@ class CamUpperBody:
         """The parts built so far, by ``PARTS`` name (``part``)."""
         self.q_cmd = setup.q_init_rad.copy()
         self.qd_cmd = np.zeros(len(self.idx))
+        self.command = UpperBodyCommand(self.idx, self.q_cmd, self.qd_cmd)
+        """What ``update`` returns: q_cmd and q_dot* of the CAM joints (the same arrays)."""
         self.cam_cmd = np.zeros(2)
         self.h_des = np.zeros(2)
         self.tolerance = 0.0
@@ -147,8 +149,8 @@ class CamUpperBody:
             part = self.parts[name] = PARTS[name](self._setup)
         return part
 
-    def update(self, state: ModelState, h_des_nms: np.ndarray, command: JointCommand) -> None:
-        """Solve this tick's QP or HQP and write q_cmd, q_dot* into the command."""
+    def update(self, state: ModelState, h_des_nms: np.ndarray) -> UpperBodyCommand:
+        """Solve this tick's QP or HQP; q_cmd and q_dot* of the CAM joints (rad, rad/s)."""
         self.h_des[:] = h_des_nms
         tick = CamTick(state, self.h_des, self.q_cmd)
         parts = CamParts(self.part, tick)
@@ -168,8 +170,7 @@ class CamUpperBody:
             self._on_failure(self.qd_cmd)
         self.q_cmd += self.qd_cmd * self.dt
         self.cam_cmd[:] = parts.task("cam").values(self.qd_cmd)
-        command.q_des_rad[self.idx] = self.q_cmd
-        command.qd_des_rad_s[self.idx] = self.qd_cmd
+        return self.command
 
     def log_values(self, out: np.ndarray) -> None:
         """The upper body's time-series columns (``CAM_LOG``)."""
