@@ -1,8 +1,10 @@
 """trials.csv: one row per finished trial, append-only, so a killed sweep resumes.
 
 Each row is written with a single ``os.write`` of one whole line on a file opened for appending,
-then fsync'ed: a sweep killed at any moment loses at most the trials in flight, and a partly
-written last line (power loss) is ignored on reading.
+then fsync'ed: a sweep killed at any moment loses at most the trials in flight. A last line cut
+short (power loss, a full disk) is cut off before the next append, so the next row starts on a
+line of its own, and it is never read: only whole lines (ending in a newline) with as many
+fields as the header and a valid search value, round and outcome are rows.
 """
 
 from __future__ import annotations
@@ -11,7 +13,10 @@ import csv
 import io
 import math
 import os
+from collections.abc import Sequence
 from pathlib import Path
+
+from camctl.errors import OutputError
 
 KEPT_METRICS = (
     "survived",
@@ -48,6 +53,10 @@ AT_MAX_SURVIVED = (
 """Metrics table.csv gives for each cell's largest survived force."""
 
 
+_TAIL_BYTES = 4096
+"""How much of the file's end is read at a time to find its last newline."""
+
+
 def _number(text: str) -> float:
     """A logged metric as a float; NaN for an empty field."""
     try:
@@ -61,12 +70,40 @@ def value_column(key: str) -> str:
     return key.rsplit(".", 1)[-1]
 
 
+def _complete_length(fd: int) -> int:
+    """The length of an open file up to and including its last newline (bytes); 0 if none."""
+    end = os.fstat(fd).st_size
+    while end > 0:
+        start = max(0, end - _TAIL_BYTES)
+        newline = os.pread(fd, end - start, start).rfind(b"\n")
+        if newline >= 0:
+            return start + newline + 1
+        end = start
+    return 0
+
+
+def _is_row(row: dict[str, str], value_column: str) -> bool:
+    """Whether the fields of a whole line hold a trial: a value, a round, probes, an outcome.
+
+    A line glued onto a cut one has its fields shifted: it fails this or the field count.
+    """
+    try:
+        float(row[value_column])
+        int(row["round"]), int(row["probes"])
+    except ValueError:
+        return False
+    return row["survived"] in ("True", "False")
+
+
 class TrialLog:
     """The trials of a sweep folder: what is done, and appending what finishes.
 
     Args:
         path: ``trials.csv`` in the sweep folder (created with a header if missing).
         key: The searched config key; its value is the second column.
+
+    Raises:
+        OutputError: The file's header is not the columns this version writes.
     """
 
     def __init__(self, path: Path, key: str = "push.force_n") -> None:
@@ -74,22 +111,43 @@ class TrialLog:
         self.columns = ("cell", value_column(key), "round", "probes", *KEPT_METRICS)
         self._probes: dict[tuple[str, int], int] = {}  # (cell, round) -> probes
         self.rows: dict[tuple[str, float], dict[str, str]] = {}
-        if path.is_file():
-            with path.open(newline="") as f:
-                for row in csv.DictReader(f):
-                    if None in row.values() or row.get("survived") not in ("True", "False"):
-                        continue  # a line cut short by a kill
-                    self.rows[(row["cell"], float(row[self.columns[1]]))] = row
-                    if row.get("round"):
-                        self._probes[(row["cell"], int(row["round"]))] = int(row["probes"])
-        else:
+        lines = self._complete_lines()
+        if not lines:  # a new file, or one cut before its header was whole
             self._write_line(self.columns)
+            return
+        if tuple(next(csv.reader([lines[0]]))) != self.columns:
+            raise OutputError(
+                f"{path}: its columns are not those of this camctl's trials.csv "
+                f"({', '.join(self.columns)}); choose a new folder"
+            )
+        for line in lines[1:]:
+            fields = next(csv.reader([line]), [])
+            if len(fields) == len(self.columns):
+                row = dict(zip(self.columns, fields, strict=True))
+                if _is_row(row, self.columns[1]):
+                    self._keep(row)
 
-    def _write_line(self, values: tuple[object, ...] | list[object]) -> None:
+    def _complete_lines(self) -> list[str]:
+        """The file's whole lines (each ended by a newline), without their newlines."""
+        if not self.path.is_file():
+            return []
+        data = self.path.read_bytes()
+        return data[: data.rfind(b"\n") + 1].decode().split("\n")[:-1]
+
+    def _keep(self, row: dict[str, str]) -> None:
+        """Take in one row as read or appended."""
+        self.rows[(row["cell"], float(row[self.columns[1]]))] = row
+        self._probes[(row["cell"], int(row["round"]))] = int(row["probes"])
+
+    def _write_line(self, values: Sequence[object]) -> None:
+        """Append one CSV line with one ``os.write``, after cutting off a partial last line."""
         buffer = io.StringIO()
         csv.writer(buffer, lineterminator="\n").writerow(values)
-        fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+        fd = os.open(self.path, os.O_RDWR | os.O_APPEND | os.O_CREAT, 0o644)
         try:
+            whole = _complete_length(fd)
+            if whole < os.fstat(fd).st_size:
+                os.ftruncate(fd, whole)
             os.write(fd, buffer.getvalue().encode())
             os.fsync(fd)
         finally:
@@ -135,9 +193,7 @@ class TrialLog:
             return
         values: list[object] = [cell, float(value), round_index, probes]
         values += [metrics.get(column, math.nan) for column in self.columns[4:]]
-        self._probes[(cell, round_index)] = probes
         self._write_line(values)
         # As csv writes them (None as an empty field), so a resumed sweep reads the same.
-        self.rows[key] = {
-            c: "" if v is None else str(v) for c, v in zip(self.columns, values, strict=True)
-        }
+        row = {c: "" if v is None else str(v) for c, v in zip(self.columns, values, strict=True)}
+        self._keep(row)
