@@ -25,6 +25,7 @@ from camctl.controllers import Controller
 from camctl.hqp import Item, solve_stack
 from camctl.hqp.daqp_level import DaqpLevel
 from camctl.hqp.stack import INSTALLED
+from camctl.metrics import WalkerTiming
 from camctl.robot.model import load_robot
 from camctl.sim.pd import JointCommand, JointPD
 from camctl.sim.sensors import ModelState
@@ -180,17 +181,19 @@ def _controller_row(
         replay: ``physics_replay_s`` of the trial.
     """
     n = result.ticks
-    wall = float(result.metrics["wall_time_s"])
+    wall = result.metrics.base.wall_time_s
     us = {k: 1e6 * v / n for k, v in result.stage_s.items()}
+    timing = result.metrics.controller.walker or WalkerTiming(0.0, 0.0, 0.0)  # stand: none
     per_tick = {  # us per tick spent in each part of the controller
-        key: 1e6 * float(result.metrics.get(f"{key}_s", 0.0)) / n
-        for key in ("walking", "balance", "upper_body")
+        "walking": 1e6 * timing.walking_s / n,
+        "balance": 1e6 * timing.balance_s / n,
+        "upper_body": 1e6 * timing.upper_body_s / n,
     }
     return {
         "controller": name,
         "ticks": n,
         "wall_s": wall,
-        "real_time_factor": float(result.metrics["real_time_factor"]),
+        "real_time_factor": result.metrics.base.real_time_factor,
         "physics_only_s": physics_s,
         "wall_over_physics": wall / physics_s,
         "state_us": us["state"],
@@ -203,7 +206,7 @@ def _controller_row(
         "physics_in_loop_over_physics_only": us["physics"] * n / (1e6 * physics_s),
         "physics_replay_us": 1e6 * replay[0] / n,
         "replay_identical": replay[1],
-        "survived": bool(result.metrics["survived"]),
+        "survived": result.metrics.base.survived,
     }
 
 

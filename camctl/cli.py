@@ -134,7 +134,7 @@ def run(
                 result = run_trial(cfg, progress=lambda f: bar.update(f, cfg.controller.name))
             (staging / "config.yaml").write_text(to_yaml(cfg))
             result.timeseries.to_csv(staging / "timeseries.csv", index=False, float_format="%.6g")
-            pd.DataFrame([result.metrics]).to_csv(staging / "metrics.csv", index=False)
+            pd.DataFrame([result.metrics.columns()]).to_csv(staging / "metrics.csv", index=False)
             if len(result.snapshots):
                 result.snapshots.to_csv(staging / "snapshots.csv", index=False, float_format="%.9g")
             write_json(
@@ -142,7 +142,7 @@ def run(
                 run_meta(
                     {
                         "total": time.perf_counter() - started,
-                        "simulation": float(result.metrics["wall_time_s"]),
+                        "simulation": result.metrics.base.wall_time_s,
                     }
                 ),
             )
@@ -150,14 +150,12 @@ def run(
         raise _interrupted("run interrupted; nothing was written", exc) from None
     except CamctlError as exc:
         raise _fail(exc) from None
-    m = result.metrics
-    outcome = (
-        "survived" if m["survived"] else f"fell at {m['fall_time_s']:.3f} s ({m['fall_reason']})"
-    )
+    m = result.metrics.base
+    outcome = "survived" if m.survived else f"fell at {m.fall_time_s:.3f} s ({result.fall_reason})"
     console.print(
-        f"{cfg.controller.name}: {outcome}; peak CP error {_fmt(m['peak_cp_error_m'], 'm')}; "
-        f"{m['simulated_s']:.2f} s simulated in {m['wall_time_s']:.2f} s "
-        f"({m['real_time_factor']:.2f}x real time)\n-> {folder}",
+        f"{cfg.controller.name}: {outcome}; peak CP error {_fmt(m.peak_cp_error_m, 'm')}; "
+        f"{m.simulated_s:.2f} s simulated in {m.wall_time_s:.2f} s "
+        f"({m.real_time_factor:.2f}x real time)\n-> {folder}",
         highlight=False,
     )
 

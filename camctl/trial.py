@@ -22,10 +22,17 @@ from camctl.controllers import Controller, make_controller
 from camctl.errors import ConfigError
 from camctl.log_spec import Column, LogSpec, xy, xyz
 from camctl.metrics import (
+    CamIntegralMetrics,
+    CamMetrics,
+    ControllerMetrics,
+    PushMetrics,
+    SoftLimitTimes,
+    TrialMetrics,
+    WalkingMetrics,
+    base_metrics,
     cam_integral_metrics,
     cam_metrics,
     soft_limit_times,
-    trial_metrics,
     walking_metrics,
 )
 from camctl.push import Push
@@ -72,7 +79,7 @@ class TrialResult:
     Attributes:
         timeseries: One row every ``sim.log_every`` ticks; columns ``BASE_COLUMNS`` then the
             controller's own.
-        metrics: One row of scalar outcomes (see ``camctl.metrics``).
+        metrics: Its metrics; ``metrics.columns()`` is metrics.csv's row.
         fall_reason: Why the trial ended early, or "" if it did not.
         snapshots: Full MuJoCo qpos at ``sim.snapshot_times_s`` reached (time_s, qpos...).
         stage_s: Wall time of each stage of the loop over the whole trial: ``state`` (sensors,
@@ -82,7 +89,7 @@ class TrialResult:
     """
 
     timeseries: pd.DataFrame
-    metrics: dict[str, float | bool | str]
+    metrics: TrialMetrics
     fall_reason: str
     snapshots: pd.DataFrame
     stage_s: dict[str, float]
@@ -285,23 +292,11 @@ class Trial:
     def result(self) -> TrialResult:
         """The time series and metrics of the trial so far."""
         timeseries = self.log.timeseries()
-        metrics = trial_metrics(
-            timeseries,
-            fall_time_s=self.fall_time_s,
-            push_start_s=self.push.start_s,
-            simulated_s=float(self.data.time),
-            wall_time_s=self.wall_s,
-        )
-        omega_rad_s = self.sensors.state.lipm_omega_rad_s
-        metrics.update(_series_metrics(self.cfg, timeseries, self.push.start_s, omega_rad_s))
-        metrics.update(self.push.metrics())
-        metrics["foot_slip_max_m"] = self.slip.max_slip_m
-        metrics.update(self.controller.metrics())
-        metrics["fall_reason"] = self.fall.reason if math.isfinite(self.fall_time_s) else ""
+        metrics = _metrics(self, timeseries)
         return TrialResult(
             timeseries=timeseries,
             metrics=metrics,
-            fall_reason=str(metrics["fall_reason"]),
+            fall_reason=metrics.fall_reason,
             snapshots=self.log.snapshot_frame(self.robot.mj_model.nq),
             stage_s=dict(self.stage_s),
             ticks=self.tick,
@@ -327,30 +322,43 @@ def _branch_push(cfg: CamctlConfig, branch: CamctlConfig, robot: Robot, tick: in
     return push
 
 
-def _series_metrics(
-    cfg: CamctlConfig, ts: pd.DataFrame, push_start_s: float, omega_rad_s: float
-) -> dict[str, float]:
-    """The walking and the CAM metrics of a time series that has their columns.
-
-    Args:
-        cfg: The trial's configuration.
-        ts: Its time series.
-        push_start_s: The push onset (s).
-        omega_rad_s: The trial's LIPM frequency.
-    """
-    metrics: dict[str, float] = {}
+def _metrics(trial: Trial, ts: pd.DataFrame) -> TrialMetrics:
+    """The metrics of a trial so far from its time series ``ts``."""
+    cfg, push_start_s = trial.cfg, trial.push.start_s
+    walking: WalkingMetrics | None = None
+    cam: CamMetrics | None = None
+    cam_integral: CamIntegralMetrics | None = None
+    soft_limits: SoftLimitTimes | None = None
     if "zmp_des_x_m" in ts:
         w = cfg.walking
         walk_end_s = w.stand_s + w.n_steps * w.step_s
         row_s = cfg.sim.dt_s * cfg.sim.log_every
-        metrics.update(walking_metrics(ts, w.stand_s, walk_end_s, push_start_s, row_s))
+        walking = walking_metrics(ts, w.stand_s, walk_end_s, push_start_s, row_s)
     if "cam_cmd_y_nms" in ts:
-        metrics.update(cam_metrics(ts, push_start_s))
-        metrics.update(cam_integral_metrics(ts, push_start_s, omega_rad_s, GRAVITY_MPS2))
+        omega_rad_s = trial.sensors.state.lipm_omega_rad_s
+        cam = cam_metrics(ts, push_start_s)
+        cam_integral = cam_integral_metrics(ts, push_start_s, omega_rad_s, GRAVITY_MPS2)
         lo, hi = soft_limits_rad(cfg.controller.cam)
         limits = {n: (a, b) for n, a, b in zip(CAM_JOINTS, lo, hi, strict=True)}
-        metrics.update(soft_limit_times(ts, push_start_s, limits))
-    return metrics
+        soft_limits = soft_limit_times(ts, push_start_s, limits)
+    fallen = math.isfinite(trial.fall_time_s)
+    return TrialMetrics(
+        base=base_metrics(
+            ts,
+            fall_time_s=trial.fall_time_s,
+            push_start_s=push_start_s,
+            simulated_s=float(trial.data.time),
+            wall_time_s=trial.wall_s,
+        ),
+        walking=walking,
+        cam=cam,
+        cam_integral=cam_integral,
+        soft_limits=soft_limits,
+        push=PushMetrics.from_columns(trial.push.metrics()),
+        foot_slip_max_m=trial.slip.max_slip_m,
+        controller=ControllerMetrics.from_columns(trial.controller.metrics()),
+        fall_reason=trial.fall.reason if fallen else "",
+    )
 
 
 def _fall_detector(cfg: CamctlConfig, robot: Robot) -> FallDetector:

@@ -18,6 +18,7 @@ from camctl.errors import ConfigError
 from camctl.sweep.executors import DaskExecutor, LocalExecutor, run_all
 from camctl.sweep.runner import run_sweep
 from camctl.sweep.table import write_tables
+from camctl.sweep.trial_log import KEPT_METRICS
 
 # A quick grid: PD-only standing, pushed 0.3 s in, 0.5 s to fall or not; 100 N resolution.
 QUICK = [
@@ -163,6 +164,11 @@ def test_a_folder_of_another_sweep_is_refused(tmp_path):
         run_sweep(QUICK, tmp_path, axes=AXES)
 
 
+def kept_row(survived: bool) -> dict:
+    """What ``run_value`` returns, all None but the outcome."""
+    return {**dict.fromkeys(KEPT_METRICS), "survived": survived}
+
+
 class _ThresholdExecutor:
     """Runs nothing: a trial survives iff its force is at most the cell's threshold.
 
@@ -190,7 +196,7 @@ class _ThresholdExecutor:
         assert searched == "push.force_n"
         assert start == b"state"  # every trial branches from its cell's checkpoint
         scale = next(o for o in overrides if o.startswith("robot.foot_scale="))
-        return [(key, {"survived": force <= self.thresholds[scale]})]
+        return [(key, kept_row(force <= self.thresholds[scale]))]
 
     def close(self):
         pass
@@ -257,7 +263,7 @@ class _ImpulseExecutor(_ThresholdExecutor):
             return [(job, b"state")]
         _, searched, impulse_ns, _ = args
         assert searched == "push.impulse_ns"
-        return [(job, {"survived": impulse_ns <= 30.0})]
+        return [(job, kept_row(impulse_ns <= 30.0))]
 
 
 def test_a_sweep_searches_any_push_value_named_by_sweep_key(tmp_path):

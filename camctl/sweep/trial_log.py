@@ -13,45 +13,57 @@ import csv
 import io
 import math
 import os
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from camctl.errors import OutputError
+from camctl.metrics import Metric, TrialMetrics, UnknownMetricError, check_metric_names
 
-KEPT_METRICS = (
-    "survived",
-    "fall_time_s",
-    "fall_reason",
-    "peak_cp_error_m",
-    "min_cp_x_m",
-    "peak_cam_cmd_y_nms",
-    "peak_cam_des_y_nms",
-    "peak_cam_y_nms",
-    "peak_cam_cmd_x_nms",
-    "peak_cam_cmd_xy_nms",
-    "rms_cam_error_nms",
-    "cam_cmd_y_integral_nms2",
-    "j_eq_x_ns",
-    "soft_limit_time_Waist2_s",
-    "qp_failures",
-    "push_start_s",
-    "push_impulse_ns",
-    "wall_time_s",
+KEPT_METRICS = check_metric_names(
+    (
+        "survived",
+        "fall_time_s",
+        "fall_reason",
+        "peak_cp_error_m",
+        "min_cp_x_m",
+        "peak_cam_cmd_y_nms",
+        "peak_cam_des_y_nms",
+        "peak_cam_y_nms",
+        "peak_cam_cmd_x_nms",
+        "peak_cam_cmd_xy_nms",
+        "rms_cam_error_nms",
+        "cam_cmd_y_integral_nms2",
+        "j_eq_x_ns",
+        "soft_limit_time_Waist2_s",
+        "qp_failures",
+        "push_start_s",
+        "push_impulse_ns",
+        "wall_time_s",
+    ),
+    TrialMetrics.column_names(),
+    "KEPT_METRICS",
 )
-"""The metrics of a trial a sweep keeps."""
-AT_MAX_SURVIVED = (
-    "push_impulse_ns",
-    "peak_cam_cmd_y_nms",
-    "peak_cam_des_y_nms",
-    "peak_cam_y_nms",
-    "peak_cam_cmd_x_nms",
-    "peak_cam_cmd_xy_nms",
-    "cam_cmd_y_integral_nms2",
-    "j_eq_x_ns",
-    "soft_limit_time_Waist2_s",
+"""The metrics of a trial a sweep keeps (checked against ``TrialMetrics``'s columns)."""
+AT_MAX_SURVIVED = check_metric_names(
+    (
+        "push_impulse_ns",
+        "peak_cam_cmd_y_nms",
+        "peak_cam_des_y_nms",
+        "peak_cam_y_nms",
+        "peak_cam_cmd_x_nms",
+        "peak_cam_cmd_xy_nms",
+        "cam_cmd_y_integral_nms2",
+        "j_eq_x_ns",
+        "soft_limit_time_Waist2_s",
+    ),
+    KEPT_METRICS,
+    "AT_MAX_SURVIVED",
 )
-"""Metrics table.csv gives for each cell's largest survived force."""
-
+"""Metrics table.csv gives for each cell's largest survived value (numbers)."""
+AT_MIN_FALLEN = check_metric_names(("fall_reason", "fall_time_s"), KEPT_METRICS, "AT_MIN_FALLEN")
+"""Metrics table.csv gives, suffixed ``_at_min_fallen``, for each cell's smallest fallen value."""
+TEXT_METRICS = check_metric_names(("fall_reason",), KEPT_METRICS, "TEXT_METRICS")
+"""Kept metrics that are text; the others are read back as numbers."""
 
 _TAIL_BYTES = 4096
 """How much of the file's end is read at a time to find its last newline."""
@@ -166,8 +178,9 @@ class TrialLog:
         survived = self.rows.get((cell, float(max_survived)), {})
         fallen = self.rows.get((cell, float(min_fallen)), {})
         out: dict[str, float | str] = {k: _number(survived.get(k, "")) for k in AT_MAX_SURVIVED}
-        out["fall_reason_at_min_fallen"] = fallen.get("fall_reason", "")
-        out["fall_time_s_at_min_fallen"] = _number(fallen.get("fall_time_s", ""))
+        for k in AT_MIN_FALLEN:
+            text = fallen.get(k, "")
+            out[f"{k}_at_min_fallen"] = text if k in TEXT_METRICS else _number(text)
         return out
 
     def outcome(self, cell: str, value: float) -> bool | None:
@@ -183,17 +196,32 @@ class TrialLog:
         self,
         cell: str,
         value: float,
-        metrics: dict[str, object],
+        metrics: Mapping[str, Metric | None],
         round_index: int = -1,
         probes: int = 1,
     ) -> None:
-        """Record a finished trial (at most once per cell and value), with its search round."""
-        key = (cell, float(value))
-        if key in self.rows:
+        """Record a finished trial (at most once per cell and value), with its search round.
+
+        Args:
+            cell: The cell's name.
+            value: The searched key's value.
+            metrics: Every one of ``KEPT_METRICS`` (``TrialMetrics.pick``), None for one of
+                a group the trial does not have.
+            round_index: The search round of the trial.
+            probes: The number of probes of that round.
+
+        Raises:
+            UnknownMetricError: A kept metric that ``metrics`` lacks.
+        """
+        if (cell, float(value)) in self.rows:
             return
+        missing = [k for k in KEPT_METRICS if k not in metrics]
+        if missing:
+            raise UnknownMetricError(f"trials.csv: metric '{missing[0]}' not given")
         values: list[object] = [cell, float(value), round_index, probes]
-        values += [metrics.get(column, math.nan) for column in self.columns[4:]]
+        values += [metrics[k] for k in KEPT_METRICS]
         self._write_line(values)
         # As csv writes them (None as an empty field), so a resumed sweep reads the same.
-        row = {c: "" if v is None else str(v) for c, v in zip(self.columns, values, strict=True)}
-        self._keep(row)
+        self._keep(
+            {c: "" if v is None else str(v) for c, v in zip(self.columns, values, strict=True)}
+        )
