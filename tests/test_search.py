@@ -1,8 +1,10 @@
 """The max-force search finds a threshold to the resolution and reports non-monotone outcomes."""
 
+import math
+
 import pytest
 
-from camctl.sweep.search import find_threshold
+from camctl.sweep.search import ThresholdSearch, find_threshold
 
 
 @pytest.mark.parametrize(
@@ -63,3 +65,71 @@ def test_probing_above_the_middle_runs_fewer_survived_trials_for_the_same_answer
             assert result.max_survived == threshold
             survived[split] += sum(ok for _, ok in result.trials)
     assert survived[0.7] < 0.85 * survived[0.5]
+
+
+def _rounds(search, outcome):
+    """Run a search round by round: each round's values and the bracket after it."""
+    rounds = []
+    while values := search.next_round():
+        search.tell(values, [outcome(f) for f in values])
+        rounds.append((values, (search.lo, search.hi)))
+    return rounds
+
+
+def test_a_lower_probe_that_falls_under_a_higher_one_that_survives_moves_the_bracket_up():
+    # Survives up to 100 N and again from 250 to 320 N; three probes a round, bracket (0, 600).
+    # Round 1 probes the quarters: 150 falls, 300 survives, 450 falls: the bracket is the one
+    # around the highest survived probe, (300, 450), the fall at 150 only recorded.
+    search = ThresholdSearch(0.0, 600.0, 1.0, probes=3)
+    rounds = _rounds(search, lambda f: f <= 100 or 250 <= f <= 320)
+    assert rounds == [
+        ([150.0, 300.0, 450.0], (300.0, 450.0)),
+        ([338.0, 375.0, 412.0], (300.0, 338.0)),  # 337.5 and 412.5 to the even whole N
+        ([310.0, 319.0, 328.0], (319.0, 328.0)),
+        ([321.0, 324.0, 326.0], (319.0, 321.0)),
+        ([320.0], (320.0, 321.0)),  # one value left inside
+        ([315.0, 331.0], (320.0, 321.0)),  # the neighbourhood: 310 and 326 were run already
+    ]
+    assert (search.result.max_survived, search.result.min_fallen) == (320.0, 321.0)
+    assert not search.result.monotone  # 150 fell below 320
+    assert search.done
+
+
+def test_a_round_with_a_survival_above_a_fall_reports_the_upper_threshold_as_non_monotone():
+    # Survives up to 200 N and from 400 to 500 N: 150 survives, 300 falls, 450 survives.
+    search = ThresholdSearch(0.0, 600.0, 1.0, probes=3)
+    rounds = _rounds(search, lambda f: f <= 200 or 400 <= f <= 500)
+    assert [bracket for _, bracket in rounds[:5]] == [
+        (450.0, 600.0),
+        (488.0, 525.0),
+        (497.0, 506.0),
+        (499.0, 502.0),
+        (500.0, 501.0),
+    ]
+    assert rounds[4][0] == [500.0, 501.0]  # two values left inside: two probes
+    assert rounds[5][0] == [490.0, 495.0, 511.0]  # 506 was run in round 3
+    assert (search.result.max_survived, search.result.min_fallen) == (500.0, 501.0)
+    assert not search.result.monotone
+
+
+def test_a_fall_below_the_threshold_found_by_the_neighbourhood_alone_is_non_monotone():
+    # Every bracketing probe agrees with a threshold at 400 N; 395 N, a neighbour, falls.
+    search = ThresholdSearch(0.0, 600.0, 1.0, probes=3)
+    rounds = _rounds(search, lambda f: f <= 400 and f != 395)
+    assert rounds[-1][0] == [390.0, 395.0, 406.0, 411.0]
+    assert (search.result.max_survived, search.result.min_fallen) == (400.0, 401.0)
+    assert not search.result.monotone
+    assert find_threshold(lambda f: f <= 400, 0.0, 600.0, probes=3).monotone  # without the hole
+
+
+def test_the_bounds_are_checked_only_when_the_bracket_reaches_them():
+    # Every probe falls: the bracket shrinks to (0, 1), so the lower bound is run; it survives.
+    search = ThresholdSearch(0.0, 600.0, 1.0, probes=3)
+    rounds = _rounds(search, lambda f: f == 0.0)
+    assert [bracket for _, bracket in rounds][-3] == (0.0, 1.0)
+    assert rounds[-2][0] == [0.0]
+    assert (search.result.max_survived, search.result.min_fallen) == (0.0, 1.0)
+    # The lower bound falls too: the answer is below the bracket.
+    low = ThresholdSearch(0.0, 600.0, 1.0, probes=3)
+    _rounds(low, lambda f: False)
+    assert math.isnan(low.result.max_survived) and low.result.min_fallen == 0.0

@@ -15,6 +15,7 @@ Rounds of independent searches (one per sweep cell) interleave on the same worke
 
 from __future__ import annotations
 
+import enum
 import math
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
@@ -43,6 +44,15 @@ class SearchResult:
         survived = [f for f, ok in self.trials if ok]
         fallen = [f for f, ok in self.trials if not ok]
         return not survived or not fallen or max(survived) < min(fallen)
+
+
+class _Phase(enum.Enum):
+    """Where a search is: bracketing, checking the bounds, the neighbourhood, or done."""
+
+    BRACKET = enum.auto()
+    BOUNDS = enum.auto()
+    NEIGHBOURHOOD = enum.auto()
+    DONE = enum.auto()
 
 
 def _probes(lo: float, hi: float, n: int, resolution: float, split: float) -> list[float]:
@@ -95,35 +105,35 @@ class ThresholdSearch:
         self.neighbourhood = tuple(neighbourhood)
         self.lo, self.hi = lo_bound, hi_bound
         self._check_bounds = check_bounds
-        self._phase = "bracket"  # then "bounds", "neighbourhood", "done"
+        self._phase = _Phase.BRACKET
         self.result = SearchResult(max_survived=lo_bound, min_fallen=hi_bound)
 
     @property
     def done(self) -> bool:
         """Whether the search has its answer in ``result``."""
-        return self._phase == "done"
+        return self._phase is _Phase.DONE
 
     def next_round(self) -> list[float]:
         """Forces to evaluate next, all at once; empty once the search is done."""
-        if self._phase == "bracket" and self.hi - self.lo > self.resolution:
+        if self._phase is _Phase.BRACKET and self.hi - self.lo > self.resolution:
             values = _probes(self.lo, self.hi, self.probes, self.resolution, self.split)
             if values:
                 return values
         tried = {f for f, _ in self.result.trials}
-        if self._phase == "bracket":
-            self._phase = "bounds"
+        if self._phase is _Phase.BRACKET:
+            self._phase = _Phase.BOUNDS
             reached = [f for f in (self.lo_bound, self.hi_bound) if f in (self.lo, self.hi)]
             if self._check_bounds and (todo := [f for f in reached if f not in tried]):
                 return todo
-        if self._phase == "bounds":
-            self._phase = "neighbourhood"
+        if self._phase is _Phase.BOUNDS:
+            self._phase = _Phase.NEIGHBOURHOOD
             lo, hi = self.lo, self.hi
             checks = {f for d in self.neighbourhood for f in (lo - d, hi + d)}
             inside = (f for f in checks if self.lo_bound <= f <= self.hi_bound)
             if todo := sorted(f for f in inside if f not in tried):
                 return todo
-        if self._phase == "neighbourhood":
-            self._phase = "done"
+        if self._phase is _Phase.NEIGHBOURHOOD:
+            self._phase = _Phase.DONE
             self.result.max_survived, self.result.min_fallen = self.lo, self.hi
         return []
 
@@ -131,12 +141,12 @@ class ThresholdSearch:
         """The outcomes of the values of the last round."""
         pairs = list(zip(values, outcomes, strict=True))
         self.result.trials += pairs
-        if self._phase == "bracket":
+        if self._phase is _Phase.BRACKET:
             for value, ok in pairs:
                 if ok:
                     self.lo = max(self.lo, value)
             self.hi = min([self.hi, *(f for f, ok in pairs if not ok and f > self.lo)])
-        elif self._phase == "bounds":
+        elif self._phase is _Phase.BOUNDS:
             for value, ok in pairs:
                 if value == self.lo_bound and not ok:  # the lower bound falls: below the bracket
                     self._answer(math.nan, self.lo_bound)
@@ -145,7 +155,7 @@ class ThresholdSearch:
 
     def _answer(self, max_survived: float, min_fallen: float) -> None:
         self.result.max_survived, self.result.min_fallen = max_survived, min_fallen
-        self._phase = "done"
+        self._phase = _Phase.DONE
 
 
 def find_threshold(
