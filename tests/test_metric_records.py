@@ -2,6 +2,7 @@
 
 import math
 
+import numpy as np
 import pytest
 
 from camctl.config import load_config
@@ -158,3 +159,23 @@ def test_every_controller_has_the_groups_it_computes(controller):
     assert (metrics.controller.walker is not None) is walker
     assert (metrics.controller.qp is not None) is qp
     assert set(metrics.columns()) <= set(TrialMetrics.column_names())
+
+
+def test_a_trial_takes_the_walk_and_the_push_from_its_configuration():
+    cfg = load_config(
+        [
+            "controller=zmp_only",
+            "walking.stand_s=0.2",
+            "push.start_s=0.4",
+            "push.force_n=200",
+            "sim.duration_s=0.6",
+        ]
+    )
+    result = Trial(cfg).run().result()
+    ts, m = result.timeseries, result.metrics
+    walk = ts[ts["t_s"] >= 0.2]  # the walk runs past the trial's end
+    cp_err = np.hypot(walk["cp_x_m"] - walk["cp_ref_x_m"], walk["cp_y_m"] - walk["cp_ref_y_m"])
+    assert m.walking is not None and 0.0 < m.walking.rms_cp_tracking_m
+    assert m.walking.rms_cp_tracking_m == pytest.approx(math.sqrt(np.mean(cp_err**2)))
+    assert m.push == PushMetrics(0.4, 200.0, pytest.approx(200.0 * 0.1))
+    assert m.base.simulated_s == pytest.approx(0.6)

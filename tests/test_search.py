@@ -67,12 +67,16 @@ def test_probing_above_the_middle_runs_fewer_survived_trials_for_the_same_answer
     assert survived[0.7] < 0.85 * survived[0.5]
 
 
-def _rounds(search, outcome):
-    """Run a search round by round: each round's values and the bracket after it."""
+def _rounds(search, outcome, most=40):
+    """Run a search round by round: each round's values and the bracket after it.
+
+    A search that needs more than ``most`` rounds of a 600 N bracket fails.
+    """
     rounds = []
     while values := search.next_round():
         search.tell(values, [outcome(f) for f in values])
         rounds.append((values, (search.lo, search.hi)))
+        assert len(rounds) <= most, rounds[-3:]
     return rounds
 
 

@@ -6,6 +6,7 @@ import math
 import pytest
 
 from camctl.errors import OutputError
+from camctl.metrics import UnknownMetricError
 from camctl.sweep.trial_log import KEPT_METRICS, TrialLog
 
 CELLS = ["controller=hqp_cam,robot.foot_scale=0.7", "robot.foot_scale=1.0"]
@@ -101,3 +102,35 @@ def test_a_file_of_other_columns_is_refused(tmp_path):
     path.write_text("cell,force_n,survived\nrobot.foot_scale=1.0,300.0,True\n")
     with pytest.raises(OutputError, match=r"not those of this camctl's trials\.csv"):
         TrialLog(path)
+
+
+def test_a_whole_line_whose_value_round_or_outcome_is_not_one_is_skipped(tmp_path):
+    path = tmp_path / "trials.csv"
+    TrialLog(path).append(CELLS[1], 300.0, _metrics(True, 0.1), 0, 1)
+    good = path.read_text().split("\n")[1]
+    cell, *rest = good.split(",")
+    bad = [
+        ",".join([cell, "3OO.0", *rest[1:]]),  # the value
+        ",".join([cell, "310.0", "0.5", *rest[2:]]),  # the round
+        ",".join([cell, "320.0", *rest[1:3], "Maybe", *rest[4:]]),  # the outcome
+    ]
+    path.write_text(path.read_text() + "\n".join(bad) + "\n")
+    assert set(TrialLog(path).rows) == {(CELLS[1], 300.0)}
+
+
+def test_the_metrics_either_side_of_a_threshold_are_read_back_as_numbers_and_text(tmp_path):
+    log = TrialLog(tmp_path / "trials.csv")
+    log.append(CELLS[0], 300.0, {**_metrics(True, 0.1), "peak_cam_cmd_y_nms": -6.5}, 0, 1)
+    log.append(CELLS[0], 301.0, _metrics(False, 0.2), 1, 1)
+    out = TrialLog(tmp_path / "trials.csv").threshold_metrics(CELLS[0], 300.0, 301.0)
+    assert out["peak_cam_cmd_y_nms"] == -6.5 and math.isnan(out["j_eq_x_ns"])
+    assert out["fall_reason_at_min_fallen"] == "trunk_tilt"
+    assert out["fall_time_s_at_min_fallen"] == 8.25
+
+
+def test_a_kept_metric_a_trial_did_not_give_fails_naming_it(tmp_path):
+    log = TrialLog(tmp_path / "trials.csv")
+    metrics = _metrics(True, 0.1)
+    del metrics["peak_cp_error_m"]
+    with pytest.raises(UnknownMetricError, match="'peak_cp_error_m' not given"):
+        log.append(CELLS[0], 300.0, metrics, 0, 1)
