@@ -1,3 +1,5 @@
+import os
+
 import mujoco
 import numpy as np
 import pytest
@@ -44,3 +46,22 @@ def standing_data(robot: Robot) -> mujoco.MjData:
     data.qpos[:] = robot.q_keyframe
     mujoco.mj_forward(robot.mj_model, data)
     return data
+
+
+def child_pids(pid: int) -> list[int]:
+    """The child processes of pid (Linux /proc)."""
+    found = []
+    for task in os.listdir(f"/proc/{pid}/task"):
+        with open(f"/proc/{pid}/task/{task}/children") as f:
+            found += [int(c) for c in f.read().split()]
+    return found
+
+
+def is_alive(pid: int) -> bool:
+    """Running (a zombie that only waits to be reaped counts as gone)."""
+    try:
+        with open(f"/proc/{pid}/status") as f:
+            state = next(line for line in f if line.startswith("State:"))
+    except (FileNotFoundError, ProcessLookupError):
+        return False
+    return "Z" not in state.split()[1]

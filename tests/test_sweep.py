@@ -13,6 +13,7 @@ import time
 
 import pandas as pd
 import pytest
+from conftest import child_pids, is_alive
 
 from camctl.config import load_config, with_value
 from camctl.errors import ConfigError
@@ -221,25 +222,6 @@ def test_every_cell_searches_at_once_and_finds_its_threshold(tmp_path):
     assert not trials.duplicated(["cell", "force_n"]).any()
 
 
-def _children(pid: int) -> list[int]:
-    """The child processes of pid (Linux /proc)."""
-    found = []
-    for task in os.listdir(f"/proc/{pid}/task"):
-        with open(f"/proc/{pid}/task/{task}/children") as f:
-            found += [int(c) for c in f.read().split()]
-    return found
-
-
-def _alive(pid: int) -> bool:
-    """Running (a zombie that only waits to be reaped counts as gone)."""
-    try:
-        with open(f"/proc/{pid}/status") as f:
-            state = next(line for line in f if line.startswith("State:"))
-    except (FileNotFoundError, ProcessLookupError):
-        return False
-    return "Z" not in state.split()[1]
-
-
 @pytest.mark.slow
 def test_sigkill_of_the_sweep_process_alone_leaves_no_worker(tmp_path):
     command = _quick_sweep_command(tmp_path)
@@ -250,14 +232,14 @@ def test_sigkill_of_the_sweep_process_alone_leaves_no_worker(tmp_path):
         trials.is_file() and len(trials.read_text().splitlines()) > 2
     ):
         time.sleep(0.2)
-    workers = _children(process.pid)
+    workers = child_pids(process.pid)
     assert len(workers) >= 2  # the pool's workers (and the resource tracker)
     os.kill(process.pid, signal.SIGKILL)  # the main process only, not its group
     process.wait(timeout=10)
     deadline = time.monotonic() + 10
-    while time.monotonic() < deadline and any(_alive(w) for w in workers):
+    while time.monotonic() < deadline and any(is_alive(w) for w in workers):
         time.sleep(0.2)
-    assert not [w for w in workers if _alive(w)]
+    assert not [w for w in workers if is_alive(w)]
 
 
 class _ImpulseExecutor(_ThresholdExecutor):

@@ -15,6 +15,7 @@ import time
 from pathlib import Path
 
 import pytest
+from conftest import child_pids, is_alive
 from typer.testing import CliRunner
 
 from camctl.cli import app
@@ -95,25 +96,6 @@ def test_the_cli_in_process_leaves_the_sigterm_handler_as_it_was(monkeypatch):
         signal.signal(signal.SIGTERM, previous)
 
 
-def _children(pid: int) -> list[int]:
-    """The child processes of pid (Linux /proc)."""
-    found = []
-    for task in os.listdir(f"/proc/{pid}/task"):
-        with open(f"/proc/{pid}/task/{task}/children") as f:
-            found += [int(c) for c in f.read().split()]
-    return found
-
-
-def _alive(pid: int) -> bool:
-    """Running (a zombie that only waits to be reaped counts as gone)."""
-    try:
-        with open(f"/proc/{pid}/status") as f:
-            state = next(line for line in f if line.startswith("State:"))
-    except (FileNotFoundError, ProcessLookupError):
-        return False
-    return "Z" not in state.split()[1]
-
-
 # Standing trials too light to fall (at most 20 N): a cheap cell of 1 s trials and an expensive
 # one of 120 s (about a minute of wall time each), one trial of each at once on two workers. As
 # soon as a cheap trial is logged, an expensive one is in flight for most of a minute more.
@@ -154,15 +136,17 @@ def test_a_stopped_sweep_ends_its_trials_in_flight_and_keeps_the_finished(tmp_pa
 def _stop_and_check(process, trials, sig, code):
     """Signal the sweep once a trial is logged; all gone in 10 s, with the trials logged before."""
     _wait_for(lambda: trials.is_file() and len(trials.read_text().splitlines()) > 1)
-    workers = _children(process.pid)
+    workers = child_pids(process.pid)
     done = trials.read_text().splitlines()[1:]
     assert len(workers) >= 2 and done  # the pool's workers (and the resource tracker)
     # SIGTERM as `kill PID` sends it; SIGINT as Ctrl-C in a terminal, to the whole group.
     process.send_signal(sig) if sig == signal.SIGTERM else os.killpg(process.pid, sig)
     stopped = time.monotonic()
-    while time.monotonic() - stopped < 10 and (process.poll() is None or any(map(_alive, workers))):
+    while time.monotonic() - stopped < 10 and (
+        process.poll() is None or any(map(is_alive, workers))
+    ):
         time.sleep(0.1)
-    assert process.poll() is not None and not [w for w in workers if _alive(w)]
+    assert process.poll() is not None and not [w for w in workers if is_alive(w)]
     assert process.returncode == code
     assert process.stderr.read() == "camctl: sweep interrupted; rerun the same command to resume\n"
     assert set(done) <= set(trials.read_text().splitlines()[1:])
