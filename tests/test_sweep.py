@@ -142,7 +142,7 @@ def test_a_killed_sweep_resumes_without_repeating_a_trial(reference, tmp_path, s
     trials = tmp_path / "trials.csv"
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline:
-        if trials.is_file() and len(trials.read_text().splitlines()) > 5:
+        if trials.is_file() and len(trials.read_text().splitlines()) > 1:  # a trial is done
             break
         time.sleep(0.2)
     os.killpg(process.pid, sig) if sig == signal.SIGKILL else process.send_signal(sig)
