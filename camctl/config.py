@@ -42,7 +42,7 @@ from camctl.schema import (
     SweepConfig,
 )
 from camctl.sweep.scheduler import check_scheduler
-from camctl.validation import check_fields
+from camctl.validation import ANY, KEY, check_fields, check_value
 
 __all__ = [
     "CONF_DIR",
@@ -239,6 +239,54 @@ def _check_override(override: Override) -> None:
         )
     if _schema_type(key) is bool and not isinstance(value, bool):
         raise ConfigError(key, f"must be true or false, got {value!r}")
+    if key not in GROUPS:
+        _check_early(key, value)
+
+
+def _check_early(key: str, value: object) -> None:
+    """Refuse an unknown key, or a value its field does not allow, before Hydra composes.
+
+    A refused override so costs no composition (the first one in a process takes about 0.4 s).
+    A key inside a dict field (``gains.joints.<joint>``), an interpolation and a value
+    assigned to a whole section are left to the checks after composition, which see them all.
+
+    Raises:
+        ConfigError: The key is no field of the schema (listing its parent's keys), or the
+            value breaks the field's rule.
+    """
+    node: Any = CamctlConfig
+    parts = key.split(".")
+    for i, part in enumerate(parts):
+        if not dataclasses.is_dataclass(node):
+            return  # inside a dict or list field
+        fields = {f.name: f for f in dataclasses.fields(node)}
+        if part not in fields:
+            parent = ".".join(parts[:i])
+            where = f" in {parent}" if parent else ""
+            raise ConfigError(key, f"unknown key; allowed keys{where}: {', '.join(fields)}")
+        rule = fields[part].metadata.get(KEY, ANY)
+        node = typing.get_type_hints(node)[part]
+    if _as_composed(value, node):
+        check_value(key, value, node, rule)
+
+
+def _as_composed(value: object, hint: Any) -> bool:
+    """Whether OmegaConf would keep the value as it is in a field of this type.
+
+    Only such values are checked before composition, so that the early check refuses exactly
+    what the check after it would; a value OmegaConf converts ('350' to 350.0, True to 'True')
+    or refuses with its own message is left to composition.
+    """
+    number = (int, float) if hint is float else (int,) if hint is int else ()
+    if number:
+        return isinstance(value, number) and not isinstance(value, bool)
+    if hint is str:
+        return isinstance(value, str) and "${" not in value
+    if typing.get_origin(hint) is list and typing.get_args(hint)[0] in (float, int):
+        return isinstance(value, list) and all(
+            _as_composed(v, typing.get_args(hint)[0]) for v in value
+        )
+    return False
 
 
 def reject_repeats(overrides: list[str] | tuple[str, ...]) -> None:

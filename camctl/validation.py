@@ -93,13 +93,17 @@ def allowed(**rule: Any) -> dict[str, Allowed]:
 ANY = Allowed()
 
 
-def _check_value(key: str, value: object, hint: Any, rule: Allowed) -> None:
-    """Check one value against its type hint and rule; recurse into lists, dicts, dataclasses."""
+def check_value(key: str, value: object, hint: Any, rule: Allowed) -> None:
+    """Check one value against its type hint and rule; recurse into lists, dicts, dataclasses.
+
+    Raises:
+        ConfigError: Naming the key (an element as ``key[i]``) and what is allowed.
+    """
     origin, args = typing.get_origin(hint), typing.get_args(hint)
     if origin in (types.UnionType, typing.Union) and type(None) in args:  # X | None
         if value is not None:
             (inner,) = (a for a in args if a is not type(None))
-            _check_value(key, value, inner, rule)
+            check_value(key, value, inner, rule)
     elif dataclasses.is_dataclass(hint):
         check_fields(value, key)
     elif hint is bool:
@@ -121,10 +125,10 @@ def _check_value(key: str, value: object, hint: Any, rule: Allowed) -> None:
         if rule.length is not None and len(value) != rule.length:
             raise ConfigError(key, f"must have {rule.length} elements, got {list(value)}")
         for i, item in enumerate(value):
-            _check_value(f"{key}[{i}]", item, args[0], dataclasses.replace(rule, length=None))
+            check_value(f"{key}[{i}]", item, args[0], dataclasses.replace(rule, length=None))
     elif origin is dict:
         for name, item in value.items():  # type: ignore[attr-defined]
-            _check_value(f"{key}.{name}", item, args[1], rule)
+            check_value(f"{key}.{name}", item, args[1], rule)
 
 
 def check_fields(obj: object, prefix: str = "") -> None:
@@ -140,7 +144,7 @@ def check_fields(obj: object, prefix: str = "") -> None:
     hints = typing.get_type_hints(type(obj))
     for f in dataclasses.fields(obj):  # type: ignore[arg-type]
         key = f"{prefix}.{f.name}" if prefix else f.name
-        _check_value(key, getattr(obj, f.name), hints[f.name], f.metadata.get(KEY, ANY))
+        check_value(key, getattr(obj, f.name), hints[f.name], f.metadata.get(KEY, ANY))
 
 
 def _type_name(hint: Any) -> str:

@@ -1,5 +1,7 @@
 """The cached composition equals Hydra's composition of every override, value for value."""
 
+import re
+
 import pytest
 from omegaconf import OmegaConf
 from test_fuzz import COMMAND_LINES, SWEEP_LINES
@@ -46,3 +48,31 @@ def test_a_composition_is_a_copy_a_caller_cannot_change_for_the_next():
     first = compose_config(["push=none"])
     first.push.force_n = 123.0
     assert compose_config(["push=none"]).push.force_n != 123.0
+
+
+@pytest.mark.parametrize(
+    ("override", "message"),
+    [
+        ("push.forc=3", "push.forc: unknown key; allowed keys in push: force_n"),
+        ("pushh.force_n=3", "pushh.force_n: unknown key; top-level keys"),
+        ("push.force_n=-5", "push.force_n: must be a finite number in [0, 100000]"),
+        ("controller.name=lqr", "controller.name: unknown name 'lqr'; choose one of: stand"),
+        ("push.direction=[1,nan,0]", "push.direction[1]: must be a finite number"),
+    ],
+)
+def test_a_refused_key_or_value_is_refused_before_hydra_composes(monkeypatch, override, message):
+    import camctl.config
+
+    monkeypatch.setattr(camctl.config, "hydra_compose", lambda *a: pytest.fail("composed"))
+    camctl.config._composed_groups.cache_clear()
+    try:
+        with pytest.raises(ConfigError, match=re.escape(message)):
+            camctl.config.load_config([override])
+    finally:
+        camctl.config._composed_groups.cache_clear()
+
+
+def test_a_value_omegaconf_converts_is_left_to_composition():
+    assert compose_config(["push.force_n='350'"]).push.force_n == 350.0
+    with pytest.raises(ConfigError, match="could not be converted to Integer"):
+        compose_config(["sim.log_every=0.5"])
