@@ -118,6 +118,19 @@ def _gains(cfg: CamctlConfig, robot: Robot) -> tuple[np.ndarray, np.ndarray]:
     return kp, kd
 
 
+def check_against_model(cfg: CamctlConfig, robot: Robot) -> None:
+    """Refuse the values only the loaded model can judge, before any trial of them runs.
+
+    Raises:
+        ConfigError: A joint of ``gains.joints`` or ``controller.upper_body_init_deg`` the
+            model does not have (or a joint without gains), or a push on a body that is not
+            the robot's.
+    """
+    _gains(cfg, robot)
+    _check_joint_names("controller.upper_body_init_deg", cfg.controller.upper_body_init_deg, robot)
+    _push(cfg, robot)
+
+
 def _push(cfg: CamctlConfig, robot: Robot) -> Push:
     """The configured push, resolved against the model."""
     p = cfg.push

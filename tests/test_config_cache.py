@@ -16,7 +16,21 @@ MIXED = [
     ["gains=stiff_elbows", "gains.joints.L_Knee_Joint=[1,2]", "robot.foot_scale=0.7"],
     ["controller.cam.soft_ranges_deg={Waist2_Joint:[-30,30]}", "controller=busy_arms"],
 ]
-FUZZ = [argv for argv, _ in [*COMMAND_LINES, *SWEEP_LINES] if not argv[0].startswith("--")]
+
+
+def _parses(overrides):
+    try:
+        parse_overrides(overrides)
+    except ConfigError:
+        return False
+    return True
+
+
+FUZZ = [
+    argv
+    for argv, _ in [*COMMAND_LINES, *SWEEP_LINES]
+    if not argv[0].startswith("--") and _parses(argv)  # refused before composing: equal anyway
+]
 
 
 def _outcome(compose, overrides):

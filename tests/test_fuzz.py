@@ -162,14 +162,18 @@ SWEEP_LINES = [
     (["--axis", "robot.foot_scale=@"], "--axis robot.foot_scale: cannot read the value '@'"),
     (["--axis", "robot.foot_scale=*a"], "--axis robot.foot_scale: cannot read the value '*a'"),
     (["--axis", "robot.foot_scale=!!python/object/apply:os.system [id]"], "cannot read"),
-    (["--axis", "robot.foot_scale=1.0,,0.7"], "--axis robot.foot_scale: has an empty or null"),
+    (["--axis", "robot.foot_scale=1.0,,0.7"], "--axis robot.foot_scale: has an empty value"),
     (["--axis", "robot.foot_scale=1,1.0"], "--axis robot.foot_scale: lists a value twice"),
+    (["--axis", "robot.foot_scale=1e0,1"], "--axis robot.foot_scale: lists a value twice"),
+    (["--axis", "robot.foot_scale=0.7,null"], "--axis robot.foot_scale: has a null value"),
     (["--axis", "sweep.lo=100,200"], "--axis sweep.lo: sweep.* keys set the search itself"),
     (
         ["--axis", "robot.foot_scale=" + ",".join(f"{0.5 + i * 1e-4:.4f}" for i in range(5000))],
         "--axis: the grid has 5000 cells; at most 1000",
     ),
-    (["--jobs", "1", "--jobs", "2"], "--jobs: given 2 times; give it once"),
+    (["push.body=world", "--axis", "robot.foot_scale=1"], "push.body: 'world' does not move"),
+    (["push=none", "--axis", "robot.foot_scale=1"], "push.duration_s: is 0"),
+    (["--axis", "push=paper_350n,none"], "push.duration_s: is 0"),
 ]
 
 

@@ -1,6 +1,7 @@
 """Hostile environments and damaged inputs: one line and exit 2, nothing written, no traceback."""
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -42,7 +43,10 @@ def _damaged(run_folder, tmp_path, file, damage):
     copy = tmp_path / "in" / "run"
     shutil.copytree(run_folder, copy)
     path = copy / file
-    path.write_bytes(damage(path.read_bytes()))
+    if damage is None:
+        path.unlink()
+    else:
+        path.write_bytes(damage(path.read_bytes()))
     return copy
 
 
@@ -55,7 +59,22 @@ def nothing(tmp_path):
 DAMAGES = {
     "half a metrics.csv": ("metrics.csv", lambda b: b[: len(b) * 3 // 4], "cut short"),
     "an empty metrics.csv": ("metrics.csv", lambda b: b"", "metrics.csv: is empty"),
-    "a metrics.csv without its row": ("metrics.csv", lambda b: b.split(b"\n")[0] + b"\n", "one"),
+    "a metrics.csv without its row": (
+        "metrics.csv",
+        lambda b: b.split(b"\n")[0] + b"\n",
+        "metrics.csv: is not one row of a run's metrics",
+    ),
+    "no metrics.csv": ("metrics.csv", None, "metrics.csv: cannot be read (No such file"),
+    "a text push.force_n": (
+        "config.yaml",
+        lambda b: re.sub(rb"\n  force_n: [^\n]*", b"\n  force_n: abc", b, count=1),
+        "config.yaml: push.force_n is 'abc', not a number",
+    ),
+    "a text t_s": (
+        "timeseries.csv",
+        lambda b: re.sub(rb"\n[^,\n]*,", b"\nabc,", b, count=1),
+        "column t_s holds text",
+    ),
     "a timeseries.csv cut in a line": ("timeseries.csv", lambda b: b[:-7], "cut short"),
     "a timeseries.csv cut at a line": (
         "timeseries.csv",

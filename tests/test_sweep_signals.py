@@ -150,3 +150,28 @@ def _stop_and_check(process, trials, sig, code):
     assert process.returncode == code
     assert process.stderr.read() == "camctl: sweep interrupted; rerun the same command to resume\n"
     assert set(done) <= set(trials.read_text().splitlines()[1:])
+
+
+def test_the_signals_held_while_a_stopped_sweep_ends_its_workers_are_restored():
+    from camctl.sweep.executors import signals_held
+
+    before = signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
+    with signals_held():
+        assert signal.getsignal(signal.SIGINT) == signal.getsignal(signal.SIGTERM) == signal.SIG_IGN
+    assert (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)) == before
+
+
+def test_a_sweep_that_stops_on_an_error_is_marked_failed(monkeypatch, tmp_path):
+    import camctl.cli.sweep
+    from camctl.errors import ConfigError
+
+    def started_then_fails(args, axes, folder, started_meta, quiet):
+        folder.mkdir()  # claimed, as run_sweep does before it calls started_meta
+        started_meta()
+        raise ConfigError("push.force_n", "a trial refused it")
+
+    monkeypatch.setattr(camctl.cli.sweep, "_sweep_with_bar", started_then_fails)
+    out = tmp_path / "sweep"
+    result = CliRunner().invoke(app, ["sweep", "--out", str(out)])
+    assert result.exit_code == 2
+    assert json.loads((out / "meta.json").read_text())["status"] == "failed"

@@ -134,3 +134,13 @@ def test_a_kept_metric_a_trial_did_not_give_fails_naming_it(tmp_path):
     del metrics["peak_cp_error_m"]
     with pytest.raises(UnknownMetricError, match="'peak_cp_error_m' not given"):
         log.append(CELLS[0], 300.0, metrics, 0, 1)
+
+
+def test_a_line_that_is_not_utf8_is_skipped_and_the_others_kept(tmp_path):
+    path = tmp_path / "trials.csv"
+    data, last = _written(path, CELLS[0])
+    path.write_bytes(data[:last] + b"\xff\xfe" + data[last:])  # a damaged block in one line
+    log = TrialLog(path)
+    _assert_rows(log, CELLS[0], TRIALS[:-1])
+    log.append(CELLS[0], NEW[0], _metrics(NEW[1], NEW[2]), 9, 1)
+    _assert_rows(TrialLog(path), CELLS[0], [*TRIALS[:-1], NEW])

@@ -98,9 +98,10 @@ OUTPUT_ERRNOS = (errno.EPIPE, errno.ENOSPC, errno.EBADF, errno.EIO, errno.EDQUOT
 def main() -> None:
     """The ``camctl`` entry point: the app, and one line when standard output cannot be written.
 
-    Click exits 1 in silence on a closed pipe and lets a full device (``>/dev/full``) end in a
-    traceback, either while it prints the help or at the interpreter's last flush; here every
-    such failure is one line on stderr and exit code 2.
+    Click lets a full device (``>/dev/full``) end in a traceback, while it prints the help or
+    at the interpreter's last flush; here that, and a closed standard output (``>&-``), is one
+    line on stderr and exit code 2. A pipe closed by its reader (``| head``) stays Click's: a
+    silent exit 1, as other command-line tools end there.
     """
     if sys.stdout is None:  # started with standard output closed (>&-)
         print("camctl: error: standard output is closed", file=sys.stderr)

@@ -36,7 +36,7 @@ def parse_axes(axes: list[str], overrides: list[str]) -> dict[str, list[object]]
 def _identity(value: object) -> object:
     """What makes two axis values the same cell: numbers by value (1 and 1.0), else the text."""
     if isinstance(value, int | float) and not isinstance(value, bool):
-        return float(value)
+        return ("number", value)  # 1 == 1.0, and their hashes agree
     return repr(value)
 
 
@@ -59,13 +59,16 @@ def _parse_axis(axis: str) -> tuple[str, list[object]]:
 
 
 def _axis_value(key: str, text: str) -> object:
-    """One value of an axis read as YAML (safely): a number, true / false or a name.
+    """One value of an axis, read by Hydra's parser as a cell's override will be.
+
+    So ``1e0`` is the number 1.0 here as in the cell (YAML would read it as text, and the grid
+    would get two equal cells for ``1e0,1``).
 
     Raises:
-        ConfigError: An empty value, or one YAML cannot read as a scalar (a list, an alias,
-            a tag, a stray bracket).
+        ConfigError: An empty or null value, a YAML or Hydra mark (a tag, an anchor, an alias,
+            a bracket), or one Hydra cannot read as a number, true / false or a name.
     """
-    import yaml
+    from camctl.config import parse_overrides
 
     unreadable = ConfigError(
         f"--axis {key}",
@@ -74,12 +77,15 @@ def _axis_value(key: str, text: str) -> object:
     )
     if text.lstrip().startswith(YAML_MARKS):
         raise unreadable
+    if not text.strip():
+        raise ConfigError(f"--axis {key}", "has an empty value; give KEY=V1,V2,...")
     try:
-        value = yaml.safe_load(text)
-    except yaml.YAMLError:
+        [override] = parse_overrides([f"{key}={text}"])
+    except ConfigError:
         raise unreadable from None
+    value = override.value()
     if value is None:
-        raise ConfigError(f"--axis {key}", "has an empty or null value; give KEY=V1,V2,...")
+        raise ConfigError(f"--axis {key}", "has a null value; give KEY=V1,V2,...")
     if not isinstance(value, int | float | str | bool):
         raise unreadable
     return value

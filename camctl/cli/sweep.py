@@ -22,7 +22,7 @@ from camctl.cli.app import (
     timestamped_output,
 )
 from camctl.cli.axes import parse_axes
-from camctl.errors import ConfigError, OutputError
+from camctl.errors import CamctlError, ConfigError, OutputError
 
 JobsOption = Annotated[
     list[int] | None, typer.Option("--jobs", help="Local worker processes (default: cores).")
@@ -87,8 +87,11 @@ def sweep(
         _write_sweep_meta(folder / "meta.json", time.perf_counter() - started, resumed, study)
         table = write_tables(results, folder, cfg.sweep.key, is_papers_push(cfg))
     except (KeyboardInterrupt, Terminated) as exc:
-        _sweep_meta_interrupted(folder / "meta.json")
+        _sweep_meta_ended(folder / "meta.json", "interrupted")
         raise interrupted("sweep interrupted; rerun the same command to resume", exc) from None
+    except CamctlError:
+        _sweep_meta_ended(folder / "meta.json", "failed")
+        raise
     _print_sweep_summary(folder, len(table), resumed, started)
 
 
@@ -198,13 +201,13 @@ def _sweep_meta_started(path: Path, study: dict[str, object], previous: dict[str
     write_json(path, {**run_meta({}), **study, "status": "running", "earlier_runs": earlier})
 
 
-def _sweep_meta_interrupted(path: Path) -> None:
-    """Mark a sweep attempt stopped by Ctrl-C or SIGTERM as ``interrupted`` in meta.json."""
+def _sweep_meta_ended(path: Path, status: str) -> None:
+    """Mark a sweep attempt that stopped as ``interrupted`` (Ctrl-C, SIGTERM) or ``failed``."""
     from camctl.run_folder import write_json
 
     meta = _read_meta(path)
     if meta.get("status") == "running":
-        write_json(path, {**meta, "status": "interrupted"})
+        write_json(path, {**meta, "status": status})
 
 
 def _write_sweep_meta(path: Path, total_s: float, resumed: bool, study: dict[str, object]) -> None:

@@ -14,11 +14,13 @@ import typing
 from collections.abc import Mapping, Sequence
 from typing import Any, ClassVar, Self
 
+from camctl.errors import CamctlError
+
 Metric = float | bool | str
 """One value of metrics.csv."""
 
 
-class UnknownMetricError(LookupError):
+class UnknownMetricError(CamctlError, LookupError):
     """A metric name that no record has, or a record's metric that was not given.
 
     The message names the metric and where it was looked for.

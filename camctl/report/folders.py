@@ -132,24 +132,43 @@ def read_run(folder: Path) -> Run:
         ReportError: Naming the folder's file that is unreadable, empty, cut short, or lacks
             a key the report needs.
     """
-    config = _read_config(folder / "config.yaml")
+    path = folder / "config.yaml"
+    config = _read_config(path)
     metrics = _read_metrics(folder / "metrics.csv")
-    sim = config.get("sim", {})
-    row_period_s = float(sim.get("dt_s", 0.0005)) * int(sim.get("log_every", 10))
+    sim: dict = config["sim"] if isinstance(config.get("sim"), dict) else {}
+    dt_s = _number(path, "sim.dt_s", sim.get("dt_s", 0.0005))
+    row_period_s = dt_s * _number(path, "sim.log_every", sim.get("log_every", 10))
     return Run(
         path=folder,
         controller=str(config["controller"]["name"]),
-        force_n=float(config["push"]["force_n"]),
+        force_n=_number(path, "push.force_n", config["push"]["force_n"]),
         config=config,
         timeseries=_read_timeseries(folder / "timeseries.csv", metrics, row_period_s),
         metrics=metrics,
     )
 
 
+def _number(path: Path, key: str, value: object) -> float:
+    """A number a report needs from a run's file, or a ReportError naming the file and key."""
+    try:
+        number = float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise ReportError(f"{path}: {key} is {value!r}, not a number") from None
+    return number
+
+
+def _read_bytes(path: Path) -> bytes:
+    """A run's file, or a ReportError naming it (missing, a folder, unreadable)."""
+    try:
+        return path.read_bytes()
+    except OSError as exc:
+        raise ReportError(f"{path}: cannot be read ({exc.strerror})") from None
+
+
 def _read_config(path: Path) -> dict:
     """A run's config.yaml as a nested dict with ``controller.name`` and ``push.force_n``."""
     try:
-        config = yaml.safe_load(path.read_text())
+        config = yaml.safe_load(_read_bytes(path).decode())
     except (yaml.YAMLError, UnicodeDecodeError) as exc:
         raise ReportError(f"{path}: not YAML ({str(exc).splitlines()[0]})") from None
     for section, key in (("controller", "name"), ("push", "force_n")):
@@ -162,7 +181,7 @@ def _read_config(path: Path) -> dict:
 
 def _complete_csv(path: Path) -> pd.DataFrame:
     """A CSV file that ends with a whole line, every row as long as the header."""
-    text = path.read_bytes()
+    text = _read_bytes(path)
     if not text.strip():
         raise ReportError(f"{path}: is empty")
     if not text.endswith(b"\n"):
@@ -182,6 +201,7 @@ def _read_metrics(path: Path) -> pd.Series:
     table = _complete_csv(path)
     if len(table) != 1 or not {"survived", "simulated_s"} <= set(table.columns):
         raise ReportError(f"{path}: is not one row of a run's metrics")
+    _number(path, "simulated_s", table["simulated_s"].iloc[0])
     return table.iloc[0]
 
 
@@ -197,6 +217,9 @@ def _read_timeseries(path: Path, metrics: pd.Series, row_period_s: float) -> pd.
     simulated_s = float(metrics["simulated_s"])
     if "t_s" not in table.columns or not len(table):
         raise ReportError(f"{path}: has no rows of a run's time series")
+    text = [c for c in table.columns if not pd.api.types.is_numeric_dtype(table[c])]
+    if text:
+        raise ReportError(f"{path}: column {text[0]} holds text; a time series is numbers")
     if float(table["t_s"].iloc[-1]) < simulated_s - 2.0 * row_period_s:
         raise ReportError(
             f"{path}: ends at {float(table['t_s'].iloc[-1]):.3f} s, the trial at "

@@ -9,6 +9,7 @@ many searches share the workers; a worker that dies costs a retried call, not th
 from __future__ import annotations
 
 import concurrent.futures as cf
+import contextlib
 import itertools
 import logging
 import multiprocessing
@@ -97,6 +98,24 @@ def dask_setup(worker: object) -> None:
     As for a local worker (``start_worker``): the sweep closes its cluster itself.
     """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+@contextlib.contextmanager
+def signals_held() -> Iterator[None]:
+    """SIGINT and SIGTERM ignored for the duration (in the main thread), then restored.
+
+    While a stopped sweep terminates its workers, a second Ctrl-C or SIGTERM would raise out
+    of the stopping and leave them running.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = {s: signal.signal(s, signal.SIG_IGN) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield
+    finally:
+        for number, handler in previous.items():
+            signal.signal(number, handler)
 
 
 STOP_GRACE_S = 5.0

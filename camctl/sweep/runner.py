@@ -19,11 +19,11 @@ from typing import Any
 
 import yaml
 
-from camctl.config import CamctlConfig, load_config, to_yaml
+from camctl.config import CamctlConfig, load_config, to_yaml, with_value
 from camctl.errors import ConfigError, OutputError
 from camctl.run_folder import check_output
 from camctl.schema import SweepConfig
-from camctl.sweep.executors import Executor, make_executor
+from camctl.sweep.executors import Executor, make_executor, signals_held
 from camctl.sweep.search import SearchResult, ThresholdSearch
 from camctl.sweep.trial_log import TrialLog
 from camctl.sweep.work import checkpoint, run_value
@@ -174,16 +174,28 @@ def _next_round(run: _CellRun, wanted: int, log: TrialLog) -> list[float]:
 
 
 def _checked_grid(overrides: Sequence[str], key: str, axes: dict[str, list[Any]]) -> list[Cell]:
-    """The grid's cells, each composed with the base overrides once so that a bad one fails early.
+    """The grid's cells, each composed with the base overrides so that a bad one fails early.
+
+    Each cell's configuration is checked at both search bounds (``with_value``) and against the
+    model (``check_against_model``: joint names, the pushed body), before any folder is written.
 
     Raises:
-        ConfigError: The searched key is an axis, or a cell's overrides do not compose.
+        ConfigError: The searched key is an axis, or a cell's configuration is not allowed.
     """
+    from camctl.robot.model import load_robot
+    from camctl.trial import check_against_model
+
     cells = grid(axes)
     if key in axes:
         raise ConfigError(f"--axis {key}", "is what the sweep searches (sweep.key); not an axis")
-    for cell in cells:  # fail on a bad axis before any work is started
-        load_config([*overrides, *cell.overrides])
+    robots: dict[object, Any] = {}
+    for cell in cells:  # fail on a bad axis, bound or body before any work is started
+        cfg = load_config([*overrides, *cell.overrides])
+        for bound in (cfg.sweep.lo, cfg.sweep.hi):
+            probe = with_value(cfg, key, bound)
+            if probe.robot not in robots:
+                robots[probe.robot] = load_robot(probe.robot)
+            check_against_model(probe, robots[probe.robot])
     return cells
 
 
@@ -372,7 +384,8 @@ def run_sweep(
         sweep.run()
     except BaseException:  # Ctrl-C, SIGTERM, an error: the trials in flight are of no use
         if executor is None:  # the workers are the sweep's own
-            pool.abort()
+            with signals_held():  # a second Ctrl-C must not leave them running
+                pool.abort()
         raise
     if executor is None:
         pool.close()

@@ -140,11 +140,14 @@ class TrialLog:
                     self._keep(row)
 
     def _complete_lines(self) -> list[str]:
-        """The file's whole lines (each ended by a newline), without their newlines."""
+        """The file's whole lines (each ended by a newline), without their newlines.
+
+        A line that is not UTF-8 (a damaged block) becomes an empty line: no row.
+        """
         if not self.path.is_file():
             return []
         data = self.path.read_bytes()
-        return data[: data.rfind(b"\n") + 1].decode().split("\n")[:-1]
+        return [_decoded(line) for line in data[: data.rfind(b"\n") + 1].split(b"\n")[:-1]]
 
     def _keep(self, row: dict[str, str]) -> None:
         """Take in one row as read or appended."""
@@ -225,3 +228,11 @@ class TrialLog:
         self._keep(
             {c: "" if v is None else str(v) for c, v in zip(self.columns, values, strict=True)}
         )
+
+
+def _decoded(line: bytes) -> str:
+    """A line of trials.csv as text; "" (no row) for one that is not UTF-8."""
+    try:
+        return line.decode()
+    except UnicodeDecodeError:
+        return ""
