@@ -6,8 +6,9 @@ import pytest
 from omegaconf import OmegaConf
 from test_fuzz import COMMAND_LINES, SWEEP_LINES
 
-from camctl.config import GROUPS, compose_config, group_options, hydra_compose, parse_overrides
+from camctl.config import compose_config, hydra_compose
 from camctl.errors import ConfigError
+from camctl.overrides import GROUPS, group_options, parse_overrides
 
 PRESETS = [[f"{group}={option}"] for group in GROUPS for option in group_options(group)]
 MIXED = [

@@ -2,9 +2,10 @@
 
 import pytest
 
-from camctl.config import GROUPS, group_options, load_config
+from camctl.config import load_config
 from camctl.controllers.registry import REGISTRY
 from camctl.errors import ConfigError
+from camctl.overrides import GROUPS, group_options
 
 
 def test_every_registered_controller_is_accepted_and_every_preset_is_registered():

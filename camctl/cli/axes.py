@@ -12,7 +12,8 @@ def parse_axes(axes: list[str], overrides: list[str]) -> dict[str, list[object]]
         ConfigError: A malformed axis, a key given twice (as two axes, or as an axis and an
             override), or a value listed twice.
     """
-    from camctl.config import check_grid_size, parse_overrides
+    from camctl.config import check_grid_size
+    from camctl.overrides import parse_overrides
 
     parsed: dict[str, list[object]] = {}
     given = {o.key_or_group for o in parse_overrides(overrides)}
@@ -68,7 +69,7 @@ def _axis_value(key: str, text: str) -> object:
         ConfigError: An empty or null value, a YAML or Hydra mark (a tag, an anchor, an alias,
             a bracket), or one Hydra cannot read as a number, true / false or a name.
     """
-    from camctl.config import parse_overrides
+    from camctl.overrides import parse_overrides
 
     unreadable = ConfigError(
         f"--axis {key}",

@@ -38,7 +38,8 @@ def bench(
     Example: camctl bench sim.duration_s=12 --controllers hqp_cam
     """
     from camctl.cli.app import timestamped_output
-    from camctl.config import load_config, parse_overrides, reject_repeats
+    from camctl.config import load_config
+    from camctl.overrides import parse_overrides, reject_repeats
     from camctl.run_folder import check_output
 
     names = [c.strip() for c in controllers.split(",") if c.strip()]

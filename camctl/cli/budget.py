@@ -52,7 +52,8 @@ def budget(
     Example: camctl budget controller.cam.soft_ranges_deg.Waist2_Joint=[-40,40]
     """
     from camctl.budget import cam_budget
-    from camctl.config import load_config, reject_repeats
+    from camctl.config import load_config
+    from camctl.overrides import reject_repeats
 
     reject_repeats(overrides or [])
     result = cam_budget(load_config(overrides or []))

@@ -39,7 +39,8 @@ def run(
 
     Example: camctl run push.force_n=600 sim.duration_s=10
     """
-    from camctl.config import load_config, reject_repeats
+    from camctl.config import load_config
+    from camctl.overrides import reject_repeats
     from camctl.run_folder import default_run_dir, staged_dir
 
     started = time.perf_counter()

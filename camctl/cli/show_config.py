@@ -29,15 +29,8 @@ def config(
     """
     import yaml
 
-    from camctl.config import (
-        CONF_DIR,
-        GROUPS,
-        group_options,
-        load_config,
-        parse_overrides,
-        reject_repeats,
-        to_yaml,
-    )
+    from camctl.config import load_config, to_yaml
+    from camctl.overrides import CONF_DIR, GROUPS, group_options, parse_overrides, reject_repeats
 
     reject_repeats(overrides or [])
     cfg = load_config(overrides or [])

@@ -66,7 +66,8 @@ def sweep(
 
     Example: camctl sweep controller=hqp_cam --axis push.duration_s=0.05,0.1,0.2
     """
-    from camctl.config import load_config, reject_repeats
+    from camctl.config import load_config
+    from camctl.overrides import reject_repeats
     from camctl.run_folder import check_output
     from camctl.sweep.table import is_papers_push, write_tables
 
