@@ -6,7 +6,6 @@ every trial that finished.
 
 import contextlib
 import json
-import multiprocessing
 import os
 import signal
 import subprocess
@@ -45,10 +44,10 @@ def test_abort_ends_the_local_workers_and_their_calls_in_flight(tmp_path):
     for name in "abc":  # two run, one waits
         pool.submit(_mark_and_sleep, str(tmp_path), name, 30.0)
     _wait_for(lambda: len(list(tmp_path.glob("started-*"))) == 2)
-    workers = multiprocessing.active_children()
-    assert len(workers) == 2
+    workers = list(pool._pool._processes.values())  # the pool's own, not earlier tests' children
+    assert len(workers) == 2 and all(w.is_alive() for w in workers)
     pool.abort()
-    assert not [w for w in workers if w.is_alive()]
+    assert not [w for w in workers if is_alive(w.pid)]  # by the pid: the pool may reap them
     assert list(tmp_path.glob("finished-*")) == []  # ended, not waited for
     assert len(list(tmp_path.glob("started-*"))) == 2  # the waiting call never started
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import functools
-import json
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -22,7 +21,7 @@ from camctl.cli.app import (
     timestamped_output,
 )
 from camctl.cli.axes import parse_axes
-from camctl.errors import CamctlError, ConfigError, OutputError
+from camctl.errors import CamctlError, ConfigError
 
 JobsOption = Annotated[
     list[int] | None, typer.Option("--jobs", help="Local worker processes (default: cores).")
@@ -69,6 +68,7 @@ def sweep(
     from camctl.config import load_config
     from camctl.overrides import reject_repeats
     from camctl.run_folder import check_output
+    from camctl.sweep.meta import meta_ended, meta_finished, meta_started, read_meta
     from camctl.sweep.table import is_papers_push, write_tables
 
     args = sweep_args(overrides or [], jobs, executor, scheduler)
@@ -77,21 +77,21 @@ def sweep(
     axes = parse_axes(axis, args) if axis else None
     cfg = load_config(args)
     check_output(folder, "folder")
-    previous = _read_meta(folder / "meta.json")  # before anything is written
+    previous = read_meta(folder / "meta.json")  # before anything is written
     resumed = (folder / "trials.csv").is_file()
     grid_axes = axes if axes is not None else cfg.sweep.axes
     started = time.perf_counter()
     study: dict[str, object] = {"overrides": args, "axes": grid_axes}
-    started_meta = functools.partial(_sweep_meta_started, folder / "meta.json", study, previous)
+    started_meta = functools.partial(meta_started, folder / "meta.json", study, previous)
     try:
         results = _sweep_with_bar(args, grid_axes, folder, started_meta, quiet)
-        _write_sweep_meta(folder / "meta.json", time.perf_counter() - started, resumed, study)
+        meta_finished(folder / "meta.json", time.perf_counter() - started, resumed, study)
         table = write_tables(results, folder, cfg.sweep.key, is_papers_push(cfg))
     except (KeyboardInterrupt, Terminated) as exc:
-        _sweep_meta_ended(folder / "meta.json", "interrupted")
+        meta_ended(folder / "meta.json", "interrupted")
         raise interrupted("sweep interrupted; rerun the same command to resume", exc) from None
     except CamctlError:
-        _sweep_meta_ended(folder / "meta.json", "failed")
+        meta_ended(folder / "meta.json", "failed")
         raise
     _print_sweep_summary(folder, len(table), resumed, started)
 
@@ -158,67 +158,3 @@ def _sweep_with_bar(
             bar.update(cells, f"{trials} trials")
 
         return run_sweep(args, folder, progress=progress, axes=axes)
-
-
-def _read_meta(path: Path) -> dict[str, Any]:
-    """A sweep folder's meta.json ({} if there is none).
-
-    Raises:
-        OutputError: It cannot be read, or is not a sweep's (a JSON object whose
-            ``earlier_runs``, if any, is a list).
-    """
-    if not path.exists():
-        return {}
-    try:
-        meta = json.loads(path.read_text())
-    except (OSError, UnicodeDecodeError, ValueError) as exc:
-        raise OutputError(
-            f"--out {path.parent}: its meta.json cannot be read as JSON ({exc}); "
-            "choose a new folder"
-        ) from exc
-    if not isinstance(meta, dict) or not isinstance(meta.get("earlier_runs", []), list):
-        raise OutputError(
-            f"--out {path.parent}: its meta.json is not a sweep's; choose a new folder"
-        )
-    return meta
-
-
-def _sweep_meta_started(path: Path, study: dict[str, object], previous: dict[str, Any]) -> None:
-    """meta.json of a sweep attempt that starts: ``status: running``, the earlier attempts kept.
-
-    ``previous`` is the folder's meta.json before ({} for none). An earlier attempt still
-    marked running was killed; it is kept as ``interrupted``. ``study`` (the overrides and axes
-    the sweep was run with) is written at the top level.
-    """
-    from camctl.run_folder import run_meta, write_json
-
-    earlier: list[object] = []
-    if previous:
-        previous = dict(previous)
-        earlier = previous.pop("earlier_runs", [])
-        if previous.get("status") == "running":
-            previous["status"] = "interrupted"
-        earlier.append(previous)
-    write_json(path, {**run_meta({}), **study, "status": "running", "earlier_runs": earlier})
-
-
-def _sweep_meta_ended(path: Path, status: str) -> None:
-    """Mark a sweep attempt that stopped as ``interrupted`` (Ctrl-C, SIGTERM) or ``failed``."""
-    from camctl.run_folder import write_json
-
-    meta = _read_meta(path)
-    if meta.get("status") == "running":
-        write_json(path, {**meta, "status": status})
-
-
-def _write_sweep_meta(path: Path, total_s: float, resumed: bool, study: dict[str, object]) -> None:
-    """meta.json of a sweep attempt that finished, after its earlier attempts."""
-    from camctl.run_folder import run_meta, write_json
-
-    current = _read_meta(path)
-    meta = run_meta({"total": total_s})
-    meta.update(study)
-    meta["resumed"] = resumed
-    meta["status"] = "finished"
-    meta["earlier_runs"] = current.get("earlier_runs", [])
-    write_json(path, meta)

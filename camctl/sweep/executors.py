@@ -130,9 +130,24 @@ def stop_processes(processes: Sequence[multiprocessing.process.BaseProcess]) -> 
     for process in processes:
         process.join(max(0.0, deadline - time.monotonic()))
     for process in processes:
-        if process.is_alive():
+        if process.is_alive() and _running(process.pid):
             process.kill()
             process.join()
+
+
+def _running(pid: int | None) -> bool:
+    """Whether a process of this id exists.
+
+    The pool's own thread may reap a worker first; ``Process.is_alive`` then still says True,
+    as its wait found no child.
+    """
+    if pid is None:
+        return False
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    return True
 
 
 class LocalExecutor:
