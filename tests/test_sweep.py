@@ -158,9 +158,8 @@ def test_a_killed_sweep_resumes_without_repeating_a_trial(reference, tmp_path, s
     resumed = pd.read_csv(trials)
     assert not resumed.duplicated(["cell", "force_n"]).any()
     # A round whose probes were all in flight at the kill is not on record, so the resumed
-    # search may split it for another number of open cells: the same table, maybe more trials.
+    # search may split it for another number of open cells: the same table, other trial counts.
     again = pd.read_csv(tmp_path / "table.csv")
-    assert (again["trials"] >= table["trials"]).all()
     pd.testing.assert_frame_equal(again.drop(columns="trials"), table.drop(columns="trials"))
     meta = json.loads((tmp_path / "meta.json").read_text())
     assert meta["status"] == "finished" and meta["resumed"]
