@@ -32,3 +32,7 @@ class ModelError(CamctlError):
 
 class OutputError(CamctlError):
     """An output folder cannot be created or would overwrite existing results."""
+
+
+class StudyError(CamctlError):
+    """A study's settings cannot answer its question: a trial too short to decide, say."""

@@ -12,6 +12,7 @@ from camctl.cam.params import CamParams
 from camctl.push.params import PushConfig
 from camctl.robot.params import RobotConfig
 from camctl.validation import allowed
+from camctl.verdict.params import VerdictConfig
 from camctl.walking.plan import WalkingParams
 
 
@@ -37,6 +38,7 @@ class SimConfig:
         snapshot_times_s: Times (s) at which the full MuJoCo qpos is saved (snapshots.csv),
             for the report's snapshot strip.
         fall: Fall-detection thresholds.
+        verdict: When a trial's outcome is known early, and when its end is settled.
     """
 
     dt_s: float = field(
@@ -48,6 +50,7 @@ class SimConfig:
         default_factory=lambda: [7.4, 7.7, 8.0, 8.4, 8.9, 9.6], metadata=allowed(ge=0.0)
     )
     fall: FallConfig = field(default_factory=FallConfig)
+    verdict: VerdictConfig = field(default_factory=VerdictConfig)
 
 
 @dataclass(frozen=True, slots=True)
@@ -110,7 +113,10 @@ class SweepConfig:
         split: Where each probe sits in the bracket, in (0, 1): 0.5 is bisection; above it
             more probes fall, and a fall ends a trial early (same answer, less simulation).
         neighbourhood: Offsets re-checked below and above the threshold.
-        branch: Simulate each cell's walk up to the push once and branch every force from it.
+        branch: Simulate each cell's walk up to the push once and branch every force from it;
+            that walk, simulated on without the push, is what an early survival returns to.
+        early_stop: End every trial at its first early verdict (``sim.verdict.stop``); false
+            runs every trial to its end and records both verdicts (an audit).
         jobs: Local worker processes (0: one per core).
         executor: ``local`` or ``dask``.
         scheduler: Dask scheduler address; empty starts a LocalCluster.
@@ -127,6 +133,7 @@ class SweepConfig:
         default_factory=lambda: [5.0, 10.0], metadata=allowed(gt=0.0)
     )
     branch: bool = True
+    early_stop: bool = True
     jobs: int = field(default=0, metadata=allowed(ge=0, le=256))
     executor: str = field(default="local", metadata=allowed(choices=EXECUTORS))
     scheduler: str = ""

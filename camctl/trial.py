@@ -44,6 +44,10 @@ from camctl.sim.pd import JointPD
 from camctl.sim.sensors import GRAVITY_MPS2, ModelState, Sensors
 from camctl.sim.slip import FootSlip
 from camctl.timeseries import TimeSeriesLog
+from camctl.verdict.judge import Judge
+from camctl.verdict.outcome import Outcome, Verdict
+from camctl.verdict.reach import cam_reach_m, sole_reach_m
+from camctl.verdict.settled import final_outcome, settled_at_end
 
 
 class LoggedTick(NamedTuple):
@@ -212,6 +216,7 @@ class Trial:
         self.fall = _fall_detector(cfg, robot)
         self.sensors = Sensors(robot, data)
         state = self.sensors.state
+        self.judge = _judge(cfg, robot, self.push, state.lipm_omega_rad_s)
         self.n_ticks = round(cfg.sim.duration_s / cfg.sim.dt_s)
         self.controller = make_controller(cfg, robot, q_init, self.n_ticks)
         self.controller.reset(state)
@@ -223,6 +228,7 @@ class Trial:
         self.log = TimeSeriesLog(columns, self.n_ticks, cfg.sim.log_every, snapshot_ticks)
         self.tick = 0
         self.fall_time_s = math.nan
+        self.stopped_by: Verdict | None = None  # the early verdict that ended the trial
         self.done = False
         self.slip = FootSlip()
         self.stage_s = {"state": 0.0, "controller": 0.0, "pd": 0.0, "physics": 0.0}
@@ -242,12 +248,15 @@ class Trial:
         child = copy.deepcopy(self)
         child.cfg = cfg
         child.push = push
+        child.judge = _judge(cfg, self.robot, push, self.sensors.state.lipm_omega_rad_s)
         return child
 
     def run(
         self, until_tick: int | None = None, progress: Callable[[float], None] | None = None
     ) -> Trial:
         """Advance to ``until_tick`` (default: the end), or until the robot falls.
+
+        With ``sim.verdict.stop`` an early verdict (``Judge``) ends the trial too.
 
         Returns:
             self, for chaining.
@@ -272,14 +281,7 @@ class Trial:
             tick = self.tick
             t0 = clock()
             state = sensors.read(data)
-            if self.fall.fallen(data):
-                self.fall_time_s = tick * dt  # not data.time: MuJoCo resets it when unstable
-                self.done = True
-                break
-            if tick == self.n_ticks:
-                self.done = True
-                break
-            if tick == end:
+            if self._stops_before_control(tick, state, end):
                 break
             self.slip.update(state.fz_n, state.sole_pos_in_world_m)
             t1 = clock()
@@ -305,6 +307,26 @@ class Trial:
         self.wall_s += clock() - wall_start
         for key, value in zip(self.stage_s, (t_state, t_controller, t_pd, t_physics), strict=True):
             self.stage_s[key] += value
+
+    def _stops_before_control(self, tick: int, state: ModelState, end: int) -> bool:
+        """Whether the loop stops at this tick, after its state is read and before control.
+
+        It stops at a fall, at an early verdict when ``sim.verdict.stop`` asks for it, or at
+        the end of the trial (each marks the trial ``done``), and at ``end``.
+        """
+        if self.fall.fallen(self.data):
+            self.fall_time_s = tick * self.cfg.sim.dt_s  # not data.time: MuJoCo resets it
+            self.done = True
+        elif (
+            tick % self.judge.every_ticks == 0
+            and self.judge.check(tick, state) is not None
+            and self.cfg.sim.verdict.stop
+        ):
+            self.stopped_by = self.judge.early
+            self.done = True
+        elif tick == self.n_ticks:
+            self.done = True
+        return self.done or tick == end
 
     def result(self) -> TrialResult:
         """The time series and metrics of the trial so far."""
@@ -358,11 +380,13 @@ def _metrics(trial: Trial, ts: pd.DataFrame) -> TrialMetrics:
         lo, hi = soft_limits_rad(cfg.controller.cam)
         limits = {n: (a, b) for n, a, b in zip(CAM_JOINTS, lo, hi, strict=True)}
         soft_limits = soft_limit_times(ts, push_start_s, limits)
-    fallen = math.isfinite(trial.fall_time_s)
+    outcome, fall_time_s, fall_reason = _outcome(trial, ts)
     return TrialMetrics(
         base=base_metrics(
             ts,
-            fall_time_s=trial.fall_time_s,
+            outcome=outcome,
+            fall_time_s=fall_time_s,
+            early=trial.judge.early,
             push_start_s=push_start_s,
             simulated_s=float(trial.data.time),
             wall_time_s=trial.wall_s,
@@ -374,8 +398,35 @@ def _metrics(trial: Trial, ts: pd.DataFrame) -> TrialMetrics:
         push=PushMetrics.from_columns(trial.push.metrics()),
         foot_slip_max_m=trial.slip.max_slip_m,
         controller=ControllerMetrics.from_columns(trial.controller.metrics()),
-        fall_reason=trial.fall.reason if fallen else "",
+        fall_reason=fall_reason,
     )
+
+
+def _outcome(trial: Trial, ts: pd.DataFrame) -> tuple[Outcome, float, str]:
+    """A trial's outcome, fall time (s; NaN unless it fell) and fall reason ("" unless)."""
+    v, stopped_by = trial.cfg.sim.verdict, trial.stopped_by
+    fell = math.isfinite(trial.fall_time_s)
+    reached_end = trial.tick >= trial.n_ticks
+    settled = settled_at_end(ts, v.settled_window_s, v.settled_cp_error_m)
+    outcome = final_outcome(fell, stopped_by, reached_end, settled)
+    if stopped_by is not None:
+        fell_s = stopped_by.time_s if outcome is Outcome.FELL else math.nan
+        return outcome, fell_s, stopped_by.reason if outcome is Outcome.FELL else ""
+    return outcome, trial.fall_time_s, trial.fall.reason if fell else ""
+
+
+def _judge(cfg: CamctlConfig, robot: Robot, push: Push, omega_rad_s: float) -> Judge:
+    """The early verdicts of ``sim.verdict`` for a trial of ``cfg`` with ``push``.
+
+    The feet's reach is the configured sole's (``balance.cmp``), grown with a foot scale above
+    1; the CAM's reach is the budget's (``balance.cmp.cam_cap_nms``) for every controller,
+    the most any of them may use.
+    """
+    cmp, v = cfg.balance.cmp, cfg.sim.verdict
+    feet_m = sole_reach_m(cmp.foot_toe_m, cmp.foot_heel_m, cmp.foot_half_width_m)
+    feet_m *= max(1.0, cfg.robot.foot_scale)
+    cam_m = cam_reach_m(cmp.cam_cap_nms, robot.mass_kg, omega_rad_s, GRAVITY_MPS2)
+    return Judge(v, cfg.sim.dt_s, push.end_tick, feet_m, cam_m + v.past_recovery_margin_m)
 
 
 def _fall_detector(cfg: CamctlConfig, robot: Robot) -> FallDetector:

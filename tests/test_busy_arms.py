@@ -81,7 +81,7 @@ def test_a_pushed_busy_arms_trial_holds_its_commanded_hands_and_swings_its_waist
     trial = Trial(cfg).run()
     result = trial.result()
     ts = result.timeseries
-    assert result.metrics["survived"] and result.metrics["qp_failures"] == 0
+    assert result.metrics["outcome"] != "fell" and result.metrics["qp_failures"] == 0
     assert np.degrees(np.ptp(ts["q_cmd_Waist2_rad"])) > 1.0  # the push is answered by the waist
     hands = trial.controller.upper_body.part("hand_hold")
     q_cmd = ts[[c for c in ts.columns if c.startswith("q_cmd_")]].to_numpy()

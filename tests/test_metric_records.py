@@ -26,7 +26,7 @@ from camctl.sweep.trial_log import KEPT_METRICS
 from camctl.trial import Trial
 
 CAM_TRIAL_COLUMNS = (
-    "survived,fall_time_s,peak_cp_error_m,pelvis_z_settled_m,pelvis_z_max_dev_m,simulated_s,"
+    "survived,outcome,fall_time_s,early_outcome,early_time_s,peak_cp_error_m,pelvis_z_settled_m,pelvis_z_max_dev_m,simulated_s,"
     "wall_time_s,real_time_factor,rms_cp_tracking_m,rms_zmp_tracking_m,min_cp_x_m,"
     "cp_recovery_time_s,zmp_saturated_time_s,peak_cam_cmd_y_nms,peak_cam_des_y_nms,"
     "peak_cam_y_nms,peak_cam_cmd_x_nms,peak_cam_cmd_xy_nms,rms_cam_error_nms,pose_return_time_s,"
@@ -47,7 +47,7 @@ def _numbers(n: int, start: float = 1.0) -> list[float]:
 def _stand() -> TrialMetrics:
     """A stand trial's metrics: no walking, CAM or controller groups."""
     return TrialMetrics(
-        base=BaseMetrics(False, 2.5, *_numbers(6)),
+        base=BaseMetrics(False, "fell", 2.5, "fell", 2.25, *_numbers(6)),
         walking=None,
         cam=None,
         cam_integral=None,
@@ -62,7 +62,7 @@ def _stand() -> TrialMetrics:
 def _cam() -> TrialMetrics:
     """A CAM controller's trial's metrics: every group."""
     return TrialMetrics(
-        base=BaseMetrics(True, math.nan, *_numbers(6)),
+        base=BaseMetrics(True, "survived", math.nan, "", math.nan, *_numbers(6)),
         walking=WalkingMetrics(*_numbers(5, 10.0)),
         cam=CamMetrics(*_numbers(7, 20.0)),
         cam_integral=CamIntegralMetrics(*_numbers(4, 30.0)),
@@ -83,7 +83,7 @@ def test_a_cam_trial_has_every_column_of_metrics_csv_in_its_order():
 
 def test_a_group_a_controller_lacks_leaves_its_columns_out():
     columns = _stand().columns()
-    assert list(columns) == [*CAM_TRIAL_COLUMNS[:8], *CAM_TRIAL_COLUMNS[32:36], "fall_reason"]
+    assert list(columns) == [*CAM_TRIAL_COLUMNS[:11], *CAM_TRIAL_COLUMNS[35:39], "fall_reason"]
     assert columns["survived"] is False and columns["fall_reason"] == "trunk_tilt"
 
 

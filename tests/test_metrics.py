@@ -20,6 +20,7 @@ from camctl.metrics import (
     soft_limit_times,
     walking_metrics,
 )
+from camctl.verdict.outcome import Outcome, Verdict
 
 PUSH_S = 1.0
 
@@ -52,14 +53,35 @@ def test_base_metrics_peak_cp_error_from_the_push_on_pelvis_height_and_speed():
         [0.0, 0.04, 0.0, 0.0, 0.0],  # 3-4-5: 0.05 m at the push onset
         pelvis_z_m=[0.9, 0.92, 0.93, 0.95, 0.6],
     )
-    m = base_metrics(ts, fall_time_s=2.5, push_start_s=PUSH_S, simulated_s=2.5, wall_time_s=0.5)
+    fell = Verdict(Outcome.FELL, 2.25, "past_recovery")
+    m = base_metrics(
+        ts,
+        outcome=Outcome.FELL,
+        fall_time_s=2.5,
+        early=fell,
+        push_start_s=PUSH_S,
+        simulated_s=2.5,
+        wall_time_s=0.5,
+    )
     assert m.peak_cp_error_m == pytest.approx(0.05)
     assert m.pelvis_z_settled_m == pytest.approx(0.92)  # the median
     assert m.pelvis_z_max_dev_m == pytest.approx(0.32)  # 0.6 m at the fall
-    assert (m.survived, m.fall_time_s, m.simulated_s) == (False, 2.5, 2.5)
+    assert (m.survived, m.outcome, m.fall_time_s, m.simulated_s) == (False, "fell", 2.5, 2.5)
+    assert (m.early_outcome, m.early_time_s) == ("fell", 2.25)
     assert m.real_time_factor == pytest.approx(5.0)
-    up = base_metrics(ts, fall_time_s=math.nan, push_start_s=PUSH_S, simulated_s=2.5, wall_time_s=0)
-    assert up.survived is True and math.isnan(up.real_time_factor)
+    for outcome in Outcome:
+        up = base_metrics(
+            ts,
+            outcome=outcome,
+            fall_time_s=math.nan,
+            early=None,
+            push_start_s=PUSH_S,
+            simulated_s=2.5,
+            wall_time_s=0,
+        )
+        assert up.survived is (outcome is Outcome.SURVIVED)  # never when undecided
+        assert up.outcome == str(outcome) and up.early_outcome == ""
+        assert math.isnan(up.early_time_s) and math.isnan(up.real_time_factor)
 
 
 def _walking_series():

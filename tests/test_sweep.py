@@ -22,11 +22,13 @@ from camctl.sweep.runner import run_sweep
 from camctl.sweep.table import write_tables
 from camctl.sweep.trial_log import KEPT_METRICS
 
-# A quick grid: PD-only standing, pushed 0.3 s in, 0.5 s to fall or not; 100 N resolution.
+# A quick grid: PD-only standing, pushed 0.3 s in, 0.5 s to fall or not (too short to settle:
+# any end short of a fall counts as settled); 100 N resolution.
 QUICK = [
     "controller=stand",
     "push.start_s=0.3",
     "sim.duration_s=0.8",
+    "sim.verdict.settled_cp_error_m=1.0",
     "sweep.lo=0",
     "sweep.hi=3000",
     "sweep.resolution=100",
@@ -176,11 +178,20 @@ def test_a_folder_of_another_sweep_is_refused(tmp_path):
 
 def kept_row(survived: bool) -> dict:
     """What ``run_value`` returns, all None but the outcome."""
-    return {**dict.fromkeys(KEPT_METRICS), "survived": survived}
+    outcome = "survived" if survived else "fell"
+    return {**dict.fromkeys(KEPT_METRICS), "survived": survived, "outcome": outcome}
+
+
+def walked(args) -> dict:
+    """What ``unpushed_walk`` returns: a checkpoint per onset tick (no walk)."""
+    _, onset_ticks, _ = args
+    return {tick: b"state" for tick in onset_ticks}, None
 
 
 class _ThresholdExecutor:
     """Runs nothing: a trial survives iff its force is at most the cell's threshold.
+
+    The walk groups' walks return a checkpoint b"state" per onset and no walk.
 
     Finishes one call per ``wait``, oldest first, and records how many were in flight.
     """
@@ -200,9 +211,9 @@ class _ThresholdExecutor:
 
     def wait(self):
         key, fn, args = self.queue.pop(0)
-        if fn.__name__ == "checkpoint":
-            return [(key, b"state")]
-        overrides, searched, force, start = args
+        if fn.__name__ == "unpushed_walk":
+            return [(key, walked(args))]
+        overrides, searched, force, start, _ = args
         assert searched == "push.force_n"
         assert start == b"state"  # every trial branches from its cell's checkpoint
         scale = next(o for o in overrides if o.startswith("robot.foot_scale="))
@@ -250,9 +261,9 @@ class _ImpulseExecutor(_ThresholdExecutor):
 
     def wait(self):
         job, fn, args = self.queue.pop(0)
-        if fn.__name__ == "checkpoint":
-            return [(job, b"state")]
-        _, searched, impulse_ns, _ = args
+        if fn.__name__ == "unpushed_walk":
+            return [(job, walked(args))]
+        _, searched, impulse_ns, _, _ = args
         assert searched == "push.impulse_ns"
         return [(job, kept_row(impulse_ns <= 30.0))]
 
@@ -298,7 +309,7 @@ class _RoundsExecutor(_ThresholdExecutor):
 
     def wait(self):
         done = []
-        trials = sum(fn.__name__ != "checkpoint" for _, fn, _ in self.queue)
+        trials = sum(fn.__name__ != "unpushed_walk" for _, fn, _ in self.queue)
         while self.queue:
             self.queue.insert(0, self.queue.pop(0))
             done += super().wait()
@@ -421,3 +432,49 @@ def test_a_controller_grid_without_zmp_only_or_table_i_shows_neither(tmp_path):
     assert "nan" not in text
     assert "| busy_arms    | 352 " in text and "357; paper 373" in text
     assert text.splitlines()[-1].endswith("; paper: the paper's Table I.")
+
+
+class _UndecidedExecutor(_ThresholdExecutor):
+    """Every trial above 1000 N ends undecided (too short a trial); the others survive."""
+
+    def wait(self):
+        key, fn, args = self.queue.pop(0)
+        if fn.__name__ == "unpushed_walk":
+            return [(key, walked(args))]
+        force = args[2]
+        row = kept_row(True)
+        if force > 1000.0:
+            row.update(survived=False, outcome="undecided")
+        return [(key, row)]
+
+
+def test_an_undecided_trial_stops_the_sweep_and_never_counts_as_survived(tmp_path):
+    from camctl.errors import StudyError
+    from camctl.sweep.trial_log import TrialLog
+
+    axes = {"robot.foot_scale": [1.0]}
+    with pytest.raises(StudyError, match=r"push\.force_n=\d+: undecided.*lengthen sim\.duration_s"):
+        run_sweep(
+            [*QUICK, "sweep.resolution=1"], tmp_path, executor=_UndecidedExecutor({}), axes=axes
+        )
+    log = TrialLog(tmp_path / "trials.csv")
+    undecided = [(force, row) for (_, force), row in log.rows.items() if force > 1000.0]
+    assert undecided  # logged, as every finished trial is
+    assert all(r["outcome"] == "undecided" and r["survived"] == "False" for _, r in undecided)
+    # Resumed, the same trial is read back undecided and refused again, not taken as survived.
+    with pytest.raises(StudyError, match="undecided"):
+        run_sweep(
+            [*QUICK, "sweep.resolution=1"], tmp_path, executor=_UndecidedExecutor({}), axes=axes
+        )
+
+
+def test_a_sweep_sets_each_trials_early_stop_and_refuses_it_given():
+    from camctl.sweep.runner import _sweep_overrides
+
+    assert _sweep_overrides(QUICK, load_config(QUICK).sweep)[-1] == "sim.verdict.stop=True"
+    audit = [*QUICK, "sweep.early_stop=false"]
+    assert _sweep_overrides(audit, load_config(audit).sweep)[-1] == "sim.verdict.stop=False"
+    with pytest.raises(
+        ConfigError, match=r"sim\.verdict\.stop: a sweep sets it from sweep\.early_stop"
+    ):
+        _sweep_overrides([*QUICK, "sim.verdict.stop=true"], load_config(QUICK).sweep)

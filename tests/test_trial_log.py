@@ -8,6 +8,7 @@ import pytest
 from camctl.errors import OutputError
 from camctl.metrics import UnknownMetricError
 from camctl.sweep.trial_log import KEPT_METRICS, TrialLog
+from camctl.verdict.outcome import Outcome
 
 CELLS = ["controller=hqp_cam,robot.foot_scale=0.7", "robot.foot_scale=1.0"]
 
@@ -17,6 +18,7 @@ def _metrics(survived: bool, peak_cp_error_m: float) -> dict:
     return {
         **dict.fromkeys(KEPT_METRICS),
         "survived": survived,
+        "outcome": "survived" if survived else "fell",
         "fall_time_s": math.nan if survived else 8.25,
         "fall_reason": "" if survived else "trunk_tilt",
         "peak_cp_error_m": peak_cp_error_m,
@@ -43,7 +45,7 @@ def _assert_rows(log, cell, expected):
     assert {k for k in log.rows if k[0] == cell} == {(cell, f) for f, _, _ in expected}
     for force, survived, err in expected:
         row = log.rows[(cell, force)]
-        assert log.outcome(cell, force) is survived
+        assert (log.outcome(cell, force) is Outcome.SURVIVED) is survived
         assert float(row["peak_cp_error_m"]) == err
         assert row["fall_reason"] == ("" if survived else "trunk_tilt")
         assert row["peak_cam_cmd_y_nms"] == ""
@@ -144,3 +146,14 @@ def test_a_line_that_is_not_utf8_is_skipped_and_the_others_kept(tmp_path):
     _assert_rows(log, CELLS[0], TRIALS[:-1])
     log.append(CELLS[0], NEW[0], _metrics(NEW[1], NEW[2]), 9, 1)
     _assert_rows(TrialLog(path), CELLS[0], [*TRIALS[:-1], NEW])
+
+
+def test_a_cells_cost_is_its_trials_simulated_time_from_their_push_when_branched(tmp_path):
+    log = TrialLog(tmp_path / "trials.csv")
+    for force, end_s in ((300.0, 24.0), (350.0, 10.5)):
+        row = {**_metrics(force < 320.0, 0.1), "simulated_s": end_s, "push_start_s": 7.5}
+        log.append(CELLS[0], force, row)
+    log.append(CELLS[1], 300.0, {**_metrics(True, 0.1), "simulated_s": 9.0, "push_start_s": 7.5})
+    assert log.simulated_s(CELLS[0], from_push=False) == 34.5
+    assert log.simulated_s(CELLS[0], from_push=True) == 34.5 - 15.0
+    assert TrialLog(tmp_path / "trials.csv").simulated_s(CELLS[1], from_push=True) == 1.5

@@ -19,6 +19,7 @@ from camctl.cli.app import (
 )
 
 if TYPE_CHECKING:
+    from camctl.metrics.base import BaseMetrics
     from camctl.schema import CamctlConfig
     from camctl.trial import TrialResult
 
@@ -53,13 +54,26 @@ def run(
     except (KeyboardInterrupt, Terminated) as exc:
         raise interrupted("run interrupted; nothing was written", exc) from None
     m = result.metrics.base
-    outcome = "survived" if m.survived else f"fell at {m.fall_time_s:.3f} s ({result.fall_reason})"
     console.print(
-        f"{cfg.controller.name}: {outcome}; peak CP error {_fmt(m.peak_cp_error_m, 'm')}; "
+        f"{cfg.controller.name}: {_outcome_text(m, result.fall_reason)}; "
+        f"peak CP error {_fmt(m.peak_cp_error_m, 'm')}; "
         f"{m.simulated_s:.2f} s simulated in {m.wall_time_s:.2f} s "
         f"({m.real_time_factor:.2f}x real time)\n-> {folder}",
         highlight=False,
     )
+
+
+def _outcome_text(m: BaseMetrics, fall_reason: str) -> str:
+    """The outcome in words, with the early verdict when one was reached."""
+    if m.outcome == "fell":
+        text = f"fell at {m.fall_time_s:.3f} s ({fall_reason})"
+    elif m.outcome == "survived":
+        text = "survived"
+    else:
+        text = "undecided (the trial ended before the robot fell or settled)"
+    if m.early_outcome:
+        text += f"; early verdict: {m.early_outcome} at {m.early_time_s:.3f} s"
+    return text
 
 
 def _run_into(cfg: CamctlConfig, staging: Path, quiet: bool, started: float) -> TrialResult:

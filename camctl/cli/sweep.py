@@ -85,30 +85,51 @@ def sweep(
     started_meta = functools.partial(meta_started, folder / "meta.json", study, previous)
     try:
         results = _sweep_with_bar(args, grid_axes, folder, started_meta, quiet)
-        meta_finished(folder / "meta.json", time.perf_counter() - started, resumed, study)
         table = write_tables(results, folder, cfg.sweep.key, is_papers_push(cfg))
+        cost = sweep_cost(table)
+        study["cost"] = cost
+        meta_finished(folder / "meta.json", time.perf_counter() - started, resumed, study)
     except (KeyboardInterrupt, Terminated) as exc:
         meta_ended(folder / "meta.json", "interrupted")
         raise interrupted("sweep interrupted; rerun the same command to resume", exc) from None
     except CamctlError:
         meta_ended(folder / "meta.json", "failed")
         raise
-    _print_sweep_summary(folder, len(table), resumed, started)
+    _print_sweep_summary(folder, cost, resumed, started)
 
 
-def _print_sweep_summary(folder: Path, cells: int, resumed: bool, started: float) -> None:
-    """Print a finished sweep's table.md and one line: its cells, time taken and folder.
+def sweep_cost(table: Any) -> dict[str, float]:
+    """A sweep's cost from its table: cells, trials and simulated seconds, in all and a cell."""
+    cells = len(table)
+    trials = float(table["trials"].sum())
+    simulated_s = float(table["simulated_s"].sum())
+    return {
+        "cells": cells,
+        "trials": trials,
+        "simulated_s": simulated_s,
+        "trials_per_threshold": trials / cells if cells else float("nan"),
+        "simulated_s_per_threshold": simulated_s / cells if cells else float("nan"),
+    }
+
+
+def _print_sweep_summary(
+    folder: Path, cost: dict[str, float], resumed: bool, started: float
+) -> None:
+    """Print a finished sweep's table.md and one line: its cost, time taken and folder.
 
     Args:
         folder: The sweep folder.
-        cells: Cells in its table.
+        cost: ``sweep_cost`` of its table.
         resumed: Whether the sweep resumed an earlier attempt.
         started: ``time.perf_counter()`` when this attempt started (s).
     """
     note = " (resumed)" if resumed else ""
     console.print((folder / "table.md").read_text(), highlight=False, markup=False)
     console.print(
-        f"{cells} cells{note} in {time.perf_counter() - started:.0f} s -> {folder}",
+        f"{cost['cells']:.0f} cells{note}: {cost['trials']:.0f} trials "
+        f"({cost['trials_per_threshold']:.1f} a threshold), {cost['simulated_s']:.0f} s "
+        f"simulated ({cost['simulated_s_per_threshold']:.0f} s a threshold), in "
+        f"{time.perf_counter() - started:.0f} s -> {folder}",
         highlight=False,
     )
 

@@ -9,6 +9,7 @@ import numpy as np
 import pandas as pd
 
 from camctl.metrics.record import MetricRecord
+from camctl.verdict.outcome import Outcome, Verdict
 
 
 @dataclass(frozen=True, slots=True)
@@ -16,8 +17,13 @@ class BaseMetrics(MetricRecord):
     """The metrics of any trial.
 
     Attributes:
-        survived: Whether the robot did not fall.
-        fall_time_s: Trial time of the fall (s), NaN if it did not fall.
+        survived: Whether the outcome is ``survived`` (not ``fell``, not ``undecided``).
+        outcome: ``survived``, ``fell`` or ``undecided`` (the trial ended before its state
+            fell or settled).
+        fall_time_s: Trial time of the fall (s): the fall detector's, or the early verdict's
+            that ended the trial; NaN if it did not fall.
+        early_outcome: The early verdict (``survived`` or ``fell``), "" if none was reached.
+        early_time_s: Trial time of the early verdict (s), NaN if none.
         peak_cp_error_m: Largest |xi - xi_ref| from the push start on (m).
         pelvis_z_settled_m: Median pelvis height (m, world z).
         pelvis_z_max_dev_m: Largest deviation of the pelvis height from its median (m).
@@ -27,7 +33,10 @@ class BaseMetrics(MetricRecord):
     """
 
     survived: bool
+    outcome: str
     fall_time_s: float
+    early_outcome: str
+    early_time_s: float
     peak_cp_error_m: float
     pelvis_z_settled_m: float
     pelvis_z_max_dev_m: float
@@ -39,7 +48,9 @@ class BaseMetrics(MetricRecord):
 def base_metrics(
     ts: pd.DataFrame,
     *,
+    outcome: Outcome,
     fall_time_s: float,
+    early: Verdict | None,
     push_start_s: float,
     simulated_s: float,
     wall_time_s: float,
@@ -48,7 +59,9 @@ def base_metrics(
 
     Args:
         ts: The trial's time series (``camctl.trial.BASE_COLUMNS`` at least).
+        outcome: How the trial ended.
         fall_time_s: Time of the fall (s), NaN if the robot did not fall.
+        early: The early verdict, if one was reached.
         push_start_s: Start of the push (s); the CP error peak is taken from there on.
         simulated_s: Simulated time reached (s).
         wall_time_s: Wall-clock time of the simulation loop (s).
@@ -58,8 +71,11 @@ def base_metrics(
     pelvis_z = ts["pelvis_z_m"]
     settled = float(pelvis_z.median()) if len(pelvis_z) else math.nan
     return BaseMetrics(
-        survived=not math.isfinite(fall_time_s),
+        survived=outcome is Outcome.SURVIVED,
+        outcome=str(outcome),
         fall_time_s=fall_time_s,
+        early_outcome="" if early is None else str(early.outcome),
+        early_time_s=math.nan if early is None else early.time_s,
         peak_cp_error_m=float(after_push.max()) if len(after_push) else math.nan,
         pelvis_z_settled_m=settled,
         pelvis_z_max_dev_m=float((pelvis_z - settled).abs().max()) if len(pelvis_z) else math.nan,

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import dataclasses
 import itertools
+from collections import Counter
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -20,13 +21,16 @@ from typing import Any
 import yaml
 
 from camctl.config import CamctlConfig, load_config, to_yaml, with_value
-from camctl.errors import ConfigError, OutputError
+from camctl.errors import ConfigError, OutputError, StudyError
 from camctl.run_folder import check_output
 from camctl.schema import SweepConfig
 from camctl.sweep.executors import Executor, make_executor, signals_held
 from camctl.sweep.search import SearchResult, ThresholdSearch
 from camctl.sweep.trial_log import TrialLog
-from camctl.sweep.work import checkpoint, run_value
+from camctl.sweep.walks import WalkGroup, push_ticks, walk_groups
+from camctl.sweep.work import run_value, unpushed_walk
+from camctl.verdict.outcome import Outcome
+from camctl.verdict.unpushed import UnpushedWalk
 
 
 @dataclass(frozen=True, slots=True)
@@ -58,11 +62,14 @@ class CellResult:
         cell: The cell.
         search: Its search.
         threshold: ``TrialLog.threshold_metrics`` of the cell (as written in trials.csv).
+        simulated_s: What the cell cost in simulated time (s): its trials, from their branch
+            point when the sweep branches, and its share of its walk group's unpushed walk.
     """
 
     cell: Cell
     search: SearchResult
     threshold: dict[str, float | str] = field(default_factory=dict)
+    simulated_s: float = 0.0
 
 
 def grid(axes: dict[str, list[Any]]) -> list[Cell]:
@@ -139,17 +146,35 @@ Progress = Callable[[str, int, int], None]
 
 
 class _CellRun:
-    """One cell's search in progress: its round, its checkpoint, its trials in flight."""
+    """One cell's search in progress: its round, its checkpoint, its trials in flight.
 
-    def __init__(self, cell: Cell, overrides: tuple[str, ...], search: ThresholdSearch) -> None:
+    Args:
+        cell: The cell.
+        overrides: Its overrides (the base's, then the cell's).
+        search: Its threshold search.
+        group: Its walk group when the sweep branches (None: every trial from t = 0).
+        onset_tick: Its push onset (tick).
+    """
+
+    def __init__(
+        self,
+        cell: Cell,
+        overrides: tuple[str, ...],
+        search: ThresholdSearch,
+        group: WalkGroup | None,
+        onset_tick: int,
+    ) -> None:
         self.cell = cell
         self.overrides = overrides
         self.search = search
+        self.group = group
+        self.onset_tick = onset_tick
         self.round: list[float] = []
         self.rounds = 0  # rounds asked for so far
         self.waiting: set[float] = set()
         self.start: bytes | None = None
-        self.queued: list[float] = []  # trials waiting for the checkpoint
+        self.walk: UnpushedWalk | None = None
+        self.queued: list[float] = []  # trials waiting for the walk group's checkpoints
 
 
 def probes_per_round(workers: int, open_cells: int) -> int:
@@ -173,8 +198,10 @@ def _next_round(run: _CellRun, wanted: int, log: TrialLog) -> list[float]:
     return search.next_round()
 
 
-def _checked_grid(overrides: Sequence[str], key: str, axes: dict[str, list[Any]]) -> list[Cell]:
-    """The grid's cells, each composed with the base overrides so that a bad one fails early.
+def _checked_grid(
+    overrides: Sequence[str], key: str, axes: dict[str, list[Any]]
+) -> list[tuple[Cell, CamctlConfig]]:
+    """The grid's cells and their configurations, composed so that a bad one fails early.
 
     Each cell's configuration is checked at both search bounds (``with_value``) and against the
     model (``check_against_model``: joint names, the pushed body), before any folder is written.
@@ -189,6 +216,7 @@ def _checked_grid(overrides: Sequence[str], key: str, axes: dict[str, list[Any]]
     if key in axes:
         raise ConfigError(f"--axis {key}", "is what the sweep searches (sweep.key); not an axis")
     robots: dict[object, Any] = {}
+    checked = []
     for cell in cells:  # fail on a bad axis, bound or body before any work is started
         cfg = load_config([*overrides, *cell.overrides])
         for bound in (cfg.sweep.lo, cfg.sweep.hi):
@@ -196,7 +224,8 @@ def _checked_grid(overrides: Sequence[str], key: str, axes: dict[str, list[Any]]
             if probe.robot not in robots:
                 robots[probe.robot] = load_robot(probe.robot)
             check_against_model(probe, robots[probe.robot])
-    return cells
+        checked.append((cell, cfg))
+    return checked
 
 
 def _workers_and_log(
@@ -227,16 +256,33 @@ def _workers_and_log(
         raise
 
 
-def _cell_runs(overrides: Sequence[str], sw: SweepConfig, cells: list[Cell]) -> list[_CellRun]:
+def _cell_runs(
+    overrides: Sequence[str], sw: SweepConfig, cells: list[tuple[Cell, CamctlConfig]]
+) -> list[_CellRun]:
     """A fresh search per cell of ``sweep.key`` in ``[sweep.lo, sweep.hi]`` (the key's unit)."""
+    full = [((*overrides, *cell.overrides), cfg) for cell, cfg in cells]
+    groups: list[WalkGroup | None] = list(walk_groups(full)) if sw.branch else [None] * len(full)
     return [
         _CellRun(
             cell,
-            (*overrides, *cell.overrides),
+            cell_overrides,
             ThresholdSearch(sw.lo, sw.hi, sw.resolution, 1, sw.split, True, sw.neighbourhood),
+            group,
+            push_ticks(cfg)[0],
         )
-        for cell in cells
+        for (cell, _), (cell_overrides, cfg), group in zip(cells, full, groups, strict=True)
     ]
+
+
+def _sweep_overrides(overrides: Sequence[str], sw: SweepConfig) -> list[str]:
+    """The overrides of every trial: the sweep's, with ``sim.verdict.stop`` from ``early_stop``.
+
+    Raises:
+        ConfigError: ``sim.verdict.stop`` is given (a sweep sets it).
+    """
+    if any(o.lstrip("+~").split("=", 1)[0] == "sim.verdict.stop" for o in overrides):
+        raise ConfigError("sim.verdict.stop", "a sweep sets it from sweep.early_stop; set that")
+    return [*overrides, f"sim.verdict.stop={sw.early_stop}"]
 
 
 class _Sweep:
@@ -266,8 +312,8 @@ class _Sweep:
         self.runs = runs
         self.cells_done = 0
         self.trials_done = len(log.rows)
-        # id -> (cell, value or None for its checkpoint)
-        self.in_flight: dict[int, tuple[_CellRun, float | None]] = {}
+        # id -> a walk group being simulated, or the cell and value of a trial
+        self.in_flight: dict[int, WalkGroup | tuple[_CellRun, float]] = {}
 
     def run(self) -> None:
         """Start every cell's search and feed the workers until every search is done."""
@@ -280,6 +326,7 @@ class _Sweep:
 
     def results(self) -> list[CellResult]:
         """One result per cell, in grid order, with the metrics either side of its threshold."""
+        shares = Counter(id(run.group) for run in self.runs)
         return [
             CellResult(
                 run.cell,
@@ -287,6 +334,8 @@ class _Sweep:
                 self.log.threshold_metrics(
                     run.cell.name, run.search.result.max_survived, run.search.result.min_fallen
                 ),
+                self.log.simulated_s(run.cell.name, from_push=run.group is not None)
+                + (run.group.simulated_s / shares[id(run.group)] if run.group else 0.0),
             )
             for run in self.runs
         ]
@@ -299,29 +348,65 @@ class _Sweep:
     def _submit(self, run: _CellRun, values: list[float]) -> None:
         """Hand one trial per value of the cell to the workers (from its checkpoint, if any)."""
         for value in values:
-            job = self.pool.submit(run_value, run.overrides, self.key, value, run.start)
+            job = self.pool.submit(run_value, run.overrides, self.key, value, run.start, run.walk)
             self.in_flight[job] = (run, value)
 
     def _outcomes(self, run: _CellRun, values: list[float]) -> list[bool]:
-        """Whether each of the cell's values survived, as logged."""
-        return [bool(self.log.outcome(run.cell.name, v)) for v in values]
+        """Whether each of the cell's values survived, as logged.
+
+        Raises:
+            StudyError: A trial is ``undecided``: it ended before its state fell or settled.
+        """
+        outcomes = [self.log.outcome(run.cell.name, v) for v in values]
+        for value, outcome in zip(values, outcomes, strict=True):
+            if outcome is Outcome.UNDECIDED:
+                raise StudyError(
+                    f"{run.cell.name}, {self.key}={value:g}: undecided, the trial ended before "
+                    "the robot fell or settled; lengthen sim.duration_s"
+                )
+        return [outcome is Outcome.SURVIVED for outcome in outcomes]
+
+    def _await_walk(self, run: _CellRun, todo: list[float]) -> None:
+        """Queue the cell's trials until its walk group's walk is simulated (started once)."""
+        group = run.group
+        assert group is not None
+        run.queued = todo
+        group.waiting.append(run)
+        if not group.submitted:
+            group.submitted = True
+            job = self.pool.submit(
+                unpushed_walk, group.overrides, group.onset_ticks, group.end_tick
+            )
+            self.in_flight[job] = group
+
+    def _walked(self, group: WalkGroup, returned: Any) -> None:
+        """Take in a walk group's walk: start the trials its cells queued."""
+        group.starts, group.walk = returned
+        for run in group.waiting:
+            run.start, run.walk = group.starts[run.onset_tick], group.walk
+            self._submit(run, run.queued)
+            run.queued = []
+        group.waiting = []
 
     def _advance(self, run: _CellRun) -> None:
         """Ask the cell's search for rounds until one needs trials that are not in the log.
 
-        Those trials are submitted, after the cell's checkpoint when ``sweep.branch`` asks for
-        one and it is not there yet; a search that needs none is done.
+        Those trials are submitted, after the cell's walk group's walk (its checkpoints) when
+        ``sweep.branch`` asks for one and it is not there yet; a search that needs none is
+        done.
         """
         wanted = probes_per_round(self.pool.workers, sum(not r.search.done for r in self.runs))
         while values := _next_round(run, wanted, self.log):
             todo = [v for v in values if self.log.outcome(run.cell.name, v) is None]
             if todo:
                 run.round, run.waiting = values, set(todo)
-                if self.branch and run.start is None:
-                    if not run.queued:
-                        self.in_flight[self.pool.submit(checkpoint, run.overrides)] = (run, None)
-                    run.queued = todo
+                group = run.group
+                if group is not None and group.starts is None:
+                    self._await_walk(run, todo)
                 else:
+                    if group is not None:
+                        run.start = group.starts[run.onset_tick] if group.starts else None
+                        run.walk = group.walk
                     self._submit(run, todo)
                 return
             run.search.tell(values, self._outcomes(run, values))
@@ -331,15 +416,14 @@ class _Sweep:
     def _finished(self, job: int, returned: Any) -> None:
         """Take in one finished call.
 
-        A checkpoint starts its cell's queued trials; a trial is logged and, the last of its
+        A walk starts its group's queued trials; a trial is logged and, the last of its
         round, tells the cell's search the round's outcomes and advances it.
         """
-        run, value = self.in_flight.pop(job)
-        if value is None:  # the checkpoint
-            run.start = returned
-            self._submit(run, run.queued)
-            run.queued = []
+        owner = self.in_flight.pop(job)
+        if isinstance(owner, WalkGroup):
+            self._walked(owner, returned)
             return
+        run, value = owner
         self.log.append(run.cell.name, value, returned, run.rounds - 1, run.search.probes)
         self.trials_done += 1
         self._notify("trial")
@@ -376,6 +460,7 @@ def run_sweep(
     """
     cfg: CamctlConfig = load_config(list(overrides))
     sw = cfg.sweep
+    overrides = _sweep_overrides(overrides, sw)
     grid_axes = axes if axes is not None else sw.axes
     cells = _checked_grid(overrides, sw.key, grid_axes)
     pool, log = _workers_and_log(folder, cfg, grid_axes, executor)

@@ -34,8 +34,9 @@ def results_frame(
 
     Columns: its axis values, the largest survived value of the searched key (``max_force_n``
     for ``push.force_n``) and the smallest fallen one (``min_fallen_force_n``), monotonicity,
-    the number of trials, the CAM metrics at the max survived value and the fall at the min
-    fallen one; for a sweep over controller x foot at the paper's push, Table I beside it.
+    the number of trials and the simulated seconds they cost (``CellResult.simulated_s``),
+    the CAM metrics at the max survived value and the fall at the min fallen one; for a sweep
+    over controller x foot at the paper's push, Table I beside it.
     """
     leaf = value_column(key)
     rows = []
@@ -45,6 +46,7 @@ def results_frame(
         row[f"min_fallen_{leaf}"] = r.search.min_fallen
         row["monotone"] = r.search.monotone
         row["trials"] = len(r.search.trials)
+        row["simulated_s"] = r.simulated_s
         row.update(r.threshold)
         rows.append(row)
     df = pd.DataFrame(rows)

@@ -18,10 +18,15 @@ from pathlib import Path
 
 from camctl.errors import OutputError
 from camctl.metrics import Metric, TrialMetrics, UnknownMetricError, check_metric_names
+from camctl.verdict.outcome import Outcome
 
 KEPT_METRICS = check_metric_names(
     (
         "survived",
+        "outcome",
+        "early_outcome",
+        "early_time_s",
+        "simulated_s",
         "fall_time_s",
         "fall_reason",
         "peak_cp_error_m",
@@ -62,9 +67,13 @@ AT_MAX_SURVIVED = check_metric_names(
 """Metrics table.csv gives for each cell's largest survived value (numbers)."""
 AT_MIN_FALLEN = check_metric_names(("fall_reason", "fall_time_s"), KEPT_METRICS, "AT_MIN_FALLEN")
 """Metrics table.csv gives, suffixed ``_at_min_fallen``, for each cell's smallest fallen value."""
-TEXT_METRICS = check_metric_names(("fall_reason",), KEPT_METRICS, "TEXT_METRICS")
+TEXT_METRICS = check_metric_names(
+    ("outcome", "early_outcome", "fall_reason"), KEPT_METRICS, "TEXT_METRICS"
+)
 """Kept metrics that are text; the others are read back as numbers."""
 
+OUTCOMES = frozenset(str(o) for o in Outcome)
+"""The outcomes a row may hold."""
 _TAIL_BYTES = 4096
 """How much of the file's end is read at a time to find its last newline."""
 
@@ -104,7 +113,7 @@ def _is_row(row: dict[str, str], value_column: str) -> bool:
         int(row["round"]), int(row["probes"])
     except ValueError:
         return False
-    return row["survived"] in ("True", "False")
+    return row["survived"] in ("True", "False") and row["outcome"] in OUTCOMES
 
 
 class TrialLog:
@@ -186,10 +195,22 @@ class TrialLog:
             out[f"{k}_at_min_fallen"] = text if k in TEXT_METRICS else _number(text)
         return out
 
-    def outcome(self, cell: str, value: float) -> bool | None:
-        """Whether this trial survived, or None if it has not been run."""
+    def outcome(self, cell: str, value: float) -> Outcome | None:
+        """How this trial ended, or None if it has not been run."""
         row = self.rows.get((cell, float(value)))
-        return None if row is None else row["survived"] == "True"
+        return None if row is None else Outcome(row["outcome"])
+
+    def simulated_s(self, cell: str, from_push: bool) -> float:
+        """The simulated time of a cell's logged trials (s), from their push onsets if asked.
+
+        A branched trial starts at its push onset: only the time after it was simulated for it.
+        """
+        total = 0.0
+        for (name, _), row in self.rows.items():
+            if name == cell:
+                start_s = _number(row["push_start_s"]) if from_push else 0.0
+                total += _number(row["simulated_s"]) - start_s
+        return total
 
     def probes_of_round(self, cell: str, round_index: int) -> int | None:
         """How many probes a cell's round had, or None if none of its trials is logged."""

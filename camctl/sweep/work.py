@@ -2,25 +2,67 @@
 
 from __future__ import annotations
 
+import dataclasses
 import pickle
 
-from camctl.config import load_config, with_value
+from camctl.config import CamctlConfig, load_config, with_value
 from camctl.metrics import Metric
 from camctl.sweep.trial_log import KEPT_METRICS
 from camctl.trial import Trial
+from camctl.verdict.unpushed import UnpushedWalk
 
 
-def checkpoint(overrides: tuple[str, ...]) -> bytes:
-    """A cell's trial simulated up to its push onset, pickled (the push has not acted yet)."""
-    trial = Trial(load_config(list(overrides)))
-    trial.run(until_tick=trial.push.start_tick)
-    return pickle.dumps(trial)
+def _pickled(trial: Trial) -> bytes:
+    """The trial pickled as a checkpoint: without the walk its judge is recording."""
+    recording, trial.judge.recording = trial.judge.recording, None
+    try:
+        return pickle.dumps(trial)
+    finally:
+        trial.judge.recording = recording
+
+
+def unpushed(cfg: CamctlConfig) -> CamctlConfig:
+    """The configuration without its push: force 0 N, no impulse (every other value kept)."""
+    return dataclasses.replace(
+        cfg, push=dataclasses.replace(cfg.push, force_n=0.0, impulse_ns=None)
+    )
+
+
+def unpushed_walk(
+    overrides: tuple[str, ...], onset_ticks: tuple[int, ...], end_tick: int
+) -> tuple[dict[int, bytes], UnpushedWalk]:
+    """A walk group's walk without its push (``unpushed``), from t = 0 to ``end_tick``.
+
+    Returns:
+        The pickled trial at each onset tick (checkpoints: the push has not acted yet), and
+        the walk recorded at every verdict check.
+    """
+    trial = Trial(unpushed(load_config(list(overrides))))
+    walk = trial.judge.recording = UnpushedWalk(trial.judge.every_ticks)
+    starts: dict[int, bytes] = {}
+    for tick in onset_ticks:
+        trial.run(until_tick=tick)
+        starts[tick] = _pickled(trial)
+    trial.run(until_tick=end_tick)
+    return starts, walk
 
 
 def run_value(
-    overrides: tuple[str, ...], key: str, value: float, start: bytes | None
+    overrides: tuple[str, ...],
+    key: str,
+    value: float,
+    start: bytes | None,
+    walk: UnpushedWalk | None = None,
 ) -> dict[str, Metric | None]:
     """One trial of a cell with ``key`` set to ``value``, from the cell's checkpoint when given.
+
+    Args:
+        overrides: The cell's overrides.
+        key: The searched key.
+        value: Its value.
+        start: The pickled trial at the push onset (``unpushed_walk``), or None for a trial
+            from t = 0.
+        walk: The unpushed walk the early survival compares with, if any.
 
     Returns:
         The metrics a sweep keeps (``KEPT_METRICS``), None for those of a group the trial's
@@ -31,4 +73,5 @@ def run_value(
     """
     cfg = with_value(load_config(list(overrides)), key, value)
     trial = pickle.loads(start).branch(cfg) if start is not None else Trial(cfg)
+    trial.judge.unpushed = walk
     return trial.run().result().metrics.pick(KEPT_METRICS)

@@ -7,3 +7,13 @@ fall:
   min_pelvis_height_m: 0.55
   max_trunk_tilt_deg: 45.0
   non_sole_contact: true
+verdict:                 # outcome: survived, fell, or undecided (neither fell nor settled by the end)
+  stop: false            # end a trial at its first early verdict (camctl sweep sets it: sweep.early_stop)
+  check_every_s: 0.01
+  past_recovery_margin_m: 0.1    # early fall: CP this far outside the feet, beyond the CAM budget's reach
+  settled_window_s: 1.1          # one step
+  settled_cp_error_m: 0.05       # a settled end: |xi - xi_ref| below this over the last window
+  unpushed_m: 0.02               # early survival: back within these of the unpushed walk for the window
+  unpushed_m_s: 0.05
+  unpushed_nms: 2.0
+  unpushed_horizon_s: 8.0        # the unpushed walk is simulated this long after the push

@@ -15,6 +15,7 @@ resolution: 2.0
 split: 0.7
 neighbourhood: [5.0, 10.0]
 branch: true
+early_stop: true       # end each trial at its early verdict; false: an audit (every trial to its end)
 jobs: 0
 executor: local
 scheduler: ""

@@ -9,6 +9,7 @@ resolution: 1.0
 split: 0.7             # probe at 70 % of the bracket: more falls, which end early; same answer
 neighbourhood: [5.0, 10.0]   # re-checked around the threshold to expose non-monotone outcomes
 branch: true           # simulate each cell's walk up to the push once and branch every force
+early_stop: true       # end each trial at its early verdict; false: an audit (every trial to its end)
 jobs: 0                # local worker processes; 0 = the number of cores
 executor: local        # local | dask
 scheduler: ""          # dask scheduler address; empty = a LocalCluster on this machine

@@ -1,0 +1,48 @@
+"""The audit of early verdicts: counts, disagreements and the simulated time saved."""
+
+import pandas as pd
+import pytest
+
+from camctl.errors import OutputError
+from camctl.sweep.audit import read_audited, summarize, write_audit
+
+ROWS = [  # outcome, early_outcome, early_time_s, simulated_s (push at 7.5 s)
+    ("fell", "fell", 9.0, 10.5),
+    ("survived", "survived", 11.5, 24.0),
+    ("survived", "", float("nan"), 24.0),  # no early verdict: the whole trial counts
+    ("fell", "survived", 12.0, 13.0),  # a disagreement
+]
+
+
+def _folder(tmp_path, rows=ROWS):
+    frame = pd.DataFrame(rows, columns=["outcome", "early_outcome", "early_time_s", "simulated_s"])
+    frame.insert(0, "force_n", range(len(rows)))
+    frame.insert(0, "cell", "controller=hqp_cam")
+    frame["push_start_s"] = 7.5
+    frame.to_csv(tmp_path / "trials.csv", index=False)
+    return tmp_path
+
+
+def test_the_audit_counts_agreements_and_the_time_the_early_verdicts_save(tmp_path):
+    s = summarize(read_audited([_folder(tmp_path)]))
+    assert (s.trials, s.early, s.disagreements, s.undecided) == (4, 3, 1, 0)
+    assert s.early_fell == (1, 1) and s.early_survived == (2, 1)
+    assert s.simulated_s == pytest.approx(3.0 + 16.5 + 16.5 + 5.5)
+    assert s.simulated_early_s == pytest.approx(1.5 + 4.0 + 16.5 + 4.5)
+
+
+def test_the_audit_writes_its_report_and_the_disagreements(tmp_path):
+    summary = write_audit([_folder(tmp_path)], tmp_path / "audit")
+    assert summary.disagreements == 1
+    text = (tmp_path / "audit" / "audit.md").read_text()
+    assert "**Disagreements: 1.**" in text
+    bad = pd.read_csv(tmp_path / "audit" / "disagreements.csv")
+    assert bad[["outcome", "early_outcome"]].values.tolist() == [["fell", "survived"]]
+
+
+def test_a_folder_without_verdicts_is_refused(tmp_path):
+    pd.DataFrame({"cell": ["a"], "force_n": [1.0]}).to_csv(tmp_path / "trials.csv", index=False)
+    with pytest.raises(OutputError, match="no early verdicts recorded"):
+        read_audited([tmp_path])
+    with pytest.raises(OutputError, match=r"no trials\.csv"):
+        read_audited([tmp_path / "none"])
