@@ -115,6 +115,10 @@ class SweepConfig:
         neighbourhood: Offsets re-checked below and above the threshold.
         branch: Simulate each cell's walk up to the push once and branch every force from it;
             that walk, simulated on without the push, is what an early survival returns to.
+        guess: ``neighbours``: open the cells in grid order, as many at a time as there are
+            workers, each search galloping from the threshold its done neighbours predict
+            (``camctl.sweep.prior``); ``none``: every cell at once, from the bounds.
+        guess_step: The search's first step away from its guess, as a fraction of it.
         early_stop: End every trial at its first early verdict (``sim.verdict.stop``); false
             runs every trial to its end and records both verdicts (an audit).
         jobs: Local worker processes (0: one per core).
@@ -133,6 +137,8 @@ class SweepConfig:
         default_factory=lambda: [5.0, 10.0], metadata=allowed(gt=0.0)
     )
     branch: bool = True
+    guess: str = field(default="neighbours", metadata=allowed(choices=("neighbours", "none")))
+    guess_step: float = field(default=0.04, metadata=allowed(gt=0.0, le=1.0))
     early_stop: bool = True
     jobs: int = field(default=0, metadata=allowed(ge=0, le=256))
     executor: str = field(default="local", metadata=allowed(choices=EXECUTORS))

@@ -227,7 +227,8 @@ def test_every_cell_searches_at_once_and_finds_its_threshold(tmp_path):
     thresholds = {"1.0": 1234.0, "0.85": 880.0, "0.7": 517.0}
     pool = _ThresholdExecutor({f"robot.foot_scale={k}": v for k, v in thresholds.items()})
     axes = {"robot.foot_scale": [float(k) for k in thresholds]}
-    results = run_sweep([*QUICK, "sweep.resolution=1"], tmp_path, executor=pool, axes=axes)
+    overrides = [*QUICK, "sweep.resolution=1", "sweep.guess=none"]
+    results = run_sweep(overrides, tmp_path, executor=pool, axes=axes)
     assert [r.search.max_survived for r in results] == list(thresholds.values())
     assert all(r.search.monotone for r in results)
     # One probe per cell per round, every cell at once: more trials in flight than workers.
@@ -478,3 +479,58 @@ def test_a_sweep_sets_each_trials_early_stop_and_refuses_it_given():
         ConfigError, match=r"sim\.verdict\.stop: a sweep sets it from sweep\.early_stop"
     ):
         _sweep_overrides([*QUICK, "sim.verdict.stop=true"], load_config(QUICK).sweep)
+
+
+def _grid_thresholds():
+    """A 3 x 4 grid whose thresholds scale by axis (foot x onset), as a push atlas's do."""
+    feet, starts = [1.0, 0.85, 0.7], [0.3, 0.35, 0.4, 0.45]
+    return {
+        (f"robot.foot_scale={f}", f"push.start_s={t}"): round(1500.0 * f * (1.0 + t), 0)
+        for f in feet
+        for t in starts
+    }, {"robot.foot_scale": feet, "push.start_s": starts}
+
+
+class _GridExecutor(_ThresholdExecutor):
+    """A trial survives iff its force is at most its cell's threshold (by foot and onset)."""
+
+    def wait(self):
+        key, fn, args = self.queue.pop(0)
+        if fn.__name__ == "unpushed_walk":
+            return [(key, walked(args))]
+        overrides, _, force, _, _ = args
+        return [(key, kept_row(force <= self.thresholds[overrides[-2:]]))]  # the cell's own
+
+    def submit(self, fn, *args):
+        key = super().submit(fn, *args)
+        cells = {a[0][-2:] for _, f, a in self.queue if f.__name__ == "run_value"}
+        self.max_cells_in_flight = max(getattr(self, "max_cells_in_flight", 0), len(cells))
+        return key
+
+
+def test_guessing_from_done_neighbours_finds_the_same_thresholds_in_fewer_trials(tmp_path):
+    thresholds, axes = _grid_thresholds()
+    counts = {}
+    for guess in ("none", "neighbours"):
+        folder = tmp_path / guess
+        overrides = [*QUICK, "sweep.resolution=1", f"sweep.guess={guess}"]
+        pool = _GridExecutor(thresholds)
+        results = run_sweep(overrides, folder, executor=pool, axes=axes)
+        assert [r.search.max_survived for r in results] == list(thresholds.values())
+        trials = pd.read_csv(folder / "trials.csv")
+        counts[guess] = len(trials)
+        guesses = trials.groupby("cell", sort=False)["guess"].first()
+        if guess == "none":
+            assert guesses.isna().all()
+        else:  # the first two open at once, with no neighbour done; every later one guesses
+            assert guesses.isna().tolist() == [True, True] + [False] * (len(thresholds) - 2)
+            # By their last, the guesses are within 5 % of the thresholds.
+            assert abs(guesses.iloc[-1] / list(thresholds.values())[-1] - 1.0) < 0.05
+    assert counts["neighbours"] < 0.8 * counts["none"]
+
+
+def test_a_guessing_sweep_opens_no_more_cells_than_it_has_workers(tmp_path):
+    thresholds, axes = _grid_thresholds()
+    pool = _GridExecutor(thresholds)
+    run_sweep([*QUICK, "sweep.resolution=1"], tmp_path, executor=pool, axes=axes)
+    assert pool.max_cells_in_flight == pool.workers

@@ -24,13 +24,13 @@ from camctl.config import CamctlConfig, load_config, to_yaml, with_value
 from camctl.errors import ConfigError, OutputError, StudyError
 from camctl.run_folder import check_output
 from camctl.schema import SweepConfig
+from camctl.sweep.cells import CellQueue, CellRun, cell_runs, next_round, probes_per_round
 from camctl.sweep.executors import Executor, make_executor, signals_held
-from camctl.sweep.search import SearchResult, ThresholdSearch
+from camctl.sweep.search import SearchResult
 from camctl.sweep.trial_log import TrialLog
-from camctl.sweep.walks import WalkGroup, push_ticks, walk_groups
+from camctl.sweep.walks import WalkGroup
 from camctl.sweep.work import run_value, unpushed_walk
 from camctl.verdict.outcome import Outcome
-from camctl.verdict.unpushed import UnpushedWalk
 
 
 @dataclass(frozen=True, slots=True)
@@ -145,59 +145,6 @@ Progress = Callable[[str, int, int], None]
 """progress(event, cells_done, trials_done); event: start (the folder is claimed), trial, cell."""
 
 
-class _CellRun:
-    """One cell's search in progress: its round, its checkpoint, its trials in flight.
-
-    Args:
-        cell: The cell.
-        overrides: Its overrides (the base's, then the cell's).
-        search: Its threshold search.
-        group: Its walk group when the sweep branches (None: every trial from t = 0).
-        onset_tick: Its push onset (tick).
-    """
-
-    def __init__(
-        self,
-        cell: Cell,
-        overrides: tuple[str, ...],
-        search: ThresholdSearch,
-        group: WalkGroup | None,
-        onset_tick: int,
-    ) -> None:
-        self.cell = cell
-        self.overrides = overrides
-        self.search = search
-        self.group = group
-        self.onset_tick = onset_tick
-        self.round: list[float] = []
-        self.rounds = 0  # rounds asked for so far
-        self.waiting: set[float] = set()
-        self.start: bytes | None = None
-        self.walk: UnpushedWalk | None = None
-        self.queued: list[float] = []  # trials waiting for the walk group's checkpoints
-
-
-def probes_per_round(workers: int, open_cells: int) -> int:
-    """Probes each open cell's search asks for per round.
-
-    More than one (k-section) when fewer cells are open than there are workers, so that no
-    worker idles (a one-cell sweep, the last cells of a grid); one otherwise, at
-    ``sweep.split`` of the bracket.
-    """
-    return max(1, workers // max(1, open_cells))
-
-
-def _next_round(run: _CellRun, wanted: int, log: TrialLog) -> list[float]:
-    """The cell's next round: ``wanted`` probes, or as many as the log says this round had.
-
-    So a resumed sweep repeats its rounds, whatever its workers now.
-    """
-    search = run.search
-    search.probes = log.probes_of_round(run.cell.name, run.rounds) or wanted
-    run.rounds += 1
-    return search.next_round()
-
-
 def _checked_grid(
     overrides: Sequence[str], key: str, axes: dict[str, list[Any]]
 ) -> list[tuple[Cell, CamctlConfig]]:
@@ -256,24 +203,6 @@ def _workers_and_log(
         raise
 
 
-def _cell_runs(
-    overrides: Sequence[str], sw: SweepConfig, cells: list[tuple[Cell, CamctlConfig]]
-) -> list[_CellRun]:
-    """A fresh search per cell of ``sweep.key`` in ``[sweep.lo, sweep.hi]`` (the key's unit)."""
-    full = [((*overrides, *cell.overrides), cfg) for cell, cfg in cells]
-    groups: list[WalkGroup | None] = list(walk_groups(full)) if sw.branch else [None] * len(full)
-    return [
-        _CellRun(
-            cell,
-            cell_overrides,
-            ThresholdSearch(sw.lo, sw.hi, sw.resolution, 1, sw.split, True, sw.neighbourhood),
-            group,
-            push_ticks(cfg)[0],
-        )
-        for (cell, _), (cell_overrides, cfg), group in zip(cells, full, groups, strict=True)
-    ]
-
-
 def _sweep_overrides(overrides: Sequence[str], sw: SweepConfig) -> list[str]:
     """The overrides of every trial: the sweep's, with ``sim.verdict.stop`` from ``early_stop``.
 
@@ -302,27 +231,32 @@ class _Sweep:
         log: TrialLog,
         sw: SweepConfig,
         progress: Progress | None,
-        runs: list[_CellRun],
+        runs: list[CellRun],
     ) -> None:
         self.pool = pool
         self.log = log
         self.key = sw.key
-        self.branch = sw.branch
         self.progress = progress
         self.runs = runs
+        self.queue = CellQueue(runs, sw, log, pool.workers)
         self.cells_done = 0
         self.trials_done = len(log.rows)
         # id -> a walk group being simulated, or the cell and value of a trial
-        self.in_flight: dict[int, WalkGroup | tuple[_CellRun, float]] = {}
+        self.in_flight: dict[int, WalkGroup | tuple[CellRun, float]] = {}
 
     def run(self) -> None:
-        """Start every cell's search and feed the workers until every search is done."""
+        """Open the cells' searches and feed the workers until every search is done."""
         self._notify("start")
-        for run in self.runs:
-            self._advance(run)
+        self._open()
         while self.in_flight:
             for job, returned in self.pool.wait():
                 self._finished(job, returned)
+            self._open()
+
+    def _open(self) -> None:
+        """Start the searches of the cells the queue opens now."""
+        for run in self.queue.to_open():
+            self._advance(run)
 
     def results(self) -> list[CellResult]:
         """One result per cell, in grid order, with the metrics either side of its threshold."""
@@ -330,9 +264,11 @@ class _Sweep:
         return [
             CellResult(
                 run.cell,
-                run.search.result,
+                run.opened_search.result,
                 self.log.threshold_metrics(
-                    run.cell.name, run.search.result.max_survived, run.search.result.min_fallen
+                    run.cell.name,
+                    run.opened_search.result.max_survived,
+                    run.opened_search.result.min_fallen,
                 ),
                 self.log.simulated_s(run.cell.name, from_push=run.group is not None)
                 + (run.group.simulated_s / shares[id(run.group)] if run.group else 0.0),
@@ -345,13 +281,13 @@ class _Sweep:
         if self.progress is not None:
             self.progress(event, self.cells_done, self.trials_done)
 
-    def _submit(self, run: _CellRun, values: list[float]) -> None:
+    def _submit(self, run: CellRun, values: list[float]) -> None:
         """Hand one trial per value of the cell to the workers (from its checkpoint, if any)."""
         for value in values:
             job = self.pool.submit(run_value, run.overrides, self.key, value, run.start, run.walk)
             self.in_flight[job] = (run, value)
 
-    def _outcomes(self, run: _CellRun, values: list[float]) -> list[bool]:
+    def _outcomes(self, run: CellRun, values: list[float]) -> list[bool]:
         """Whether each of the cell's values survived, as logged.
 
         Raises:
@@ -366,7 +302,7 @@ class _Sweep:
                 )
         return [outcome is Outcome.SURVIVED for outcome in outcomes]
 
-    def _await_walk(self, run: _CellRun, todo: list[float]) -> None:
+    def _await_walk(self, run: CellRun, todo: list[float]) -> None:
         """Queue the cell's trials until its walk group's walk is simulated (started once)."""
         group = run.group
         assert group is not None
@@ -388,15 +324,15 @@ class _Sweep:
             run.queued = []
         group.waiting = []
 
-    def _advance(self, run: _CellRun) -> None:
+    def _advance(self, run: CellRun) -> None:
         """Ask the cell's search for rounds until one needs trials that are not in the log.
 
         Those trials are submitted, after the cell's walk group's walk (its checkpoints) when
         ``sweep.branch`` asks for one and it is not there yet; a search that needs none is
         done.
         """
-        wanted = probes_per_round(self.pool.workers, sum(not r.search.done for r in self.runs))
-        while values := _next_round(run, wanted, self.log):
+        wanted = probes_per_round(self.pool.workers, self.queue.remaining)
+        while values := next_round(run, wanted, self.log):
             todo = [v for v in values if self.log.outcome(run.cell.name, v) is None]
             if todo:
                 run.round, run.waiting = values, set(todo)
@@ -409,8 +345,9 @@ class _Sweep:
                         run.walk = group.walk
                     self._submit(run, todo)
                 return
-            run.search.tell(values, self._outcomes(run, values))
+            run.opened_search.tell(values, self._outcomes(run, values))
         self.cells_done += 1
+        self.queue.closed(run)
         self._notify("cell")
 
     def _finished(self, job: int, returned: Any) -> None:
@@ -424,12 +361,13 @@ class _Sweep:
             self._walked(owner, returned)
             return
         run, value = owner
-        self.log.append(run.cell.name, value, returned, run.rounds - 1, run.search.probes)
+        search = run.opened_search
+        self.log.append(run.cell.name, value, returned, run.rounds - 1, search.probes, run.guess)
         self.trials_done += 1
         self._notify("trial")
         run.waiting.discard(value)
         if not run.waiting:
-            run.search.tell(run.round, self._outcomes(run, run.round))
+            search.tell(run.round, self._outcomes(run, run.round))
             self._advance(run)
 
 
@@ -464,7 +402,7 @@ def run_sweep(
     grid_axes = axes if axes is not None else sw.axes
     cells = _checked_grid(overrides, sw.key, grid_axes)
     pool, log = _workers_and_log(folder, cfg, grid_axes, executor)
-    sweep = _Sweep(pool, log, sw, progress, _cell_runs(overrides, sw, cells))
+    sweep = _Sweep(pool, log, sw, progress, cell_runs(overrides, sw, cells))
     try:
         sweep.run()
     except BaseException:  # Ctrl-C, SIGTERM, an error: the trials in flight are of no use

@@ -47,8 +47,9 @@ class SearchResult:
 
 
 class _Phase(enum.Enum):
-    """Where a search is: bracketing, checking the bounds, the neighbourhood, or done."""
+    """Where a search is: galloping from a guess, bracketing, the bounds, the neighbourhood."""
 
+    GALLOP = enum.auto()
     BRACKET = enum.auto()
     BOUNDS = enum.auto()
     NEIGHBOURHOOD = enum.auto()
@@ -84,6 +85,11 @@ class ThresholdSearch:
             below the bracket (NaN), if hi survives it is above.
         neighbourhood: After convergence, also evaluate max_survived - d and min_fallen + d
             for each d.
+        guess: Where the threshold is expected (the neighbouring cells'), or None. With one,
+            the search gallops from it: it probes the guess, then steps away from it, the step
+            doubling, in the direction the last outcome points, until a survived and a fallen
+            value bracket the threshold; it then brackets as without.
+        guess_step: The first step away from the guess (the key's unit).
     """
 
     def __init__(
@@ -95,6 +101,8 @@ class ThresholdSearch:
         split: float = 0.5,
         check_bounds: bool = True,
         neighbourhood: Sequence[float] = (5.0, 10.0),
+        guess: float | None = None,
+        guess_step: float = 0.0,
     ) -> None:
         if not 0.0 < split < 1.0:
             raise ValueError(f"split must be in (0, 1), got {split}")
@@ -107,6 +115,16 @@ class ThresholdSearch:
         self._check_bounds = check_bounds
         self._phase = _Phase.BRACKET
         self.result = SearchResult(max_survived=lo_bound, min_fallen=hi_bound)
+        self._step = max(guess_step, resolution)
+        self._gallop: float | None = None  # the next galloping probe
+        if guess is not None:
+            first = self._on_grid(guess)
+            if lo_bound < first < hi_bound:
+                self._phase, self._gallop = _Phase.GALLOP, first
+
+    def _on_grid(self, value: float) -> float:
+        """The value rounded to the resolution grid."""
+        return round(value / self.resolution) * self.resolution
 
     @property
     def done(self) -> bool:
@@ -115,6 +133,8 @@ class ThresholdSearch:
 
     def next_round(self) -> list[float]:
         """Forces to evaluate next, all at once; empty once the search is done."""
+        if self._phase is _Phase.GALLOP and self._gallop is not None:
+            return [self._gallop]
         if self._phase is _Phase.BRACKET and self.hi - self.lo > self.resolution:
             values = _probes(self.lo, self.hi, self.probes, self.resolution, self.split)
             if values:
@@ -141,17 +161,34 @@ class ThresholdSearch:
         """The outcomes of the values of the last round."""
         pairs = list(zip(values, outcomes, strict=True))
         self.result.trials += pairs
-        if self._phase is _Phase.BRACKET:
+        if self._phase in (_Phase.GALLOP, _Phase.BRACKET):
             for value, ok in pairs:
                 if ok:
                     self.lo = max(self.lo, value)
             self.hi = min([self.hi, *(f for f, ok in pairs if not ok and f > self.lo)])
+            if self._phase is _Phase.GALLOP:
+                self._gallop_on(pairs)
         elif self._phase is _Phase.BOUNDS:
             for value, ok in pairs:
                 if value == self.lo_bound and not ok:  # the lower bound falls: below the bracket
                     self._answer(math.nan, self.lo_bound)
                 elif value == self.hi_bound and ok:  # the upper bound survives: above the bracket
                     self._answer(self.hi_bound, math.nan)
+
+    def _gallop_on(self, pairs: Sequence[tuple[float, bool]]) -> None:
+        """The next galloping probe, a doubled step on in the direction of the last outcome.
+
+        Galloping ends (bracketing starts) once a survived and a fallen value are both known,
+        or the next step would reach the bracket's end.
+        """
+        outcomes = {ok for _, ok in self.result.trials}
+        value, ok = pairs[-1]
+        nxt = self._on_grid(value + self._step if ok else value - self._step)
+        self._step *= 2.0
+        if outcomes == {True, False} or not self.lo < nxt < self.hi:
+            self._phase, self._gallop = _Phase.BRACKET, None
+        else:
+            self._gallop = nxt
 
     def _answer(self, max_survived: float, min_fallen: float) -> None:
         self.result.max_survived, self.result.min_fallen = max_survived, min_fallen

@@ -111,6 +111,7 @@ def _is_row(row: dict[str, str], value_column: str) -> bool:
     try:
         float(row[value_column])
         int(row["round"]), int(row["probes"])
+        _ = row["guess"] == "" or float(row["guess"])
     except ValueError:
         return False
     return row["survived"] in ("True", "False") and row["outcome"] in OUTCOMES
@@ -129,8 +130,9 @@ class TrialLog:
 
     def __init__(self, path: Path, key: str = "push.force_n") -> None:
         self.path = path
-        self.columns = ("cell", value_column(key), "round", "probes", *KEPT_METRICS)
+        self.columns = ("cell", value_column(key), "round", "probes", "guess", *KEPT_METRICS)
         self._probes: dict[tuple[str, int], int] = {}  # (cell, round) -> probes
+        self._guesses: dict[str, float | None] = {}  # cell -> where its search started
         self.rows: dict[tuple[str, float], dict[str, str]] = {}
         lines = self._complete_lines()
         if not lines:  # a new file, or one cut before its header was whole
@@ -162,6 +164,8 @@ class TrialLog:
         """Take in one row as read or appended."""
         self.rows[(row["cell"], float(row[self.columns[1]]))] = row
         self._probes[(row["cell"], int(row["round"]))] = int(row["probes"])
+        guess = _number(row["guess"])
+        self._guesses.setdefault(row["cell"], guess if math.isfinite(guess) else None)
 
     def _write_line(self, values: Sequence[object]) -> None:
         """Append one CSV line with one ``os.write``, after cutting off a partial last line."""
@@ -212,6 +216,14 @@ class TrialLog:
                 total += _number(row["simulated_s"]) - start_s
         return total
 
+    def has_cell(self, cell: str) -> bool:
+        """Whether any trial of the cell is logged."""
+        return cell in self._guesses
+
+    def guess_of(self, cell: str) -> float | None:
+        """Where the cell's search started (``CellQueue``), as its first logged trial says."""
+        return self._guesses.get(cell)
+
     def probes_of_round(self, cell: str, round_index: int) -> int | None:
         """How many probes a cell's round had, or None if none of its trials is logged."""
         return self._probes.get((cell, round_index))
@@ -223,6 +235,7 @@ class TrialLog:
         metrics: Mapping[str, Metric | None],
         round_index: int = -1,
         probes: int = 1,
+        guess: float | None = None,
     ) -> None:
         """Record a finished trial (at most once per cell and value), with its search round.
 
@@ -233,6 +246,7 @@ class TrialLog:
                 a group the trial does not have.
             round_index: The search round of the trial.
             probes: The number of probes of that round.
+            guess: Where the cell's search started, None for the bounds alone.
 
         Raises:
             UnknownMetricError: A kept metric that ``metrics`` lacks.
@@ -242,7 +256,7 @@ class TrialLog:
         missing = [k for k in KEPT_METRICS if k not in metrics]
         if missing:
             raise UnknownMetricError(f"trials.csv: metric '{missing[0]}' not given")
-        values: list[object] = [cell, float(value), round_index, probes]
+        values: list[object] = [cell, float(value), round_index, probes, guess]
         values += [metrics[k] for k in KEPT_METRICS]
         self._write_line(values)
         # As csv writes them (None as an empty field), so a resumed sweep reads the same.

@@ -41,7 +41,6 @@ class WalkGroup:
     submitted: bool = False
     waiting: list[Any] = field(default_factory=list)
 
-
     @property
     def simulated_s(self) -> float:
         """The walk's simulated time (s)."""

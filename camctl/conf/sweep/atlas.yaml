@@ -15,6 +15,8 @@ resolution: 2.0
 split: 0.7
 neighbourhood: [5.0, 10.0]
 branch: true
+guess: neighbours      # cells open in grid order, each from its done neighbours' thresholds; none: all at once
+guess_step: 0.04       # the first step away from the guess, as a fraction of it
 early_stop: true       # end each trial at its early verdict; false: an audit (every trial to its end)
 jobs: 0
 executor: local

@@ -9,6 +9,8 @@ resolution: 1.0
 split: 0.7             # probe at 70 % of the bracket: more falls, which end early; same answer
 neighbourhood: [5.0, 10.0]   # re-checked around the threshold to expose non-monotone outcomes
 branch: true           # simulate each cell's walk up to the push once and branch every force
+guess: neighbours      # cells open in grid order, each from its done neighbours' thresholds; none: all at once
+guess_step: 0.04       # the first step away from the guess, as a fraction of it
 early_stop: true       # end each trial at its early verdict; false: an audit (every trial to its end)
 jobs: 0                # local worker processes; 0 = the number of cores
 executor: local        # local | dask

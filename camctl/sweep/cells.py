@@ -1,0 +1,144 @@
+"""A sweep's cells in progress, and the order and guesses they are opened with.
+
+With ``sweep.guess: neighbours`` the cells open in grid order, as many at a time as there are
+workers, each from the thresholds of the cells already done (``prior.expected_threshold``);
+with ``none`` every cell opens at once, bracketing from the bounds alone.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Sequence
+from typing import Any
+
+from camctl.config import CamctlConfig
+from camctl.schema import SweepConfig
+from camctl.sweep.prior import Values, expected_threshold
+from camctl.sweep.search import ThresholdSearch
+from camctl.sweep.trial_log import TrialLog
+from camctl.sweep.walks import WalkGroup, push_ticks, walk_groups
+from camctl.verdict.unpushed import UnpushedWalk
+
+
+class CellRun:
+    """One cell's search in progress: its round, its checkpoint, its trials in flight.
+
+    Args:
+        cell: The cell (``runner.Cell``: ``values``, ``name``).
+        overrides: Its overrides (the base's, then the cell's).
+        group: Its walk group when the sweep branches (None: every trial from t = 0).
+        onset_tick: Its push onset (tick).
+
+    Attributes:
+        search: Its threshold search, once the cell is opened (``CellQueue``).
+        guess: Where its search started from (None: from the bounds alone).
+    """
+
+    def __init__(
+        self, cell: Any, overrides: tuple[str, ...], group: WalkGroup | None, onset_tick: int
+    ) -> None:
+        self.cell = cell
+        self.overrides = overrides
+        self.group = group
+        self.onset_tick = onset_tick
+        self.search: ThresholdSearch | None = None
+        self.guess: float | None = None
+        self.round: list[float] = []
+        self.rounds = 0  # rounds asked for so far
+        self.waiting: set[float] = set()
+        self.start: bytes | None = None
+        self.walk: UnpushedWalk | None = None
+        self.queued: list[float] = []  # trials waiting for the walk group's checkpoints
+
+    @property
+    def opened_search(self) -> ThresholdSearch:
+        """The search (the cell must be open)."""
+        if self.search is None:
+            raise RuntimeError(f"{self.cell.name}: not opened yet")
+        return self.search
+
+
+def cell_runs(
+    overrides: Sequence[str], sw: SweepConfig, cells: list[tuple[Any, CamctlConfig]]
+) -> list[CellRun]:
+    """One run per cell, in grid order, in walk groups when the sweep branches."""
+    full = [((*overrides, *cell.overrides), cfg) for cell, cfg in cells]
+    groups: list[WalkGroup | None] = list(walk_groups(full)) if sw.branch else [None] * len(full)
+    return [
+        CellRun(cell, cell_overrides, group, push_ticks(cfg)[0])
+        for (cell, _), (cell_overrides, cfg), group in zip(cells, full, groups, strict=True)
+    ]
+
+
+def probes_per_round(workers: int, open_cells: int) -> int:
+    """Probes each open cell's search asks for per round.
+
+    More than one (k-section) when fewer cells are open than there are workers, so that no
+    worker idles (a one-cell sweep, the last cells of a grid); one otherwise, at
+    ``sweep.split`` of the bracket.
+    """
+    return max(1, workers // max(1, open_cells))
+
+
+def next_round(run: CellRun, wanted: int, log: TrialLog) -> list[float]:
+    """The cell's next round: ``wanted`` probes, or as many as the log says this round had.
+
+    So a resumed sweep repeats its rounds, whatever its workers now.
+    """
+    search = run.opened_search
+    search.probes = log.probes_of_round(run.cell.name, run.rounds) or wanted
+    run.rounds += 1
+    return search.next_round()
+
+
+class CellQueue:
+    """Which cells are open, which open next, and from what guess.
+
+    Args:
+        runs: Every cell's run, in grid order.
+        sw: The sweep's settings (the search's, ``guess`` and ``guess_step``).
+        log: The trial log: a cell with logged trials reopens from the guess it had.
+        workers: How many cells are open at once when guessing.
+    """
+
+    def __init__(self, runs: list[CellRun], sw: SweepConfig, log: TrialLog, workers: int) -> None:
+        self.runs = runs
+        self.sw = sw
+        self.log = log
+        self.limit = workers if sw.guess == "neighbours" else len(runs)
+        self.open = 0
+        self.next = 0
+        self.known: dict[Values, float] = {}
+
+    @property
+    def remaining(self) -> int:
+        """Cells open or not opened yet."""
+        return self.open + len(self.runs) - self.next
+
+    def to_open(self) -> Iterator[CellRun]:
+        """The cells to open now, each with its search (checked again after each is used)."""
+        while self.next < len(self.runs) and self.open < self.limit:
+            run = self.runs[self.next]
+            self.next += 1
+            self.open += 1
+            run.guess = self._guess(run)
+            sw = self.sw
+            step = sw.guess_step * run.guess if run.guess is not None else 0.0
+            run.search = ThresholdSearch(
+                sw.lo, sw.hi, sw.resolution, 1, sw.split, True, sw.neighbourhood, run.guess, step
+            )
+            yield run
+
+    def closed(self, run: CellRun) -> None:
+        """A cell's search is done: its threshold is known to the cells opened after it."""
+        self.open -= 1
+        threshold = run.opened_search.result.max_survived
+        if threshold == threshold and threshold > 0.0:  # not NaN
+            self.known[run.cell.values] = threshold
+
+    def _guess(self, run: CellRun) -> float | None:
+        """The logged guess of a cell with trials, else the expectation from the known cells."""
+        if self.log.has_cell(run.cell.name):
+            return self.log.guess_of(run.cell.name)
+        if self.sw.guess != "neighbours":
+            return None
+        return expected_threshold(run.cell.values, self.known)
