@@ -19,7 +19,7 @@ def test_cells_that_differ_only_in_their_push_share_one_walk_to_their_latest_pus
     assert groups[0] is groups[1] is groups[2] and groups[3] is not groups[0]
     first, _, late, _ = (push_ticks(cfg) for _, cfg in cells)
     assert groups[0].onset_ticks == (first[0], late[0])  # each onset once, in order
-    horizon = round(8.0 / 0.0005)  # sim.verdict.unpushed_horizon_s
+    horizon = round(5.0 / 0.0005)  # sim.verdict.unpushed_horizon_s
     assert groups[0].end_tick == late[1] + horizon
     assert groups[0].simulated_s == groups[0].end_tick * 0.0005
     assert groups[3].onset_ticks == (late[0],)

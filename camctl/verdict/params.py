@@ -41,4 +41,4 @@ class VerdictConfig:
     unpushed_m: float = field(default=0.02, metadata=allowed(gt=0.0, le=1.0))
     unpushed_m_s: float = field(default=0.05, metadata=allowed(gt=0.0, le=10.0))
     unpushed_nms: float = field(default=2.0, metadata=allowed(gt=0.0, le=100.0))
-    unpushed_horizon_s: float = field(default=8.0, metadata=allowed(gt=0.0, le=600.0))
+    unpushed_horizon_s: float = field(default=5.0, metadata=allowed(gt=0.0, le=600.0))

@@ -16,4 +16,4 @@ verdict:                 # outcome: survived, fell, or undecided (neither fell n
   unpushed_m: 0.02               # early survival: back within these of the unpushed walk for the window
   unpushed_m_s: 0.05
   unpushed_nms: 2.0
-  unpushed_horizon_s: 8.0        # the unpushed walk is simulated this long after the push
+  unpushed_horizon_s: 5.0        # the unpushed walk is simulated this long after the push (survivals settle within 4.5 s)
