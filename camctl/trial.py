@@ -46,7 +46,7 @@ from camctl.sim.slip import FootSlip
 from camctl.timeseries import TimeSeriesLog
 from camctl.verdict.judge import Judge
 from camctl.verdict.outcome import Outcome, Verdict
-from camctl.verdict.reach import cam_reach_m, sole_reach_m
+from camctl.verdict.reach import sole_reach_m
 from camctl.verdict.settled import final_outcome, settled_at_end
 
 
@@ -248,7 +248,8 @@ class Trial:
         child = copy.deepcopy(self)
         child.cfg = cfg
         child.push = push
-        child.judge = _judge(cfg, self.robot, push, self.sensors.state.lipm_omega_rad_s)
+        if not self.done:  # a trial that ended before the push keeps its verdict
+            child.judge = _judge(cfg, self.robot, push, self.sensors.state.lipm_omega_rad_s)
         return child
 
     def run(
@@ -281,7 +282,7 @@ class Trial:
             tick = self.tick
             t0 = clock()
             state = sensors.read(data)
-            if self._stops_before_control(tick, state, end):
+            if _stops_before_control(self, tick, state, end):
                 break
             self.slip.update(state.fz_n, state.sole_pos_in_world_m)
             t1 = clock()
@@ -308,26 +309,6 @@ class Trial:
         for key, value in zip(self.stage_s, (t_state, t_controller, t_pd, t_physics), strict=True):
             self.stage_s[key] += value
 
-    def _stops_before_control(self, tick: int, state: ModelState, end: int) -> bool:
-        """Whether the loop stops at this tick, after its state is read and before control.
-
-        It stops at a fall, at an early verdict when ``sim.verdict.stop`` asks for it, or at
-        the end of the trial (each marks the trial ``done``), and at ``end``.
-        """
-        if self.fall.fallen(self.data):
-            self.fall_time_s = tick * self.cfg.sim.dt_s  # not data.time: MuJoCo resets it
-            self.done = True
-        elif (
-            tick % self.judge.every_ticks == 0
-            and self.judge.check(tick, state) is not None
-            and self.cfg.sim.verdict.stop
-        ):
-            self.stopped_by = self.judge.early
-            self.done = True
-        elif tick == self.n_ticks:
-            self.done = True
-        return self.done or tick == end
-
     def result(self) -> TrialResult:
         """The time series and metrics of the trial so far."""
         timeseries = self.log.timeseries()
@@ -340,6 +321,27 @@ class Trial:
             stage_s=dict(self.stage_s),
             ticks=self.tick,
         )
+
+
+def _stops_before_control(trial: Trial, tick: int, state: ModelState, end: int) -> bool:
+    """Whether the loop stops at this tick, after its state is read and before control.
+
+    It stops at a fall, at an early verdict when ``sim.verdict.stop`` asks for it, or at the
+    end of the trial (each marks the trial ``done``), and at ``end``.
+    """
+    if trial.fall.fallen(trial.data):
+        trial.fall_time_s = tick * trial.cfg.sim.dt_s  # not data.time: MuJoCo resets it
+        trial.done = True
+    elif (
+        tick % trial.judge.every_ticks == 0
+        and trial.judge.check(tick, state) is not None
+        and trial.cfg.sim.verdict.stop
+    ):
+        trial.stopped_by = trial.judge.early
+        trial.done = True
+    elif tick == trial.n_ticks:
+        trial.done = True
+    return trial.done or tick == end
 
 
 def _branch_push(cfg: CamctlConfig, branch: CamctlConfig, robot: Robot, tick: int) -> Push:
@@ -388,7 +390,7 @@ def _metrics(trial: Trial, ts: pd.DataFrame) -> TrialMetrics:
             fall_time_s=fall_time_s,
             early=trial.judge.early,
             push_start_s=push_start_s,
-            simulated_s=float(trial.data.time),
+            simulated_s=trial.tick * cfg.sim.dt_s,  # data.time restarts when unstable
             wall_time_s=trial.wall_s,
         ),
         walking=walking,
@@ -419,14 +421,16 @@ def _judge(cfg: CamctlConfig, robot: Robot, push: Push, omega_rad_s: float) -> J
     """The early verdicts of ``sim.verdict`` for a trial of ``cfg`` with ``push``.
 
     The feet's reach is the configured sole's (``balance.cmp``), grown with a foot scale above
-    1; the CAM's reach is the budget's (``balance.cmp.cam_cap_nms``) for every controller,
-    the most any of them may use.
+    1; the CAM budget is ``balance.cmp.cam_cap_nms`` for every controller, the most any of
+    them commands.
     """
-    cmp, v = cfg.balance.cmp, cfg.sim.verdict
+    cmp = cfg.balance.cmp
     feet_m = sole_reach_m(cmp.foot_toe_m, cmp.foot_heel_m, cmp.foot_half_width_m)
     feet_m *= max(1.0, cfg.robot.foot_scale)
-    cam_m = cam_reach_m(cmp.cam_cap_nms, robot.mass_kg, omega_rad_s, GRAVITY_MPS2)
-    return Judge(v, cfg.sim.dt_s, push.end_tick, feet_m, cam_m + v.past_recovery_margin_m)
+    weight_n = robot.mass_kg * GRAVITY_MPS2
+    return Judge(
+        cfg.sim.verdict, cfg.sim.dt_s, push.end_tick, feet_m, cmp.cam_cap_nms, weight_n, omega_rad_s
+    )
 
 
 def _fall_detector(cfg: CamctlConfig, robot: Robot) -> FallDetector:

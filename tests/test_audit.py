@@ -14,12 +14,13 @@ ROWS = [  # outcome, early_outcome, early_time_s, simulated_s (push at 7.5 s)
 ]
 
 
-def _folder(tmp_path, rows=ROWS):
+def _folder(tmp_path, rows=ROWS, key="push.force_n", early_stop="false"):
     frame = pd.DataFrame(rows, columns=["outcome", "early_outcome", "early_time_s", "simulated_s"])
-    frame.insert(0, "force_n", range(len(rows)))
+    frame.insert(0, key.rsplit(".", 1)[-1], range(len(rows)))
     frame.insert(0, "cell", "controller=hqp_cam")
     frame["push_start_s"] = 7.5
     frame.to_csv(tmp_path / "trials.csv", index=False)
+    (tmp_path / "config.yaml").write_text(f"sweep:\n  key: {key}\n  early_stop: {early_stop}\n")
     return tmp_path
 
 
@@ -40,7 +41,20 @@ def test_the_audit_writes_its_report_and_the_disagreements(tmp_path):
     assert bad[["outcome", "early_outcome"]].values.tolist() == [["fell", "survived"]]
 
 
+def test_an_impulse_sweep_is_audited_by_its_own_key(tmp_path):
+    write_audit([_folder(tmp_path, key="push.impulse_ns")], tmp_path / "audit")
+    bad = pd.read_csv(tmp_path / "audit" / "disagreements.csv")
+    assert bad[["key", "value"]].values.tolist() == [["push.impulse_ns", 3]]
+    assert "Searched: push.impulse_ns." in (tmp_path / "audit" / "audit.md").read_text()
+
+
+def test_a_sweep_whose_trials_stopped_early_is_no_audit(tmp_path):
+    with pytest.raises(OutputError, match="stopped at their early verdicts"):
+        read_audited([_folder(tmp_path, early_stop="true")])
+
+
 def test_a_folder_without_verdicts_is_refused(tmp_path):
+    _folder(tmp_path)
     pd.DataFrame({"cell": ["a"], "force_n": [1.0]}).to_csv(tmp_path / "trials.csv", index=False)
     with pytest.raises(OutputError, match="no early verdicts recorded"):
         read_audited([tmp_path])

@@ -52,3 +52,21 @@ def test_no_branch_after_the_push_started():
     base = Trial(load_config([*SCENARIO, "push.force_n=0"])).run(until_tick=2100)
     with pytest.raises(ConfigError, match="before the branch point"):
         base.branch(load_config([*SCENARIO, "push.force_n=10"]))
+
+
+@pytest.mark.slow
+def test_a_trial_from_a_shared_unpushed_walk_equals_the_cells_own_trial_from_zero():
+    from camctl.sweep.trial_log import KEPT_METRICS
+    from camctl.sweep.walks import walk_groups
+    from camctl.sweep.work import run_value, unpushed_walk
+
+    cells = [(*SCENARIO, "push.azimuth_deg=90"), (*SCENARIO, "push.start_s=1.1")]
+    groups = walk_groups([(c, load_config(list(c))) for c in cells])
+    assert groups[0] is groups[1]  # they differ only in the push: one walk
+    starts, _ = unpushed_walk(cells[0], groups[0].onset_ticks, groups[0].end_tick)
+    for overrides, onset in zip(cells, groups[0].onset_ticks, strict=True):
+        branched = run_value(overrides, "push.force_n", 300.0, starts[onset])
+        cfg = load_config([*overrides, "push.force_n=300"])
+        scratch = run_trial(cfg).metrics.pick(KEPT_METRICS)
+        kept = [k for k in KEPT_METRICS if k != "wall_time_s"]
+        assert [branched[k] for k in kept] == pytest.approx([scratch[k] for k in kept], nan_ok=True)

@@ -35,6 +35,8 @@ QUICK = [
     "sweep.neighbourhood=[100]",
 ]
 AXES = {"robot.foot_scale": [1.0, 0.7]}
+COST = ["trials", "simulated_s"]
+"""table.csv's cost columns: a resumed sweep may run its last rounds split otherwise."""
 
 
 def quick_table(folder, executor):
@@ -412,7 +414,7 @@ def test_a_dask_cluster_over_tcp_loses_no_trial_when_a_worker_dies(reference, tm
     done = pd.read_csv(tmp_path / "trials.csv")
     assert not done.duplicated(["cell", "force_n"]).any()
     pd.testing.assert_frame_equal(
-        pd.read_csv(tmp_path / "table.csv").drop(columns="trials"), table.drop(columns="trials")
+        pd.read_csv(tmp_path / "table.csv").drop(columns=COST), table.drop(columns=COST)
     )
 
 
@@ -534,3 +536,37 @@ def test_a_guessing_sweep_opens_no_more_cells_than_it_has_workers(tmp_path):
     pool = _GridExecutor(thresholds)
     run_sweep([*QUICK, "sweep.resolution=1"], tmp_path, executor=pool, axes=axes)
     assert pool.max_cells_in_flight == pool.workers
+
+
+class _InterruptingExecutor(_GridExecutor):
+    """Stops the sweep (Ctrl-C) after ``trials`` trials have finished."""
+
+    def __init__(self, thresholds, trials):
+        super().__init__(thresholds)
+        self.left = trials
+
+    def wait(self):
+        if self.left == 0:
+            raise KeyboardInterrupt
+        self.left -= self.queue[0][1].__name__ == "run_value"
+        return super().wait()
+
+    def abort(self):
+        self.queue.clear()
+
+
+def test_a_resumed_guessing_sweep_keeps_its_cells_guesses_and_runs_no_trial_twice(tmp_path):
+    thresholds, axes = _grid_thresholds()
+    overrides = [*QUICK, "sweep.resolution=1"]
+    whole = run_sweep(overrides, tmp_path / "whole", executor=_GridExecutor(thresholds), axes=axes)
+    folder = tmp_path / "resumed"
+    with pytest.raises(KeyboardInterrupt):
+        run_sweep(overrides, folder, executor=_InterruptingExecutor(thresholds, 40), axes=axes)
+    before = pd.read_csv(folder / "trials.csv")
+    assert 0 < before["cell"].nunique() < len(thresholds)
+    again = run_sweep(overrides, folder, executor=_GridExecutor(thresholds), axes=axes)
+    after = pd.read_csv(folder / "trials.csv")
+    assert [r.search.max_survived for r in again] == [r.search.max_survived for r in whole]
+    assert not after.duplicated(["cell", "force_n"]).any()
+    kept = after.groupby("cell")["guess"].first()
+    assert kept.loc[before["cell"].unique()].equals(before.groupby("cell")["guess"].first())

@@ -17,37 +17,56 @@ from camctl.verdict.unpushed import UnpushedWalk
 SOLES = np.array([[0.0, 0.1], [0.0, -0.1]])  # left, right sole origins (x, y)
 
 
-def test_the_cp_is_outside_the_feet_by_its_distance_to_their_grown_box():
+def test_the_cp_is_outside_the_feet_by_its_distance_to_their_grown_box_per_axis():
     reach = 0.2
-    assert outside_feet_m(np.array([0.05, 0.25]), SOLES, reach) == 0.0  # inside, at y 0.3 max
-    assert outside_feet_m(np.array([-0.5, 0.0]), SOLES, reach) == pytest.approx(0.3)
-    assert outside_feet_m(np.array([0.5, -0.7]), SOLES, reach) == pytest.approx(
-        math.hypot(0.3, 0.4)
-    )
+    inside = outside_feet_m(np.array([0.05, 0.25]), SOLES, reach)  # the box reaches y 0.3
+    assert inside.tolist() == [0.0, 0.0]
+    assert outside_feet_m(np.array([-0.5, 0.0]), SOLES, reach) == pytest.approx([0.3, 0.0])
+    assert outside_feet_m(np.array([0.5, -0.7]), SOLES, reach) == pytest.approx([0.3, 0.4])
     assert sole_reach_m(0.18, 0.12, 0.065) == pytest.approx(math.hypot(0.18, 0.065))
 
 
-def _lipm_cp_after_cam_swing(outside_m: float, l_max: float, omega: float, mg: float) -> float:
-    """A LIPM's CP after the CAM swings from -L_max to +L_max in 1 ms, the ZMP at the edge (0).
+OMEGA, WEIGHT, CAP = 3.7, 924.0, 15.0
 
-    CMP p = z + dL/dt / (m g): the CP xi' = omega (xi - p), integrated in 1 us steps.
-    """
-    dt, swing_s = 1e-6, 1e-3
-    xi = outside_m
-    for _ in range(round(swing_s / dt)):
-        p = 2.0 * l_max / swing_s / mg
-        xi += dt * omega * (xi - p)
-    return xi
+
+def _lipm_cp(outside_m: float, cam_nms, dt: float) -> np.ndarray:
+    """A LIPM's CP (from the edge of the ZMP's region, the ZMP on it: the best it can do) under
+    a CAM trajectory sampled every dt: xi' = omega (xi - dL/dt / (m g)), the CAM's CMP share
+    taken in the helping direction."""
+    xi = [outside_m]
+    for i in range(1, len(cam_nms)):
+        l_dot = (cam_nms[i] - cam_nms[i - 1]) / dt
+        xi.append(xi[-1] + dt * OMEGA * (xi[-1] - l_dot / WEIGHT))
+    return np.array(xi)
 
 
 @pytest.mark.parametrize("fraction, caught", [(0.95, True), (1.05, False)])
-def test_the_cam_reach_is_as_far_outside_as_the_cam_budget_can_bring_the_cp_back(fraction, caught):
-    omega, mass, g, cap = 3.7, 100.0, 9.81, 15.0
-    reach = cam_reach_m(cap, mass, omega, g)
-    assert reach == pytest.approx(2 * omega * cap / (mass * g))
-    xi = _lipm_cp_after_cam_swing(fraction * reach, cap, omega, mass * g)
-    # Back on the ZMP's side of the edge, the ZMP catches it; still outside, it diverges.
-    assert (xi <= 0.0) is caught
+def test_the_cam_reach_is_caught_by_the_fullest_swing_of_the_budget_and_no_farther(
+    fraction, caught
+):
+    reach_x, _ = cam_reach_m(np.zeros(3), CAP, WEIGHT, OMEGA)
+    assert reach_x == pytest.approx(2 * OMEGA * CAP / WEIGHT)
+    dt = 1e-6
+    swing = np.linspace(-CAP, CAP, 1001)  # -L_max to +L_max in 1 ms
+    xi = _lipm_cp(fraction * reach_x, swing, dt)
+    assert bool(xi[-1] <= 0.0) is caught  # back on the ZMP's side of the edge, the ZMP catches it
+
+
+def test_no_cam_within_the_budget_brings_back_a_cp_past_the_reach():
+    reach_x, _ = cam_reach_m(np.zeros(3), CAP, WEIGHT, OMEGA)
+    rng = np.random.default_rng(0)
+    dt, n = 1e-4, 30000  # 3 s
+    for _ in range(20):  # random CAM within the budget: piecewise linear through random knots
+        knots = rng.uniform(-CAP, CAP, 31)
+        cam = np.interp(np.arange(n) * dt, np.linspace(0.0, n * dt, 31), knots)
+        xi = _lipm_cp(1.02 * reach_x, cam, dt)
+        assert xi.min() > 0.0 and xi[-1] > 1.0  # it never comes back, and diverges
+
+
+def test_the_cam_reach_is_per_axis_and_grows_with_a_cam_above_the_budget():
+    reach = cam_reach_m(np.array([0.0, 30.0, 0.0]), CAP, WEIGHT, OMEGA)
+    # The CP's x moves with the CAM about y (30 N m s now, above the budget), its y about x.
+    assert reach == pytest.approx([2 * OMEGA * 30.0 / WEIGHT, 2 * OMEGA * CAP / WEIGHT])
 
 
 def _state(cp=(0.0, 0.0), slid_m=0.0) -> ModelState:
@@ -55,6 +74,7 @@ def _state(cp=(0.0, 0.0), slid_m=0.0) -> ModelState:
     shift = np.array([slid_m, 0.0, 0.0])
     return ModelState(
         t_s=0.0,
+        cam_in_world_nms=np.zeros(3),
         cp_in_world_m=np.array(cp, dtype=float) + shift[:2],
         com_in_world_m=np.array([0.0, 0.0, 0.7]) + shift,
         base_pos_in_world_m=np.array([0.0, 0.0, 0.9]) + shift,
@@ -62,17 +82,22 @@ def _state(cp=(0.0, 0.0), slid_m=0.0) -> ModelState:
     )
 
 
-CFG = VerdictConfig(check_every_s=0.01, settled_window_s=0.1, unpushed_m=0.02)
+CFG = VerdictConfig(
+    check_every_s=0.01, unpushed_window_s=0.1, unpushed_m=0.02, past_recovery_margin_m=0.3
+)
 
 
-def _judge(limit_m=0.3) -> Judge:
-    return Judge(CFG, dt_s=0.005, push_end_tick=10, feet_reach_m=0.2, recovery_limit_m=limit_m)
+def _judge() -> Judge:
+    """Feet 0.2 m in reach, no CAM budget: the recovery limit is the 0.3 m margin."""
+    return Judge(
+        CFG, 0.005, 10, feet_reach_m=0.2, cam_cap_nms=0.0, weight_n=WEIGHT, omega_rad_s=OMEGA
+    )
 
 
 def test_a_cp_past_the_recovery_limit_is_an_early_fall_and_stays_one():
-    judge = _judge(limit_m=0.3)
+    judge = _judge()
     assert judge.every_ticks == 2
-    assert judge.check(0, _state(cp=(-0.49, 0.0))) is None  # 0.29 m outside
+    assert judge.check(0, _state(cp=(-0.49, -0.59))) is None  # 0.29 m outside on x and on y
     verdict = judge.check(2, _state(cp=(-0.51, 0.0)))
     assert verdict == Verdict(Outcome.FELL, 0.01, "past_recovery")
     assert judge.check(4, _state()) is verdict  # the first verdict stands

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+import yaml
 
 from camctl.errors import OutputError
 from camctl.sweep.trial_log import value_column
@@ -42,21 +43,47 @@ class AuditSummary:
     simulated_early_s: float
 
 
-def read_audited(folders: list[Path]) -> pd.DataFrame:
-    """The trials of sweep folders, with a ``sweep`` column naming each folder.
+def audited_key(folder: Path) -> str:
+    """The key a sweep folder searched, from its config.yaml.
 
     Raises:
-        OutputError: A folder without a trials.csv, or one from a version without verdicts.
+        OutputError: No readable config.yaml, or one of a sweep whose trials stopped at their
+            early verdicts (``sweep.early_stop`` true): they agree by construction.
+    """
+    path = folder / "config.yaml"
+    try:
+        cfg = yaml.safe_load(path.read_text().split("\n# axes\n")[0])
+    except (OSError, UnicodeDecodeError, yaml.YAMLError) as exc:
+        raise OutputError(f"{path}: cannot be read as a sweep's config.yaml ({exc})") from exc
+    sweep = cfg.get("sweep") if isinstance(cfg, dict) else None
+    if not isinstance(sweep, dict):
+        raise OutputError(f"{path}: not a sweep's config.yaml (no sweep)")
+    if sweep.get("early_stop", True) is not False:
+        raise OutputError(
+            f"{folder}: its trials stopped at their early verdicts; audit a sweep run with "
+            "sweep.early_stop=false"
+        )
+    return str(sweep.get("key", "push.force_n"))
+
+
+def read_audited(folders: list[Path]) -> pd.DataFrame:
+    """The trials of audit sweep folders: ``sweep`` (the folder), ``key`` and ``value``.
+
+    Raises:
+        OutputError: A folder that is not an audit sweep's (``audited_key``), without a
+            trials.csv, or from a version without verdicts.
     """
     frames = []
     for folder in folders:
         path = folder / "trials.csv"
         if not path.is_file():
             raise OutputError(f"{folder}: no trials.csv; not a sweep folder")
+        key = audited_key(folder)
         frame = pd.read_csv(path, keep_default_na=False, na_values=[""])
         if "early_outcome" not in frame.columns:
             raise OutputError(f"{path}: no early verdicts recorded (made before them)")
-        frames.append(frame.assign(sweep=str(folder)))
+        frame = frame.rename(columns={value_column(key): "value"})
+        frames.append(frame.assign(sweep=str(folder), key=key))
     return pd.concat(frames, ignore_index=True)
 
 
@@ -88,7 +115,7 @@ def disagreements(trials: pd.DataFrame) -> pd.DataFrame:
     return trials[(early != "") & (early != trials["outcome"])]
 
 
-def audit_markdown(summary: AuditSummary, folders: list[Path], key: str) -> str:
+def audit_markdown(summary: AuditSummary, folders: list[Path], keys: list[str]) -> str:
     """audit.md: the counts, the cost saved, and the folders audited."""
     s = summary
     saved = 1.0 - s.simulated_early_s / s.simulated_s if s.simulated_s > 0 else float("nan")
@@ -110,17 +137,22 @@ def audit_markdown(summary: AuditSummary, folders: list[Path], key: str) -> str:
         f"Simulated after the push: {s.simulated_s:.0f} s run to the end, "
         f"{s.simulated_early_s:.0f} s ended at the early verdicts ({100 * saved:.0f} % less).",
         "",
-        f"Searched: {key}. Folders: " + ", ".join(f"`{f}`" for f in folders) + ".",
+        f"Searched: {', '.join(keys)}. Folders: " + ", ".join(f"`{f}`" for f in folders) + ".",
     ]
     return "\n".join(lines) + "\n"
 
 
-def write_audit(folders: list[Path], out: Path, key: str = "push.force_n") -> AuditSummary:
-    """Write audit.md and disagreements.csv (empty but for its header if none) into ``out``."""
+def write_audit(folders: list[Path], out: Path) -> AuditSummary:
+    """Write audit.md and disagreements.csv (empty but for its header if none) into ``out``.
+
+    Raises:
+        OutputError: A folder that is not an audit sweep's (``read_audited``).
+    """
     trials = read_audited(folders)
     summary = summarize(trials)
     out.mkdir(parents=True, exist_ok=True)
-    (out / "audit.md").write_text(audit_markdown(summary, folders, key))
-    columns = ["sweep", "cell", value_column(key), "outcome", "early_outcome", "early_time_s"]
+    keys = list(dict.fromkeys(trials["key"]))
+    (out / "audit.md").write_text(audit_markdown(summary, folders, keys))
+    columns = ["sweep", "cell", "key", "value", "outcome", "early_outcome", "early_time_s"]
     disagreements(trials)[columns].to_csv(out / "disagreements.csv", index=False)
     return summary

@@ -214,6 +214,22 @@ def _sweep_overrides(overrides: Sequence[str], sw: SweepConfig) -> list[str]:
     return [*overrides, f"sim.verdict.stop={sw.early_stop}"]
 
 
+def logged_outcomes(log: TrialLog, cell: str, key: str, values: list[float]) -> list[bool]:
+    """Whether each of a cell's logged trials survived.
+
+    Raises:
+        StudyError: A trial is ``undecided``: it ended before its state fell or settled.
+    """
+    outcomes = [log.outcome(cell, v) for v in values]
+    for value, outcome in zip(values, outcomes, strict=True):
+        if outcome is Outcome.UNDECIDED:
+            raise StudyError(
+                f"{cell}, {key}={value:g}: undecided, the trial ended before the robot fell or "
+                "settled; lengthen sim.duration_s"
+            )
+    return [outcome is Outcome.SURVIVED for outcome in outcomes]
+
+
 class _Sweep:
     """Every cell's search at once on shared workers: the trials in flight and what each returns.
 
@@ -287,27 +303,12 @@ class _Sweep:
             job = self.pool.submit(run_value, run.overrides, self.key, value, run.start, run.walk)
             self.in_flight[job] = (run, value)
 
-    def _outcomes(self, run: CellRun, values: list[float]) -> list[bool]:
-        """Whether each of the cell's values survived, as logged.
-
-        Raises:
-            StudyError: A trial is ``undecided``: it ended before its state fell or settled.
-        """
-        outcomes = [self.log.outcome(run.cell.name, v) for v in values]
-        for value, outcome in zip(values, outcomes, strict=True):
-            if outcome is Outcome.UNDECIDED:
-                raise StudyError(
-                    f"{run.cell.name}, {self.key}={value:g}: undecided, the trial ended before "
-                    "the robot fell or settled; lengthen sim.duration_s"
-                )
-        return [outcome is Outcome.SURVIVED for outcome in outcomes]
-
     def _await_walk(self, run: CellRun, todo: list[float]) -> None:
         """Queue the cell's trials until its walk group's walk is simulated (started once)."""
         group = run.group
         assert group is not None
         run.queued = todo
-        group.waiting.append(run)
+        group.waiting_runs.append(run)
         if not group.submitted:
             group.submitted = True
             job = self.pool.submit(
@@ -318,11 +319,11 @@ class _Sweep:
     def _walked(self, group: WalkGroup, returned: Any) -> None:
         """Take in a walk group's walk: start the trials its cells queued."""
         group.starts, group.walk = returned
-        for run in group.waiting:
+        for run in group.waiting_runs:
             run.start, run.walk = group.starts[run.onset_tick], group.walk
             self._submit(run, run.queued)
             run.queued = []
-        group.waiting = []
+        group.waiting_runs = []
 
     def _advance(self, run: CellRun) -> None:
         """Ask the cell's search for rounds until one needs trials that are not in the log.
@@ -340,12 +341,13 @@ class _Sweep:
                 if group is not None and group.starts is None:
                     self._await_walk(run, todo)
                 else:
-                    if group is not None:
-                        run.start = group.starts[run.onset_tick] if group.starts else None
-                        run.walk = group.walk
+                    if group is not None and group.starts is not None:
+                        run.start, run.walk = group.starts[run.onset_tick], group.walk
                     self._submit(run, todo)
                 return
-            run.opened_search.tell(values, self._outcomes(run, values))
+            run.opened_search.tell(
+                values, logged_outcomes(self.log, run.cell.name, self.key, values)
+            )
         self.cells_done += 1
         self.queue.closed(run)
         self._notify("cell")
@@ -367,7 +369,7 @@ class _Sweep:
         self._notify("trial")
         run.waiting.discard(value)
         if not run.waiting:
-            search.tell(run.round, self._outcomes(run, run.round))
+            search.tell(run.round, logged_outcomes(self.log, run.cell.name, self.key, run.round))
             self._advance(run)
 
 

@@ -20,8 +20,9 @@ import math
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 
-Outcome = Callable[[float], bool]
-MapFn = Callable[[Outcome, list[float]], Iterable[bool]]
+SurvivesFn = Callable[[float], bool]
+"""value -> whether the trial of that value survived."""
+MapFn = Callable[[SurvivesFn, list[float]], Iterable[bool]]
 
 
 @dataclass(slots=True)
@@ -116,7 +117,7 @@ class ThresholdSearch:
         self._phase = _Phase.BRACKET
         self.result = SearchResult(max_survived=lo_bound, min_fallen=hi_bound)
         self._step = max(guess_step, resolution)
-        self._gallop: float | None = None  # the next galloping probe
+        self._gallop = math.nan  # the next galloping probe
         if guess is not None:
             first = self._on_grid(guess)
             if lo_bound < first < hi_bound:
@@ -133,7 +134,7 @@ class ThresholdSearch:
 
     def next_round(self) -> list[float]:
         """Forces to evaluate next, all at once; empty once the search is done."""
-        if self._phase is _Phase.GALLOP and self._gallop is not None:
+        if self._phase is _Phase.GALLOP:  # one probe a round, whatever ``probes`` asks
             return [self._gallop]
         if self._phase is _Phase.BRACKET and self.hi - self.lo > self.resolution:
             values = _probes(self.lo, self.hi, self.probes, self.resolution, self.split)
@@ -186,7 +187,7 @@ class ThresholdSearch:
         nxt = self._on_grid(value + self._step if ok else value - self._step)
         self._step *= 2.0
         if outcomes == {True, False} or not self.lo < nxt < self.hi:
-            self._phase, self._gallop = _Phase.BRACKET, None
+            self._phase, self._gallop = _Phase.BRACKET, math.nan
         else:
             self._gallop = nxt
 
@@ -196,7 +197,7 @@ class ThresholdSearch:
 
 
 def find_threshold(
-    outcome: Outcome,
+    outcome: SurvivesFn,
     lo_bound: float,
     hi_bound: float,
     resolution: float = 1.0,

@@ -29,7 +29,7 @@ class WalkGroup:
         starts: Once simulated: onset tick -> the pickled trial at that tick.
         walk: Once simulated: the recorded walk.
         submitted: Whether its simulation was handed to the workers.
-        waiting: Cells (owners) waiting for it, with what they wait for.
+        waiting_runs: The cells' runs waiting for it.
     """
 
     overrides: tuple[str, ...]
@@ -39,7 +39,7 @@ class WalkGroup:
     starts: dict[int, bytes] | None = None
     walk: UnpushedWalk | None = None
     submitted: bool = False
-    waiting: list[Any] = field(default_factory=list)
+    waiting_runs: list[Any] = field(default_factory=list)
 
     @property
     def simulated_s(self) -> float:

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import numpy as np
+
 from camctl.sim.sensors import ModelState
 from camctl.verdict.outcome import Outcome, Verdict
 from camctl.verdict.params import VerdictConfig
-from camctl.verdict.reach import outside_feet_m
+from camctl.verdict.reach import cam_reach_m, outside_feet_m
 from camctl.verdict.unpushed import UnpushedWalk, WalkState
 
 
@@ -17,8 +19,9 @@ class Judge:
         dt_s: The tick (s).
         push_end_tick: First tick after the push; the unpushed walk is compared from there.
         feet_reach_m: Farthest a sole's edge is from its origin (m).
-        recovery_limit_m: CP distance outside the feet's reach past which no recovery is
-            possible (m): the CAM's reach plus ``past_recovery_margin_m``.
+        cam_cap_nms: The CAM budget (N m s).
+        weight_n: The robot's weight (N).
+        omega_rad_s: The LIPM's natural frequency (rad/s).
 
     Attributes:
         every_ticks: Ticks between two checks (``check`` is called on their multiples).
@@ -33,14 +36,18 @@ class Judge:
         dt_s: float,
         push_end_tick: int,
         feet_reach_m: float,
-        recovery_limit_m: float,
+        cam_cap_nms: float,
+        weight_n: float,
+        omega_rad_s: float,
     ) -> None:
         self.cfg = cfg
         self.dt_s = dt_s
         self.every_ticks = max(1, round(cfg.check_every_s / dt_s))
         self.push_end_tick = push_end_tick
         self.feet_reach_m = feet_reach_m
-        self.recovery_limit_m = recovery_limit_m
+        self.cam_cap_nms = cam_cap_nms
+        self.weight_n = weight_n
+        self.omega_rad_s = omega_rad_s
         self.unpushed: UnpushedWalk | None = None
         self.recording: UnpushedWalk | None = None
         self.early: Verdict | None = None
@@ -62,9 +69,15 @@ class Judge:
         return self.early
 
     def _past_recovery(self, tick: int, state: ModelState) -> Verdict | None:
-        """A fall, if the CP is past the recovery limit outside the feet."""
+        """A fall, if the CP is past recovery on either axis.
+
+        Past recovery: farther outside the feet than the CAM can bring it back
+        (``cam_reach_m``) plus ``past_recovery_margin_m``.
+        """
         soles = state.sole_pos_in_world_m[:, :2]
-        if outside_feet_m(state.cp_in_world_m, soles, self.feet_reach_m) > self.recovery_limit_m:
+        outside = outside_feet_m(state.cp_in_world_m, soles, self.feet_reach_m)
+        cam = cam_reach_m(state.cam_in_world_nms, self.cam_cap_nms, self.weight_n, self.omega_rad_s)
+        if np.any(outside > cam + self.cfg.past_recovery_margin_m):
             return Verdict(Outcome.FELL, tick * self.dt_s, "past_recovery")
         return None
 
@@ -81,6 +94,6 @@ class Judge:
             return None
         if self._on_walk_since is None:
             self._on_walk_since = tick
-        if (tick - self._on_walk_since) * self.dt_s < cfg.settled_window_s:
+        if (tick - self._on_walk_since) * self.dt_s < cfg.unpushed_window_s:
             return None
         return Verdict(Outcome.SURVIVED, tick * self.dt_s, "unpushed_walk")

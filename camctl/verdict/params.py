@@ -20,10 +20,12 @@ class VerdictConfig:
         past_recovery_margin_m: Early fall: the capture point is farther than this outside
             the feet's reach, on top of the farthest the CAM budget
             (``balance.cmp.cam_cap_nms``) can move the CMP out, for good (m).
-        settled_window_s: Early survival: how long every tolerance below must hold (s); at
-            the end of a trial, how long the CP error must have stayed settled.
+        settled_window_s: At the end of a trial, how long its CP error must have stayed
+            settled (s).
         settled_cp_error_m: At a trial's end, a |xi - xi_ref| (the walking plan's CP) below
             this over the last window is settled; above it the trial is ``undecided`` (m).
+        unpushed_window_s: Early survival: how long every ``unpushed_*`` tolerance must hold
+            after the push (s).
         unpushed_m: Early survival: CP, CoM, pelvis (from the feet's midpoint) and the feet's
             separation each within this of the unpushed walk at the same time (m, largest
             coordinate error; ``WalkState``).
@@ -38,6 +40,7 @@ class VerdictConfig:
     past_recovery_margin_m: float = field(default=0.1, metadata=allowed(ge=0.0, le=10.0))
     settled_window_s: float = field(default=1.1, metadata=allowed(gt=0.0, le=60.0))
     settled_cp_error_m: float = field(default=0.05, metadata=allowed(gt=0.0, le=1.0))
+    unpushed_window_s: float = field(default=1.1, metadata=allowed(gt=0.0, le=60.0))
     unpushed_m: float = field(default=0.02, metadata=allowed(gt=0.0, le=1.0))
     unpushed_m_s: float = field(default=0.05, metadata=allowed(gt=0.0, le=10.0))
     unpushed_nms: float = field(default=2.0, metadata=allowed(gt=0.0, le=100.0))

@@ -7,12 +7,12 @@ import math
 import numpy as np
 
 
-def outside_feet_m(cp_xy_m: np.ndarray, soles_xy_m: np.ndarray, reach_m: float) -> float:
-    """How far the capture point is outside the box that holds both feet (m); 0 inside.
+def outside_feet_m(cp_xy_m: np.ndarray, soles_xy_m: np.ndarray, reach_m: float) -> np.ndarray:
+    """How far the capture point is outside the box that holds both feet, per axis (x, y; m).
 
     The box is the world-axis bounding box of both sole origins grown by ``reach_m`` on every
     side: it holds both soles at any yaw, so the support polygon of either foot, of both, and
-    of any step in place.
+    of any step in place. Each axis's distance is 0 inside the box's extent on that axis.
 
     Args:
         cp_xy_m: Capture point (x, y), world frame.
@@ -21,22 +21,34 @@ def outside_feet_m(cp_xy_m: np.ndarray, soles_xy_m: np.ndarray, reach_m: float) 
     """
     low = soles_xy_m.min(axis=0) - reach_m
     high = soles_xy_m.max(axis=0) + reach_m
-    out = np.maximum(np.maximum(low - cp_xy_m, cp_xy_m - high), 0.0)
-    return math.hypot(float(out[0]), float(out[1]))
+    return np.maximum(np.maximum(low - cp_xy_m, cp_xy_m - high), 0.0)
 
 
 def cam_reach_m(
-    cam_cap_nms: float, mass_kg: float, omega_rad_s: float, gravity_mps2: float
-) -> float:
-    """How far outside the ZMP's region a CAM within ``cam_cap_nms`` can still catch the CP (m).
+    cam_xy_nms: np.ndarray,
+    cam_cap_nms: float,
+    weight_n: float,
+    omega_rad_s: float,
+) -> np.ndarray:
+    """How far outside the ZMP's region the CAM can still catch the CP, per axis (x, y; m).
 
-    With the CMP ``p = z - dL/dt / (m g)`` (z the ZMP), the CP ``xi' = omega (xi - p)`` stays
-    bounded only if ``xi(0) = omega * integral(exp(-omega s) p(s) ds)``. Integrating the CAM
-    term by parts, its share is ``omega / (m g) * (L(0) - omega * integral(exp(-omega s) L(s)
-    ds))``, at most ``2 omega L_max / (m g)`` in size when ``|L| <= L_max``: a CP farther than
-    that outside the ZMP's region diverges whatever the ZMP and the CAM do.
+    With the CMP ``p = z -+ dL/dt / (m g)`` (z the ZMP; the CP's x moves with the CAM about y,
+    its y with the CAM about x) the CP ``xi' = omega (xi - p)`` stays bounded only if
+    ``xi(0) = omega * integral(exp(-omega s) p(s) ds)``. Integrating the CAM term by parts, its
+    share is ``omega / (m g) * (L(0) - omega * integral(exp(-omega s) L(s) ds))``, at most
+    ``2 omega L_max / (m g)`` in size while ``|L| <= L_max``. ``L_max`` is the budget, or the
+    CAM the robot has now if that is more: a CP farther outside than this on an axis diverges
+    whatever the ZMP and a CAM within ``L_max`` do.
+
+    Args:
+        cam_xy_nms: The centroidal angular momentum now (x, y), world frame (N m s).
+        cam_cap_nms: The CAM budget (N m s).
+        weight_n: The robot's weight m g (N).
+        omega_rad_s: The LIPM's natural frequency (rad/s).
     """
-    return 2.0 * omega_rad_s * cam_cap_nms / (mass_kg * gravity_mps2)
+    about_y, about_x = abs(float(cam_xy_nms[1])), abs(float(cam_xy_nms[0]))
+    l_max = np.maximum(cam_cap_nms, np.array([about_y, about_x]))
+    return 2.0 * omega_rad_s * l_max / weight_n
 
 
 def sole_reach_m(toe_m: float, heel_m: float, half_width_m: float) -> float:

@@ -13,7 +13,8 @@ verdict:                 # outcome: survived, fell, or undecided (neither fell n
   past_recovery_margin_m: 0.1    # early fall: CP this far outside the feet, beyond the CAM budget's reach
   settled_window_s: 1.1          # one step
   settled_cp_error_m: 0.05       # a settled end: |xi - xi_ref| below this over the last window
-  unpushed_m: 0.02               # early survival: back within these of the unpushed walk for the window
+  unpushed_window_s: 1.1         # early survival: back within these of the unpushed walk for 1.1 s
+  unpushed_m: 0.02
   unpushed_m_s: 0.05
   unpushed_nms: 2.0
   unpushed_horizon_s: 5.0        # the unpushed walk is simulated this long after the push (survivals settle within 4.5 s)
