@@ -60,4 +60,4 @@ def test_a_trial_that_ends_before_the_robot_falls_or_settles_is_undecided():
     # The example: zmp_only past its Table I threshold (343 N), cut at 9 s, used to
     # count as survived with its CP still 0.9 m off.
     m = run_trial(load_config(["controller=zmp_only", "push.force_n=350", "sim.duration_s=9"]))
-    assert m.metrics.base.outcome != "survived" and not m.metrics.base.survived
+    assert m.metrics.base.outcome == "undecided" and not m.metrics.base.survived
