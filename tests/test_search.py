@@ -137,3 +137,37 @@ def test_the_bounds_are_checked_only_when_the_bracket_reaches_them():
     low = ThresholdSearch(0.0, 600.0, 1.0, probes=3)
     _rounds(low, lambda f: False)
     assert math.isnan(low.result.max_survived) and low.result.min_fallen == 0.0
+
+
+def _gallop(threshold: float, guess: float, probes: int, step: float = 4.0):
+    """Rounds and trials of a search galloping from ``guess`` to ``threshold`` (monotone)."""
+    search = ThresholdSearch(0.0, 1000.0, 1.0, probes, 0.7, True, (5.0, 10.0), guess, step)
+    rounds = []
+    while values := search.next_round():
+        rounds.append(values)
+        search.tell(values, [v <= threshold for v in values])
+    return search.result, rounds
+
+
+@pytest.mark.parametrize("probes", [1, 2, 3])
+@pytest.mark.parametrize("guess", [300.0, 357.0, 358.0, 360.0, 420.0, 980.0, 12.0])
+def test_galloping_from_any_guess_finds_the_threshold_and_its_neighbourhood(guess, probes):
+    result, rounds = _gallop(357.0, guess, probes)
+    assert (result.max_survived, result.min_fallen) == (357.0, 358.0) and result.monotone
+    tried = [v for r in rounds for v in r]
+    assert len(tried) == len(set(tried))  # no value twice
+    assert {347.0, 352.0, 363.0, 368.0} <= set(tried)  # the neighbourhood, as without a guess
+    assert all(len(r) <= max(probes, 4) for r in rounds)
+
+
+def test_a_good_guess_costs_fewer_trials_than_the_bounds_and_more_probes_fewer_rounds():
+    search = ThresholdSearch(0.0, 1000.0, 1.0, 1, 0.7, True, (5.0, 10.0))
+    blind_trials = 0
+    while values := search.next_round():
+        search.tell(values, [v <= 357.0 for v in values])
+        blind_trials += len(values)
+    _, one = _gallop(357.0, 350.0, 1)
+    _, three = _gallop(357.0, 350.0, 3)
+    assert sum(map(len, one)) < blind_trials
+    assert len(three) < len(one)
+    assert three[0] == [346.0, 350.0, 354.0]  # the guess and a step either side

@@ -88,8 +88,10 @@ class ThresholdSearch:
             for each d.
         guess: Where the threshold is expected (the neighbouring cells'), or None. With one,
             the search gallops from it: it probes the guess, then steps away from it, the step
-            doubling, in the direction the last outcome points, until a survived and a fallen
-            value bracket the threshold; it then brackets as without.
+            doubling, in the direction the outcomes point, until a survived and a fallen
+            value bracket the threshold; it then brackets as without. With ``probes`` above
+            one, a round probes that many gallop points at once (the first round around the
+            guess, later ones the next points along the direction).
         guess_step: The first step away from the guess (the key's unit).
     """
 
@@ -116,8 +118,9 @@ class ThresholdSearch:
         self._check_bounds = check_bounds
         self._phase = _Phase.BRACKET
         self.result = SearchResult(max_survived=lo_bound, min_fallen=hi_bound)
-        self._step = max(guess_step, resolution)
-        self._gallop = math.nan  # the next galloping probe
+        self._step = max(guess_step, resolution)  # the step after the next gallop point
+        self._gallop = math.nan  # the next gallop point
+        self._direction = 0  # +1 up, -1 down once the outcomes point one way
         if guess is not None:
             first = self._on_grid(guess)
             if lo_bound < first < hi_bound:
@@ -134,8 +137,8 @@ class ThresholdSearch:
 
     def next_round(self) -> list[float]:
         """Forces to evaluate next, all at once; empty once the search is done."""
-        if self._phase is _Phase.GALLOP:  # one probe a round, whatever ``probes`` asks
-            return [self._gallop]
+        if self._phase is _Phase.GALLOP:
+            return self._gallop_points()
         if self._phase is _Phase.BRACKET and self.hi - self.lo > self.resolution:
             values = _probes(self.lo, self.hi, self.probes, self.resolution, self.split)
             if values:
@@ -168,7 +171,7 @@ class ThresholdSearch:
                     self.lo = max(self.lo, value)
             self.hi = min([self.hi, *(f for f, ok in pairs if not ok and f > self.lo)])
             if self._phase is _Phase.GALLOP:
-                self._gallop_on(pairs)
+                self._gallop_on(values)
         elif self._phase is _Phase.BOUNDS:
             for value, ok in pairs:
                 if value == self.lo_bound and not ok:  # the lower bound falls: below the bracket
@@ -176,20 +179,48 @@ class ThresholdSearch:
                 elif value == self.hi_bound and ok:  # the upper bound survives: above the bracket
                     self._answer(self.hi_bound, math.nan)
 
-    def _gallop_on(self, pairs: Sequence[tuple[float, bool]]) -> None:
-        """The next galloping probe, a doubled step on in the direction of the last outcome.
+    def _gallop_points(self) -> list[float]:
+        """This round's gallop points inside the bracket, ``probes`` of them at most.
+
+        The first round: the guess g, then g + s, g - s, g + 2 s, ... (s the first step).
+        Later rounds: the next point and on along the direction, the step doubling:
+        g, g + s, g + 3 s, g + 7 s, ... (g the next point, s its step).
+        """
+        g, s = self._gallop, self._step
+        if self._direction == 0:
+            offsets = [
+                0,
+                *((i // 2 + 1) * (1 if i % 2 == 0 else -1) for i in range(self.probes - 1)),
+            ]
+        else:
+            offsets = [self._direction * (2**j - 1) for j in range(self.probes)]
+        points = {self._on_grid(g + o * s) for o in offsets}
+        return sorted(p for p in points if self.lo < p < self.hi) or [g]
+
+    def _gallop_on(self, values: Sequence[float]) -> None:
+        """The next gallop point after a round whose outcomes all point one way.
 
         Galloping ends (bracketing starts) once a survived and a fallen value are both known,
-        or the next step would reach the bracket's end.
+        or the next point would reach the bracket's end.
         """
-        outcomes = {ok for _, ok in self.result.trials}
-        value, ok = pairs[-1]
-        nxt = self._on_grid(value + self._step if ok else value - self._step)
-        self._step *= 2.0
-        if outcomes == {True, False} or not self.lo < nxt < self.hi:
+        tried = self.result.trials
+        if {ok for _, ok in tried} == {True, False}:
             self._phase, self._gallop = _Phase.BRACKET, math.nan
+            return
+        d = 1 if tried[-1][1] else -1
+        g, s = self._gallop, self._step
+        if self._direction == 0:  # the round around the guess: on from its farthest point
+            ahead = [v for v in values if (v - g) * d > 0]
+            farthest = max(ahead, key=lambda v: abs(v - g)) if ahead else g
+            nxt, step = farthest + d * s * 2 ** len(ahead), s * 2 ** (len(ahead) + 1)
         else:
-            self._gallop = nxt
+            n = len(values)
+            nxt, step = g + d * s * (2**n - 1), s * 2**n
+        self._direction, nxt = d, self._on_grid(nxt)
+        if self.lo < nxt < self.hi:
+            self._gallop, self._step = nxt, step
+        else:
+            self._phase, self._gallop = _Phase.BRACKET, math.nan
 
     def _answer(self, max_survived: float, min_fallen: float) -> None:
         self.result.max_survived, self.result.min_fallen = max_survived, min_fallen
