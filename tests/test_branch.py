@@ -70,3 +70,23 @@ def test_a_trial_from_a_shared_unpushed_walk_equals_the_cells_own_trial_from_zer
         scratch = run_trial(cfg).metrics.pick(KEPT_METRICS)
         kept = [k for k in KEPT_METRICS if k != "wall_time_s"]
         assert [branched[k] for k in kept] == pytest.approx([scratch[k] for k in kept], nan_ok=True)
+
+
+def test_a_worker_unpickles_each_checkpoint_once_and_never_advances_it(monkeypatch):
+    import pickle
+
+    from camctl.sweep import work
+
+    base = Trial(load_config([*SCENARIO, "push.force_n=0"])).run(until_tick=40)
+    start = pickle.dumps(base)
+    loads, unpickle = [], pickle.loads
+    monkeypatch.setattr(work.pickle, "loads", lambda b: loads.append(1) or unpickle(b))
+    monkeypatch.setattr(work, "_checkpoints", work.OrderedDict())
+    first = work.checkpoint_of(start)
+    assert work.checkpoint_of(start) is first and len(loads) == 1
+    first.branch(load_config([*SCENARIO, "push.force_n=100"])).run(until_tick=60)
+    assert work.checkpoint_of(start).tick == 40  # the branch ran, not the checkpoint
+    for i in range(work.CHECKPOINTS_KEPT):  # others push it out, oldest first
+        work.checkpoint_of(pickle.dumps(base.branch(load_config([*SCENARIO, f"push.force_n={i}"]))))
+    work.checkpoint_of(start)
+    assert len(loads) == 2 + work.CHECKPOINTS_KEPT

@@ -7,7 +7,9 @@ with ``none`` every cell opens at once, bracketing from the bounds alone.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterator, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 from camctl.config import CamctlConfig
@@ -19,11 +21,32 @@ from camctl.sweep.walks import WalkGroup, push_ticks, walk_groups
 from camctl.verdict.unpushed import UnpushedWalk
 
 
+@dataclass(frozen=True, slots=True)
+class Cell:
+    """One point of the grid.
+
+    Attributes:
+        values: Axis key -> value, in axis order.
+    """
+
+    values: tuple[tuple[str, Any], ...]
+
+    @property
+    def overrides(self) -> tuple[str, ...]:
+        """The cell as Hydra overrides."""
+        return tuple(f"{k}={v}" for k, v in self.values)
+
+    @property
+    def name(self) -> str:
+        """The cell's id in trials.csv."""
+        return ",".join(self.overrides)
+
+
 class CellRun:
     """One cell's search in progress: its round, its checkpoint, its trials in flight.
 
     Args:
-        cell: The cell (``runner.Cell``: ``values``, ``name``).
+        cell: The cell.
         overrides: Its overrides (the base's, then the cell's).
         group: Its walk group when the sweep branches (None: every trial from t = 0).
         onset_tick: Its push onset (tick).
@@ -34,7 +57,7 @@ class CellRun:
     """
 
     def __init__(
-        self, cell: Any, overrides: tuple[str, ...], group: WalkGroup | None, onset_tick: int
+        self, cell: Cell, overrides: tuple[str, ...], group: WalkGroup | None, onset_tick: int
     ) -> None:
         self.cell = cell
         self.overrides = overrides
@@ -58,7 +81,7 @@ class CellRun:
 
 
 def cell_runs(
-    overrides: Sequence[str], sw: SweepConfig, cells: list[tuple[Any, CamctlConfig]]
+    overrides: Sequence[str], sw: SweepConfig, cells: list[tuple[Cell, CamctlConfig]]
 ) -> list[CellRun]:
     """One run per cell, in grid order, in walk groups when the sweep branches."""
     full = [((*overrides, *cell.overrides), cfg) for cell, cfg in cells]
@@ -132,7 +155,7 @@ class CellQueue:
         """A cell's search is done: its threshold is known to the cells opened after it."""
         self.open -= 1
         threshold = run.opened_search.result.max_survived
-        if threshold == threshold and threshold > 0.0:  # not NaN
+        if math.isfinite(threshold) and threshold > 0.0:
             self.known[run.cell.values] = threshold
 
     def _guess(self, run: CellRun) -> float | None:

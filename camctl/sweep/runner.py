@@ -24,34 +24,13 @@ from camctl.config import CamctlConfig, load_config, to_yaml, with_value
 from camctl.errors import ConfigError, OutputError, StudyError
 from camctl.run_folder import check_output
 from camctl.schema import SweepConfig
-from camctl.sweep.cells import CellQueue, CellRun, cell_runs, next_round, probes_per_round
+from camctl.sweep.cells import Cell, CellQueue, CellRun, cell_runs, next_round, probes_per_round
 from camctl.sweep.executors import Executor, make_executor, signals_held
 from camctl.sweep.search import SearchResult
 from camctl.sweep.trial_log import TrialLog
 from camctl.sweep.walks import WalkGroup
 from camctl.sweep.work import run_value, unpushed_walk
 from camctl.verdict.outcome import Outcome
-
-
-@dataclass(frozen=True, slots=True)
-class Cell:
-    """One point of the grid.
-
-    Attributes:
-        values: Axis key -> value, in axis order.
-    """
-
-    values: tuple[tuple[str, Any], ...]
-
-    @property
-    def overrides(self) -> tuple[str, ...]:
-        """The cell as Hydra overrides."""
-        return tuple(f"{k}={v}" for k, v in self.values)
-
-    @property
-    def name(self) -> str:
-        """The cell's id in trials.csv."""
-        return ",".join(self.overrides)
 
 
 @dataclass(frozen=True, slots=True)

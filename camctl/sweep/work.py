@@ -3,13 +3,36 @@
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import pickle
+from collections import OrderedDict
 
 from camctl.config import CamctlConfig, load_config, with_value
 from camctl.metrics import Metric
 from camctl.sweep.trial_log import KEPT_METRICS
 from camctl.trial import Trial
 from camctl.verdict.unpushed import UnpushedWalk
+
+CHECKPOINTS_KEPT = 4
+"""Checkpoints a worker process keeps unpickled (the cells it is working on)."""
+_checkpoints: OrderedDict[bytes, Trial] = OrderedDict()  # digest -> the unpickled checkpoint
+
+
+def checkpoint_of(start: bytes) -> Trial:
+    """The trial a pickled checkpoint holds, unpickled once per worker process.
+
+    Unpickling a checkpoint (its robot, MuJoCo and Pinocchio models) costs about five times
+    what ``Trial.branch`` copying it does, and a cell's trials all branch from the same one.
+    The kept trial is never advanced: only its branches are.
+    """
+    digest = hashlib.blake2b(start, digest_size=16).digest()
+    trial = _checkpoints.get(digest)
+    if trial is None:
+        trial = _checkpoints[digest] = pickle.loads(start)
+        while len(_checkpoints) > CHECKPOINTS_KEPT:
+            _checkpoints.popitem(last=False)
+    _checkpoints.move_to_end(digest)
+    return trial
 
 
 def _pickled(trial: Trial) -> bytes:
@@ -72,6 +95,6 @@ def run_value(
         UnknownMetricError: A kept metric that a group the trial has did not give.
     """
     cfg = with_value(load_config(list(overrides)), key, value)
-    trial = pickle.loads(start).branch(cfg) if start is not None else Trial(cfg)
+    trial = checkpoint_of(start).branch(cfg) if start is not None else Trial(cfg)
     trial.judge.unpushed = walk
     return trial.run().result().metrics.pick(KEPT_METRICS)
