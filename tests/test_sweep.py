@@ -148,7 +148,7 @@ def test_a_killed_sweep_resumes_without_repeating_a_trial(reference, tmp_path, s
     while time.monotonic() < deadline:
         if trials.is_file() and len(trials.read_text().splitlines()) > 1:  # a trial is done
             break
-        time.sleep(0.2)
+        time.sleep(0.02)  # the whole quick sweep lasts seconds: signal it right after a trial
     os.killpg(process.pid, sig) if sig == signal.SIGKILL else process.send_signal(sig)
     code = process.wait(timeout=60)
     assert code == {signal.SIGINT: 130, signal.SIGTERM: 143, signal.SIGKILL: -9}[sig]
@@ -164,7 +164,7 @@ def test_a_killed_sweep_resumes_without_repeating_a_trial(reference, tmp_path, s
     # A round whose probes were all in flight at the kill is not on record, so the resumed
     # search may split it for another number of open cells: the same table, other trial counts.
     again = pd.read_csv(tmp_path / "table.csv")
-    pd.testing.assert_frame_equal(again.drop(columns="trials"), table.drop(columns="trials"))
+    pd.testing.assert_frame_equal(again.drop(columns=COST), table.drop(columns=COST))
     meta = json.loads((tmp_path / "meta.json").read_text())
     assert meta["status"] == "finished" and meta["resumed"]
     assert [run["status"] for run in meta["earlier_runs"]] == ["interrupted"]
