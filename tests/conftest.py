@@ -1,4 +1,5 @@
 import os
+import signal
 
 import mujoco
 import numpy as np
@@ -65,3 +66,13 @@ def is_alive(pid: int) -> bool:
     except (FileNotFoundError, ProcessLookupError):
         return False
     return "Z" not in state.split()[1]
+
+
+def ctrl_c_default() -> None:
+    """``preexec_fn`` of a process whose Ctrl-C a test sends: SIGINT back to its default.
+
+    A shell that starts a job in the background without job control (``cmd &`` in a script)
+    starts it with SIGINT ignored, and every process inherits that: Python then keeps SIGINT
+    ignored, and such a test would time its Ctrl-C on a process that cannot see it.
+    """
+    signal.signal(signal.SIGINT, signal.SIG_DFL)

@@ -13,7 +13,7 @@ import time
 
 import pandas as pd
 import pytest
-from conftest import child_pids, is_alive
+from conftest import child_pids, ctrl_c_default, is_alive
 
 from camctl.config import load_config, with_value
 from camctl.errors import ConfigError
@@ -141,7 +141,11 @@ def test_a_killed_sweep_resumes_without_repeating_a_trial(reference, tmp_path, s
     table, _ = reference
     command = _quick_sweep_command(tmp_path)
     process = subprocess.Popen(
-        command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
+        command,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+        preexec_fn=ctrl_c_default,
     )
     trials = tmp_path / "trials.csv"
     deadline = time.monotonic() + 120

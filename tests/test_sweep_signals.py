@@ -14,7 +14,7 @@ import time
 from pathlib import Path
 
 import pytest
-from conftest import child_pids, is_alive
+from conftest import child_pids, ctrl_c_default, is_alive
 from typer.testing import CliRunner
 
 from camctl.cli import app
@@ -123,6 +123,7 @@ def test_a_stopped_sweep_ends_its_trials_in_flight_and_keeps_the_finished(tmp_pa
         stderr=subprocess.PIPE,
         text=True,
         start_new_session=True,
+        preexec_fn=ctrl_c_default,
     )
     try:
         _stop_and_check(process, tmp_path / "trials.csv", sig, code)
