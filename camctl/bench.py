@@ -95,12 +95,12 @@ def physics_replay_s(trial: Trial, torques_nm: np.ndarray) -> tuple[float, bool]
     """
     model, robot = trial.robot.mj_model, trial.robot
     data = initial_data(trial.cfg, robot)
-    push, xfrc = trial.push, data.xfrc_applied
+    push = trial.push
     with frozen_heap():  # as in the trial loop
         start = time.perf_counter()
         for tick, tau in enumerate(torques_nm):
             data.ctrl[:] = tau
-            push.apply(xfrc, tick)
+            push.apply(model, data, tick)
             mujoco.mj_step(model, data)
         elapsed = time.perf_counter() - start
     return elapsed, bool(np.array_equal(data.qpos, trial.data.qpos))

@@ -2,8 +2,13 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 import pandas as pd
+
+if TYPE_CHECKING:
+    import mujoco
 
 
 class TimeSeriesLog:
@@ -37,15 +42,20 @@ class TimeSeriesLog:
         self.n_rows += 1
         return row
 
-    def snapshot(self, tick: int, t_s: float, qpos: np.ndarray) -> None:
-        """Keep qpos with its time (s) if this is a snapshot tick."""
+    def snapshot(self, tick: int, t_s: float, data: mujoco.MjData) -> None:
+        """Keep qpos and the mocap positions with the time (s) if this is a snapshot tick."""
         if tick in self.snapshot_ticks:
-            self.snapshots.append(np.concatenate([[t_s], qpos]))
+            self.snapshots.append(np.concatenate([[t_s], data.qpos, data.mocap_pos.ravel()]))
 
     def timeseries(self) -> pd.DataFrame:
         """The rows so far."""
         return pd.DataFrame(self.rows[: self.n_rows], columns=list(self.columns))
 
-    def snapshot_frame(self, nq: int) -> pd.DataFrame:
-        """The snapshots so far: time_s and the nq values of qpos."""
-        return pd.DataFrame(self.snapshots, columns=["t_s", *(f"qpos_{i}" for i in range(nq))])
+    def snapshot_frame(self, nq: int, nmocap: int = 0) -> pd.DataFrame:
+        """The snapshots so far: t_s, the nq values of qpos, each mocap body's position (m).
+
+        A scene's mocap bodies (a pendulum's pivot) come as ``mocap_<i>_x``, ``_y``, ``_z``.
+        """
+        mocap = [f"mocap_{i}_{axis}" for i in range(nmocap) for axis in "xyz"]
+        qpos = [f"qpos_{i}" for i in range(nq)]
+        return pd.DataFrame(self.snapshots, columns=["t_s", *qpos, *mocap])

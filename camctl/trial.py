@@ -36,7 +36,7 @@ from camctl.metrics import (
     soft_limit_times,
     walking_metrics,
 )
-from camctl.push import Push
+from camctl.push.resolve import AnyPush, push_of, scene_of
 from camctl.robot.joints import CAM_JOINTS
 from camctl.robot.model import Robot, load_robot
 from camctl.sim.fall import FallDetector, route_mujoco_warnings
@@ -85,7 +85,8 @@ class TrialResult:
             controller's own.
         metrics: Its metrics; ``metrics.columns()`` is metrics.csv's row.
         fall_reason: Why the trial ended early, or "" if it did not.
-        snapshots: Full MuJoCo qpos at ``sim.snapshot_times_s`` reached (time_s, qpos...).
+        snapshots: Full MuJoCo qpos at ``sim.snapshot_times_s`` reached (time_s, qpos...,
+            and a scene's mocap positions: a pendulum's pivot).
         stage_s: Wall time of each stage of the loop over the whole trial: ``state`` (sensors,
             the Pinocchio pass, fall check), ``controller``, ``pd`` (joint PD, push, logging),
             ``physics`` (mj_step).
@@ -135,8 +136,13 @@ def check_against_model(cfg: CamctlConfig, robot: Robot) -> None:
     _push(cfg, robot)
 
 
-def _push(cfg: CamctlConfig, robot: Robot) -> Push:
-    """The configured push, resolved against the model."""
+def _push(cfg: CamctlConfig, robot: Robot) -> AnyPush:
+    """The configured push, resolved against the model.
+
+    Raises:
+        ConfigError: A body the model does not have or that is not the robot's, or a bob
+            that would have to be released before the trial starts.
+    """
     p = cfg.push
     body = mujoco.mj_name2id(robot.mj_model, mujoco.mjtObj.mjOBJ_BODY, p.body)
     if body < 0:
@@ -145,7 +151,15 @@ def _push(cfg: CamctlConfig, robot: Robot) -> Push:
         raise ConfigError(
             "push.body", f"'{p.body}' does not move with the robot; a push on it never acts"
         )
-    return Push.from_config(p, cfg.walking, cfg.sim.dt_s, body)
+    initial = initial_data(cfg, robot) if p.is_pendulum else None
+    push = push_of(p, cfg.walking, robot.mj_model, body, cfg.sim.dt_s, initial)
+    if push.first_tick < 0 and p.acts:
+        raise ConfigError(
+            "push.pendulum.drop_height_m",
+            f"the bob swings {(push.start_tick - push.first_tick) * cfg.sim.dt_s:g} s to the "
+            f"robot, but the push's onset is {push.start_s:g} s into the trial",
+        )
+    return push
 
 
 def initial_data(cfg: CamctlConfig, robot: Robot) -> mujoco.MjData:
@@ -206,7 +220,7 @@ class Trial:
     ) -> None:
         self.cfg = cfg
         route_mujoco_warnings()
-        self.robot = robot = load_robot(cfg.robot)
+        self.robot = robot = load_robot(cfg.robot, scene_of(cfg.push, cfg.sim.dt_s))
         self.data = data = initial_data(cfg, robot)
         q_init = data.qpos[robot.joints.mj_qpos].copy()
 
@@ -289,8 +303,8 @@ class Trial:
             command = controller.update(state)
             t2 = clock()
             data.ctrl[:] = self.pd.torques(command, state)
-            push_n = self.push.apply(data.xfrc_applied, tick)
-            log.snapshot(tick, tick * dt, data.qpos)
+            push_n = self.push.apply(model, data, tick)
+            log.snapshot(tick, tick * dt, data)
             row = log.row_for(tick)
             if row is not None:
                 BASE_LOG.write(LoggedTick(tick * dt, state, push_n), row)
@@ -317,7 +331,7 @@ class Trial:
             timeseries=timeseries,
             metrics=metrics,
             fall_reason=metrics.fall_reason,
-            snapshots=self.log.snapshot_frame(self.robot.mj_model.nq),
+            snapshots=self.log.snapshot_frame(self.robot.mj_model.nq, self.robot.mj_model.nmocap),
             stage_s=dict(self.stage_s),
             ticks=self.tick,
         )
@@ -344,20 +358,26 @@ def _stops_before_control(trial: Trial, tick: int, state: ModelState, end: int) 
     return trial.done or tick == end
 
 
-def _branch_push(cfg: CamctlConfig, branch: CamctlConfig, robot: Robot, tick: int) -> Push:
+def _branch_push(cfg: CamctlConfig, branch: CamctlConfig, robot: Robot, tick: int) -> AnyPush:
     """The push of a branch of a trial of ``cfg`` at ``tick``.
 
     Raises:
-        ConfigError: ``branch`` differs from ``cfg`` outside ``push``, or its push starts
-            before ``tick``.
+        ConfigError: ``branch`` differs from ``cfg`` outside ``push``, or in the scene its
+            push needs (a pendulum's rig), or its push starts before ``tick``.
     """
     if dataclasses.replace(branch, push=cfg.push) != cfg:
         raise ConfigError("push", "a branch may change the push and nothing else")
+    old, new = cfg.push, branch.push
+    if (old.is_pendulum, old.pendulum.rig) != (new.is_pendulum, new.pendulum.rig):
+        raise ConfigError(
+            "push.pendulum",
+            "a branch may not change the scene: the profile pendulum, the bob, rod or contact",
+        )
     push = _push(branch, robot)
-    if push.start_tick < tick:
+    if push.first_tick < tick:
         raise ConfigError(
             "push.start_s",
-            f"the push starts at tick {push.start_tick}, before the branch point "
+            f"the push starts at tick {push.first_tick}, before the branch point "
             f"(tick {tick}); cannot branch",
         )
     return push
@@ -417,7 +437,7 @@ def _outcome(trial: Trial, ts: pd.DataFrame) -> tuple[Outcome, float, str]:
     return outcome, trial.fall_time_s, trial.fall.reason if fell else ""
 
 
-def _judge(cfg: CamctlConfig, robot: Robot, push: Push, omega_rad_s: float) -> Judge:
+def _judge(cfg: CamctlConfig, robot: Robot, push: AnyPush, omega_rad_s: float) -> Judge:
     """The early verdicts of ``sim.verdict`` for a trial of ``cfg`` with ``push``.
 
     The feet's reach is the configured sole's (``balance.cmp``), grown with a foot scale above
@@ -429,7 +449,7 @@ def _judge(cfg: CamctlConfig, robot: Robot, push: Push, omega_rad_s: float) -> J
     feet_m *= max(1.0, cfg.robot.foot_scale)
     weight_n = robot.mass_kg * GRAVITY_MPS2
     return Judge(
-        cfg.sim.verdict, cfg.sim.dt_s, push.end_tick, feet_m, cmp.cam_cap_nms, weight_n, omega_rad_s
+        cfg.sim.verdict, cfg.sim.dt_s, push, feet_m, cmp.cam_cap_nms, weight_n, omega_rad_s
     )
 
 

@@ -38,6 +38,11 @@ CAM_TRIAL_COLUMNS = (
     "qp_solve_us_mean,qp_solve_us_p99,fall_reason"
 ).split(",")
 """metrics.csv's header of a CAM controller's run, as camctl has written it."""
+PENDULUM_COLUMNS = (
+    "pendulum_release_s,pendulum_nominal_ns,pendulum_received_ratio,pendulum_impact_speed_m_s,"
+    "pendulum_contact_start_s,pendulum_contact_s,pendulum_strikes"
+).split(",")
+"""The columns a pendulum push adds, after ``push_impulse_ns``."""
 
 
 def _numbers(n: int, start: float = 1.0) -> list[float]:
@@ -76,7 +81,9 @@ def _cam() -> TrialMetrics:
 
 def test_a_cam_trial_has_every_column_of_metrics_csv_in_its_order():
     assert list(_cam().columns()) == CAM_TRIAL_COLUMNS
-    assert list(TrialMetrics.column_names()) == CAM_TRIAL_COLUMNS
+    after_push = CAM_TRIAL_COLUMNS.index("push_impulse_ns") + 1
+    every = [*CAM_TRIAL_COLUMNS[:after_push], *PENDULUM_COLUMNS, *CAM_TRIAL_COLUMNS[after_push:]]
+    assert list(TrialMetrics.column_names()) == every
     assert _cam().columns()["soft_limit_time_L_Elbow_s"] == 42.0  # the fifth joint
     assert _cam()["qp_solve_us_p99"] == 90.0
 

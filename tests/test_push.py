@@ -1,6 +1,7 @@
 """Pushes: profiles scaled by peak or impulse, directions by vector or azimuth, onsets by phase."""
 
 import math
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -82,8 +83,9 @@ def test_a_push_given_by_peak_has_its_profiles_impulse(profile, impulse_over_pea
 
 def test_apply_writes_the_force_inside_the_window_and_clears_it_after():
     push = _push(["push.profile=ramp", "push.start_s=0.01", "push.duration_s=0.002"])
-    xfrc = np.full((3, 6), 7.0)
-    applied = [push.apply(xfrc, tick)[0] for tick in range(18, 26)]
+    data = SimpleNamespace(xfrc_applied=np.full((3, 6), 7.0))
+    xfrc = data.xfrc_applied
+    applied = [push.apply(None, data, tick)[0] for tick in range(18, 26)]
     assert applied == pytest.approx([0, 0, -43.75, -131.25, -218.75, -306.25, 0, 0])
     assert np.array_equal(xfrc[1], [0.0, 0.0, 0.0, 7.0, 7.0, 7.0])  # the torque is left alone
     assert np.array_equal(xfrc[0], [7.0] * 6)

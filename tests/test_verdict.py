@@ -1,6 +1,7 @@
 """The verdicts: past recovery against the LIPM with CAM, the unpushed walk, the trial's end."""
 
 import math
+from types import SimpleNamespace
 
 import numpy as np
 import pandas as pd
@@ -90,7 +91,13 @@ CFG = VerdictConfig(
 def _judge() -> Judge:
     """Feet 0.2 m in reach, no CAM budget: the recovery limit is the 0.3 m margin."""
     return Judge(
-        CFG, 0.005, 10, feet_reach_m=0.2, cam_cap_nms=0.0, weight_n=WEIGHT, omega_rad_s=OMEGA
+        CFG,
+        0.005,
+        SimpleNamespace(end_tick=10),
+        feet_reach_m=0.2,
+        cam_cap_nms=0.0,
+        weight_n=WEIGHT,
+        omega_rad_s=OMEGA,
     )
 
 

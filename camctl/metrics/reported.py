@@ -12,18 +12,46 @@ from camctl.metrics.record import MetricRecord
 
 
 @dataclass(frozen=True, slots=True)
-class PushMetrics(MetricRecord):
-    """The push as resolved (``Push.metrics``).
+class PendulumMetrics(MetricRecord):
+    """A pendulum push as it went (``PendulumPush.metrics``).
 
     Attributes:
-        push_start_s: Onset (s, trial time).
+        pendulum_release_s: When the bob was released (s, trial time).
+        pendulum_nominal_ns: The bob's momentum at its lowest point, m sqrt(2 g h) (N s): the
+            paper's "impact assuming the weight stops".
+        pendulum_received_ratio: The impulse the robot received over the nominal one (1).
+        pendulum_impact_speed_m_s: The bob's speed in the step before its first contact (m/s).
+        pendulum_contact_start_s: The first step with a bob-robot contact (s), NaN if none.
+        pendulum_contact_s: From the first to the last step with contact (s), NaN if none.
+        pendulum_strikes: Separate contacts (1: one strike; more when the bob is not caught).
+    """
+
+    pendulum_release_s: float
+    pendulum_nominal_ns: float
+    pendulum_received_ratio: float
+    pendulum_impact_speed_m_s: float
+    pendulum_contact_start_s: float
+    pendulum_contact_s: float
+    pendulum_strikes: float
+
+
+@dataclass(frozen=True, slots=True)
+class PushMetrics(MetricRecord):
+    """The push as resolved (``Push.metrics``), or as received (``PendulumPush.metrics``).
+
+    Attributes:
+        push_start_s: Onset (s, trial time); a pendulum's: when its bob is to reach its
+            lowest point.
         push_peak_n: Largest force magnitude of any tick (N).
-        push_impulse_ns: Magnitude of the applied impulse (N s).
+        push_impulse_ns: Magnitude of the impulse the robot received (N s): the applied one,
+            or the sum of the bob's contact forces over the ticks.
+        pendulum: A pendulum push's own metrics; None for a force pulse.
     """
 
     push_start_s: float
     push_peak_n: float
     push_impulse_ns: float
+    pendulum: PendulumMetrics | None = None
 
 
 @dataclass(frozen=True, slots=True)

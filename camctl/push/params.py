@@ -9,14 +9,18 @@ records what it resolved to (``push_start_s``, ``push_impulse_ns``, ``push_peak_
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from camctl.errors import ConfigError
+from camctl.push.pendulum_params import PendulumConfig, check_pendulum
 from camctl.push.registry import PROFILES
 from camctl.validation import allowed
 from camctl.walking.plan import WalkingParams
+
+PENDULUM = "pendulum"
+"""The ``push.profile`` whose force is the contact of a swung bob (``push.pendulum``)."""
 
 _AXES_OF_QUARTERS = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (-1.0, 0.0, 0.0), (0.0, -1.0, 0.0))
 
@@ -29,7 +33,9 @@ class PushConfig:
         force_n: Peak force (N); the magnitude unless ``impulse_ns`` is set.
         impulse_ns: Impulse (N s), the time integral of the force over the push; when set it
             gives the magnitude (the peak follows from the profile) and ``force_n`` is unused.
-        profile: Shape over the duration, a name of ``PROFILES`` (``rect``: the paper's).
+        profile: Shape over the duration, a name of ``PROFILES`` (``rect``: the paper's), or
+            ``pendulum``: a bob swung into the robot (``pendulum``), whose contact sets the
+            force; ``force_n``, ``impulse_ns`` and ``duration_s`` are then unused.
         direction: Direction [x, y, z] in world axes, normalised; unused when ``azimuth_deg``
             is set.
         azimuth_deg: Horizontal direction (deg) from +x (forward) towards +y (left): 0
@@ -42,14 +48,16 @@ class PushConfig:
             step's lift-off; [0, ssp / step_s) is its single support, the rest the double
             support into the next step.
         duration_s: Duration (s), a whole number of ticks.
-        body: MuJoCo body the force acts at (its centre of mass).
+        body: MuJoCo body the force acts at (its centre of mass); a pendulum strikes the
+            robot's surface in front of it.
+        pendulum: The rig of ``profile=pendulum``.
     """
 
     force_n: float = field(
         default=350.0, metadata=allowed(ge=0.0, le=1e5, hint="set the sign with push.direction")
     )
     impulse_ns: float | None = field(default=None, metadata=allowed(ge=0.0, le=1e4))
-    profile: str = field(default="rect", metadata=allowed(choices=tuple(PROFILES)))
+    profile: str = field(default="rect", metadata=allowed(choices=(*PROFILES, PENDULUM)))
     direction: list[float] = field(
         default_factory=lambda: [-1.0, 0.0, 0.0], metadata=allowed(length=3)
     )
@@ -59,11 +67,25 @@ class PushConfig:
     phase: float = field(default=0.0, metadata=allowed(ge=0.0, lt=1.0))
     duration_s: float = field(default=0.1, metadata=allowed(ge=0.0, le=10.0))
     body: str = "base_link"
+    pendulum: PendulumConfig = field(default_factory=PendulumConfig)
+
+    @property
+    def is_pendulum(self) -> bool:
+        """Whether the force comes from the pendulum rig (``profile=pendulum``)."""
+        return self.profile == PENDULUM
 
     @property
     def acts(self) -> bool:
-        """Whether the configured magnitude is non-zero."""
+        """Whether the configured magnitude (a pendulum's drop height) is non-zero."""
+        if self.is_pendulum:
+            return self.pendulum.drop_height_m > 0.0
         return (self.force_n if self.impulse_ns is None else self.impulse_ns) > 0.0
+
+    def without_magnitude(self) -> PushConfig:
+        """The same push with no magnitude: what it is without it (a pendulum stays parked)."""
+        if self.is_pendulum:
+            return replace(self, pendulum=replace(self.pendulum, drop_height_m=0.0))
+        return replace(self, force_n=0.0, impulse_ns=None)
 
 
 def horizontal_unit_vector(azimuth_deg: float) -> np.ndarray:
@@ -99,6 +121,12 @@ PAPERS_ONSET_S = 7.5
 """Onset of the paper's pushes (s)."""
 
 
+def _is_backward(push: PushConfig) -> bool:
+    """Whether a push points along -x, the paper's direction, by vector or azimuth."""
+    by_vector = push.azimuth_deg is None and list(push.direction) == [-1.0, 0.0, 0.0]
+    return by_vector or push.azimuth_deg == 180.0
+
+
 def is_papers_push(push: PushConfig, onset: float) -> bool:
     """Whether a push is the paper's: 0.1 s, rectangular, by force, along -x at the pelvis.
 
@@ -106,16 +134,30 @@ def is_papers_push(push: PushConfig, onset: float) -> bool:
         push: The push.
         onset: Its onset as resolved (s); the paper's is 7.5 s.
     """
-    backward = (
-        push.azimuth_deg is None and list(push.direction) == [-1.0, 0.0, 0.0]
-    ) or push.azimuth_deg == 180.0
     return (
-        backward
+        _is_backward(push)
         and push.profile == "rect"
         and push.impulse_ns is None
         and push.duration_s == 0.1
         and push.body == "base_link"
         and abs(onset - PAPERS_ONSET_S) < 1e-9
+    )
+
+
+PAPERS_PENDULUM = {"mass_kg": 10.2, "drop_height_m": 0.33}
+"""The paper's walking experiment (Section V-C): its weight (kg) and drop height (m)."""
+
+
+def is_papers_pendulum(push: PushConfig, walking: WalkingParams) -> bool:
+    """Whether a push is the paper's pendulum: 10.2 kg from 0.33 m, backward, 4th single support."""
+    p = push.pendulum
+    return (
+        push.is_pendulum
+        and _is_backward(push)
+        and (p.mass_kg, p.drop_height_m) == tuple(PAPERS_PENDULUM.values())
+        and push.body == "base_link"
+        and push.step == 4
+        and push.phase * walking.step_s < walking.ssp_s
     )
 
 
@@ -135,8 +177,33 @@ def check_push(push: PushConfig, dt_s: float, duration_s: float, walking: Walkin
         raise ConfigError(
             "push.step", f"must be a step of the plan, 1 to {walking.n_steps}, got {push.step}"
         )
-    if not push.acts:
-        return
+    if push.is_pendulum:
+        _check_pendulum_push(push)
+    elif push.acts:
+        _check_pulse(push, dt_s)
+    if push.acts:
+        start_s = onset_s(push, walking)
+        if start_s >= duration_s:
+            key = "push.start_s" if push.step is None else "push.phase"
+            raise ConfigError(
+                key,
+                f"the push starts at {start_s:g} s, after the trial ends "
+                f"(sim.duration_s={duration_s})",
+            )
+
+
+def _check_pendulum_push(push: PushConfig) -> None:
+    """A rig the bob can fall from, swung horizontally."""
+    check_pendulum(push.pendulum)
+    direction = direction_in_world(push)
+    if math.hypot(direction[0], direction[1]) < 1e-9:
+        raise ConfigError(
+            "push.direction", "a pendulum swings horizontally: give it an x or y part"
+        )
+
+
+def _check_pulse(push: PushConfig, dt_s: float) -> None:
+    """A force pulse that lasts a whole number of ticks, at least one."""
     magnitude = "push.force_n" if push.impulse_ns is None else "push.impulse_ns"
     if push.duration_s <= 0.0:
         raise ConfigError(
@@ -148,11 +215,4 @@ def check_push(push: PushConfig, dt_s: float, duration_s: float, walking: Walkin
             "push.duration_s",
             f"must be a whole number of ticks of sim.dt_s={dt_s} (at least one), "
             f"got {push.duration_s}",
-        )
-    start_s = onset_s(push, walking)
-    if start_s >= duration_s:
-        key = "push.start_s" if push.step is None else "push.phase"
-        raise ConfigError(
-            key,
-            f"the push starts at {start_s:g} s, after the trial ends (sim.duration_s={duration_s})",
         )

@@ -8,12 +8,16 @@ given by impulse is scaled so that the applied impulse (the sum of force x dt) i
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from camctl.push.params import PushConfig, direction_in_world, onset_s
 from camctl.push.registry import PROFILES
 from camctl.walking.plan import WalkingParams
+
+if TYPE_CHECKING:
+    import mujoco
 
 _NO_FORCE_N = np.zeros(3)
 _NO_FORCE_N.flags.writeable = False
@@ -50,6 +54,11 @@ class Push:
         return cls(force, round(onset_s(push, walking) / dt_s), dt_s, body)
 
     @property
+    def first_tick(self) -> int:
+        """The first tick the push changes the simulation: its start."""
+        return self.start_tick
+
+    @property
     def end_tick(self) -> int:
         """First tick after the push."""
         return self.start_tick + len(self.force_per_tick_in_world_n)
@@ -79,8 +88,8 @@ class Push:
             "push_impulse_ns": float(np.linalg.norm(self.impulse_in_world_ns)),
         }
 
-    def apply(self, xfrc_applied: np.ndarray, tick: int) -> np.ndarray:
-        """Write the push into MuJoCo's ``xfrc_applied`` for this tick.
+    def apply(self, model: mujoco.MjModel, data: mujoco.MjData, tick: int) -> np.ndarray:
+        """Write the push into MuJoCo's ``xfrc_applied`` for this tick (``model`` is unused).
 
         Returns:
             The force applied at this tick in world axes (N), read-only, for logging.
@@ -91,5 +100,5 @@ class Push:
             if 0 <= k < len(self.force_per_tick_in_world_n)
             else _NO_FORCE_N
         )
-        xfrc_applied[self.body, 0:3] = force
+        data.xfrc_applied[self.body, 0:3] = force
         return force

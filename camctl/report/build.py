@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from collections import defaultdict
+from functools import partial
 from pathlib import Path
 
 import pandas as pd
@@ -20,6 +21,7 @@ from camctl.report.atlas import (
 from camctl.report.factors import factor_figure, factor_markdown, factor_table
 from camctl.report.figures import ablation_figure, cam_and_cp_figure, save, table_figure
 from camctl.report.folders import PushScenario, Run, find_folders
+from camctl.report.pendulum import pendulum_section
 
 PAPER_FIG = {
     350.0: {"hqp_cam": (-9.4, 0.12), "qp_cam": (-7.3, 0.58)},
@@ -265,8 +267,13 @@ def build_report(folders: list[Path], out: Path) -> list[Path]:
     for scenario in sorted(
         by_push, key=lambda s: (s.paper_force_n is None, -(s.paper_force_n or 0), s.title)
     ):
-        md += _paper_section(by_push[scenario], out, scenario, written)
-        md += _ablation_section(by_push[scenario], out, scenario, written)
+        group = by_push[scenario]
+        if scenario.pendulum:
+            strip = partial(_snapshot_section, out=out, scenario=scenario, written=written)
+            md += pendulum_section(group, out, scenario, written, strip)
+            continue
+        md += _paper_section(group, out, scenario, written)
+        md += _ablation_section(group, out, scenario, written)
     md += _sweeps_sections(sweeps, out, written)
     report = out / "report.md"
     report.write_text("\n".join(md) + "\n")

@@ -5,12 +5,15 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import pandas as pd
 import yaml
 
 from camctl.errors import CamctlError
-from camctl.push.params import PushConfig, is_papers_push
+from camctl.push.params import PushConfig, is_papers_pendulum, is_papers_push
+from camctl.push.pendulum_params import PendulumConfig
+from camctl.walking.plan import WalkingParams
 
 
 class ReportError(CamctlError):
@@ -26,11 +29,15 @@ class PushScenario:
             impulse (N s), azimuth (deg) and onset (s).
         slug: The figures' file-name part ("350n" for the paper's push).
         paper_force_n: The force (N) to look the paper's numbers up by; None off its push.
+        pendulum: Whether the push is a pendulum's; ``paper_pendulum``: the paper's (its
+            walking experiment, Figs. 8-9).
     """
 
     title: str
     slug: str
     paper_force_n: float | None
+    pendulum: bool = False
+    paper_pendulum: bool = False
 
 
 @dataclass(frozen=True, slots=True)
@@ -71,8 +78,9 @@ class Run:
         """The push of the run: the paper's (by force) or another (by its resolved values)."""
         p = self.config["push"]
         azimuth = p.get("azimuth_deg")
-        known = {f.name for f in dataclasses.fields(PushConfig)}
-        push = PushConfig(**{k: v for k, v in p.items() if k in known})
+        push = known_config(PushConfig, p)
+        if push.is_pendulum:
+            return self._pendulum_scenario(push)
         if is_papers_push(push, self.push_start_s):
             return PushScenario(f"{self.force_n:.0f} N push", f"{self.force_n:.0f}n", self.force_n)
         peak = float(self.metrics.get("push_peak_n", self.force_n))
@@ -90,12 +98,35 @@ class Run:
         )
         return PushScenario(title, slug, None)
 
+    def _pendulum_scenario(self, push: PushConfig) -> PushScenario:
+        """The scenario of a pendulum push: its bob, drop, direction and onset."""
+        walking = known_config(WalkingParams, self.config.get("walking", {}))
+        b = push.pendulum
+        where = f"azimuth {push.azimuth_deg:g} deg" if push.azimuth_deg is not None else "-x"
+        title = (
+            f"pendulum of {b.mass_kg:g} kg from {b.drop_height_m:g} m, {where}, "
+            f"at {self.push_start_s:.2f} s"
+        )
+        slug = f"pendulum_{b.mass_kg:g}kg_{b.drop_height_m:g}m_{self.push_start_s:.2f}s"
+        if is_papers_pendulum(push, walking):
+            title += " (the paper's walking experiment, Figs. 8-9)"
+        return PushScenario(title, slug, None, True, is_papers_pendulum(push, walking))
+
     @property
     def push_start_s(self) -> float:
         """The push onset (s) as the trial resolved it (older runs: ``push.start_s``)."""
         if "push_start_s" in self.metrics and pd.notna(self.metrics["push_start_s"]):
             return float(self.metrics["push_start_s"])
         return float(self.config["push"]["start_s"])
+
+
+def known_config(cls: type, values: dict) -> Any:
+    """A config dataclass from a run's saved values: its known keys (older runs lack some)."""
+    known = {f.name for f in dataclasses.fields(cls)}
+    given = {k: v for k, v in values.items() if k in known}
+    if cls is PushConfig and isinstance(given.get("pendulum"), dict):
+        given["pendulum"] = known_config(PendulumConfig, given["pendulum"])
+    return cls(**given)
 
 
 def find_folders(paths: list[Path]) -> tuple[list[Run], list[Path]]:

@@ -15,21 +15,29 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from camctl.report.folders import Run
+from camctl.push.params import PushConfig
+from camctl.push.resolve import scene_of
+from camctl.report.folders import Run, known_config
 from camctl.robot.model import load_robot
 from camctl.robot.params import RobotConfig
 
 
 def render_poses(
-    run: Run, qpos_rows: np.ndarray, size: tuple[int, int] = (360, 300)
+    run: Run, poses: np.ndarray, size: tuple[int, int] = (360, 300)
 ) -> list[np.ndarray]:
-    """Images (H x W x 3) of the run's robot at each qpos, seen from its side, tracking the pelvis.
+    """Images (H x W x 3) of the run's scene at each pose, seen from its side, tracking the pelvis.
+
+    Args:
+        run: The run (its robot and push give the scene).
+        poses: One row per image: the scene's qpos, then its mocap positions (a pendulum's).
+        size: Width and height (pixels).
 
     Raises:
         RuntimeError: No OpenGL context can be made (MUJOCO_GL unset or unsupported).
     """
-    robot_cfg = run.config["robot"]
-    robot = load_robot(RobotConfig(**robot_cfg))
+    push = known_config(PushConfig, run.config["push"])
+    dt_s = float(run.config.get("sim", {}).get("dt_s", 0.0005))
+    robot = load_robot(RobotConfig(**run.config["robot"]), scene_of(push, dt_s))
     model = robot.mj_model
     data = mujoco.MjData(model)
     camera = mujoco.MjvCamera()
@@ -40,8 +48,9 @@ def render_poses(
         warnings.filterwarnings("ignore", module="glfw")
         renderer = mujoco.Renderer(model, size[0], size[1])
     with renderer:
-        for qpos in qpos_rows:
-            data.qpos[:] = qpos
+        for pose in poses:
+            data.qpos[:] = pose[: model.nq]
+            data.mocap_pos[:] = pose[model.nq :].reshape(model.nmocap, 3)
             mujoco.mj_forward(model, data)
             camera.lookat[:] = [data.qpos[0], data.qpos[1], 0.75]
             renderer.update_scene(data, camera)
@@ -60,8 +69,8 @@ def snapshot_strip(runs: Sequence[tuple[Run, pd.DataFrame]]) -> Figure:
         len(runs), len(times), figsize=(1.6 * len(times), 2.1 * len(runs)), squeeze=False
     )
     for row, (run, snaps) in enumerate(runs):
-        qpos = snaps[[c for c in snaps.columns if c.startswith("qpos_")]].to_numpy()
-        for col, image in enumerate(render_poses(run, qpos)):
+        poses = snaps[[c for c in snaps.columns if c.startswith(("qpos_", "mocap_"))]].to_numpy()
+        for col, image in enumerate(render_poses(run, poses)):
             ax = axes[row][col]
             ax.imshow(image)
             ax.set_xticks([])
@@ -75,6 +84,8 @@ def snapshot_strip(runs: Sequence[tuple[Run, pd.DataFrame]]) -> Figure:
         + (
             f" at {runs[0][0].push_start_s:g} s (the paper's Fig. 5)"
             if runs[0][0].scenario.paper_force_n
+            else " (the paper's Fig. 8)"
+            if runs[0][0].scenario.paper_pendulum
             else ""
         ),
         fontsize=10,

@@ -186,8 +186,12 @@ def _replace_inertials(
         body.fullinertia = np.full(6, np.nan)  # the principal form only
 
 
+SceneEdit = Callable[[mujoco.MjSpec], None]
+"""An addition to the MuJoCo scene beside the robot (a push rig); Pinocchio never sees it."""
+
+
 def _build_models(
-    path: Path, foot_scale: float, actuators: str, inertials: str
+    path: Path, foot_scale: float, actuators: str, inertials: str, scene: SceneEdit | None
 ) -> tuple[mujoco.MjModel, pin.Model]:
     """The compiled MuJoCo model with the load-time edits, and the Pinocchio model of its bodies.
 
@@ -196,12 +200,15 @@ def _build_models(
         foot_scale: Scale of the sole boxes (length, width and forward offset).
         actuators: Actuator set (``RobotConfig.actuators``).
         inertials: Inertial set (``RobotConfig.inertials``), applied to both models.
+        scene: What else the scene holds, added after the robot (its qpos after the robot's).
     """
     spec = mujoco.MjSpec.from_file(str(path))
     _scale_soles(spec, foot_scale)
     _apply_actuator_set(spec, path, actuators)
     pin_model = pin.buildModelFromMJCF(str(path))
     _replace_inertials(spec, pin_model, _inertial_table(path, inertials))
+    if scene is not None:
+        scene(spec)
     return spec.compile(), pin_model
 
 
@@ -280,7 +287,7 @@ def _robot(
         joints=joints,
         foot_scale=float(foot_scale),
         mass_kg=float(pin.computeTotalMass(pin_model)),
-        q_keyframe=mj_model.key_qpos[key_id].copy(),
+        q_keyframe=mj_model.key_qpos[key_id].copy(),  # a scene's additions at their qpos0
         pelvis_body=_mj_id(mj_model, mujoco.mjtObj.mjOBJ_BODY, "base_link"),
         floor_geom=geom("floor"),
         sole_geoms=_per_side(geom, "{}_Sole_Box"),
@@ -295,12 +302,13 @@ def _robot(
     )
 
 
-def load_robot(config: RobotConfig | None = None) -> Robot:
+def load_robot(config: RobotConfig | None = None, scene: SceneEdit | None = None) -> Robot:
     """Load a robot model into MuJoCo and Pinocchio.
 
     Args:
         config: ``robot.*`` (default: ``RobotConfig()``, the paper's model), checked against
             its fields' rules first.
+        scene: What the MuJoCo scene holds beside the robot (a push rig), if anything.
 
     Returns:
         The loaded robot.
@@ -312,6 +320,8 @@ def load_robot(config: RobotConfig | None = None) -> Robot:
     """
     c = RobotConfig() if config is None else config
     check_fields(c, "robot")
-    mj_model, pin_model = _build_models(model_path(c.model), c.foot_scale, c.actuators, c.inertials)
+    mj_model, pin_model = _build_models(
+        model_path(c.model), c.foot_scale, c.actuators, c.inertials, scene
+    )
     joints = build_joint_map(mj_model, pin_model)
     return _robot(mj_model, pin_model, joints, c.foot_scale, _keyframe_id(mj_model, c.keyframe))

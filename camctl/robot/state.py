@@ -20,8 +20,9 @@ class StateConverter:
 
     Args:
         joints: Joint index maps of the robot.
-        nq_mj: Size of MuJoCo ``qpos``.
-        nv_mj: Size of MuJoCo ``qvel``.
+        nq_mj: Size of the robot's MuJoCo ``qpos`` (its Pinocchio ``q``'s too); a scene's
+            additions (a push rig) come after it.
+        nv_mj: Size of the robot's MuJoCo ``qvel`` (its Pinocchio ``v``'s too).
     """
 
     def __init__(self, joints: JointMap, nq_mj: int, nv_mj: int) -> None:

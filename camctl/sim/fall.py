@@ -39,7 +39,7 @@ class FallDetector:
         pelvis_body: Body id of the pelvis.
         min_pelvis_height_m: A pelvis origin lower than this (world z) is a fall.
         max_trunk_tilt_deg: A pelvis z axis tilted more than this from vertical is a fall.
-        non_sole_contact: Whether any non-sole geom touching the floor is a fall.
+        non_sole_contact: Whether any non-sole geom of the robot touching the floor is a fall.
     """
 
     def __init__(
@@ -55,7 +55,12 @@ class FallDetector:
         allowed = {floor_geom, *sole_geoms}
         # Geom pairs whose contact is a non-sole geom on the floor (a few contacts per tick: a
         # set lookup per contact is cheaper than any array operation).
-        others = [g for g in range(model.ngeom) if g not in allowed]
+        robot = model.body_rootid[pelvis_body]  # a push rig's geoms are not the robot's
+        others = [
+            g
+            for g in range(model.ngeom)
+            if g not in allowed and model.body_rootid[model.geom_bodyid[g]] == robot
+        ]
         self._forbidden = frozenset(
             pair for g in others for pair in ((floor_geom, g), (g, floor_geom))
         )

@@ -124,7 +124,7 @@ class Sensors:
     def __init__(self, robot: Robot, initial: mujoco.MjData) -> None:
         self.robot = robot
         self._pin_data = robot.pin_model.createData()
-        self.converter = StateConverter(robot.joints, robot.mj_model.nq, robot.mj_model.nv)
+        self.converter = StateConverter(robot.joints, robot.pin_model.nq, robot.pin_model.nv)
         jm, nv = robot.joints, robot.pin_model.nv
         self._buffers = ModelState(
             q_rad=np.zeros(jm.n),

@@ -85,9 +85,11 @@ def cell_runs(
 ) -> list[CellRun]:
     """One run per cell, in grid order, in walk groups when the sweep branches."""
     full = [((*overrides, *cell.overrides), cfg) for cell, cfg in cells]
-    groups: list[WalkGroup | None] = list(walk_groups(full)) if sw.branch else [None] * len(full)
+    groups: list[WalkGroup | None] = (
+        list(walk_groups(full, sw)) if sw.branch else [None] * len(full)
+    )
     return [
-        CellRun(cell, cell_overrides, group, push_ticks(cfg)[0])
+        CellRun(cell, cell_overrides, group, push_ticks(cfg, sw)[0])
         for (cell, _), (cell_overrides, cfg), group in zip(cells, full, groups, strict=True)
     ]
 

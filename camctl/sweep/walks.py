@@ -11,8 +11,10 @@ import dataclasses
 from dataclasses import dataclass, field
 from typing import Any
 
-from camctl.config import CamctlConfig, to_yaml
-from camctl.push.params import PushConfig, onset_s
+from camctl.config import CamctlConfig, to_yaml, with_value
+from camctl.push import resolve
+from camctl.push.params import PushConfig
+from camctl.schema import SweepConfig
 from camctl.verdict.unpushed import UnpushedWalk
 
 
@@ -47,26 +49,42 @@ class WalkGroup:
         return self.end_tick * self.dt_s
 
 
-def push_ticks(cfg: CamctlConfig) -> tuple[int, int]:
-    """The push's first tick and the first tick after it, as ``Push.from_config`` places them."""
-    dt_s = cfg.sim.dt_s
-    start = round(onset_s(cfg.push, cfg.walking) / dt_s)
-    return start, start + round(cfg.push.duration_s / dt_s)
+def push_ticks(cfg: CamctlConfig, search: SweepConfig | None = None) -> tuple[int, int]:
+    """The first tick the push changes the walk (its checkpoint), and its nominal end.
+
+    With a search, over the values it may give its key: the earliest first tick and the
+    latest end of its bounds (a pendulum is released earlier the higher it is dropped).
+    """
+    if search is None:
+        return resolve.push_ticks(cfg.push, cfg.walking, cfg.sim.dt_s)
+    ticks = [push_ticks(with_value(cfg, search.key, v)) for v in (search.lo, search.hi)]
+    return min(t[0] for t in ticks), max(t[1] for t in ticks)
 
 
-def walk_groups(cells: list[tuple[tuple[str, ...], CamctlConfig]]) -> list[WalkGroup]:
+def _walk_key(cfg: CamctlConfig) -> str:
+    """What a cell's unpushed walk depends on: everything but the push, and the push's scene."""
+    push = cfg.push
+    return to_yaml(dataclasses.replace(cfg, push=PushConfig())) + repr(
+        (push.is_pendulum, push.pendulum.rig)
+    )
+
+
+def walk_groups(
+    cells: list[tuple[tuple[str, ...], CamctlConfig]], search: SweepConfig | None = None
+) -> list[WalkGroup]:
     """The walk group of each cell, in cell order (cells of one group share the object).
 
     Args:
         cells: Each cell's overrides and configuration.
+        search: The sweep's search, whose bounds may move the push (``push_ticks``).
     """
     by_walk: dict[str, list[int]] = {}
     for index, (_, cfg) in enumerate(cells):
-        by_walk.setdefault(to_yaml(dataclasses.replace(cfg, push=PushConfig())), []).append(index)
+        by_walk.setdefault(_walk_key(cfg), []).append(index)
     groups: list[WalkGroup | None] = [None] * len(cells)
     for members in by_walk.values():
         cfgs = [cells[i][1] for i in members]
-        ticks = [push_ticks(cfg) for cfg in cfgs]
+        ticks = [push_ticks(cfg, search) for cfg in cfgs]
         first = cfgs[0]
         horizon = round(first.sim.verdict.unpushed_horizon_s / first.sim.dt_s)
         last = round(first.sim.duration_s / first.sim.dt_s)

@@ -45,10 +45,8 @@ def _pickled(trial: Trial) -> bytes:
 
 
 def unpushed(cfg: CamctlConfig) -> CamctlConfig:
-    """The configuration without its push: force 0 N, no impulse (every other value kept)."""
-    return dataclasses.replace(
-        cfg, push=dataclasses.replace(cfg.push, force_n=0.0, impulse_ns=None)
-    )
+    """The configuration without its push's magnitude (``PushConfig.without_magnitude``)."""
+    return dataclasses.replace(cfg, push=cfg.push.without_magnitude())
 
 
 def unpushed_walk(

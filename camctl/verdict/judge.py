@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Protocol
+
 import numpy as np
 
 from camctl.sim.sensors import ModelState
@@ -11,13 +13,22 @@ from camctl.verdict.reach import cam_reach_m, outside_feet_m
 from camctl.verdict.unpushed import UnpushedWalk, WalkState
 
 
+class Pushing(Protocol):
+    """What the judge reads of a push: the first tick after it (it may move, a bob's catch)."""
+
+    @property
+    def end_tick(self) -> int:
+        """First tick after the push."""
+        ...
+
+
 class Judge:
     """Watch a trial for an early verdict: past recovery (fell) or back on its unpushed walk.
 
     Args:
         cfg: The verdict settings.
         dt_s: The tick (s).
-        push_end_tick: First tick after the push; the unpushed walk is compared from there.
+        push: The push; the unpushed walk is compared from its ``end_tick`` on.
         feet_reach_m: Farthest a sole's edge is from its origin (m).
         cam_cap_nms: The CAM budget (N m s).
         weight_n: The robot's weight (N).
@@ -34,7 +45,7 @@ class Judge:
         self,
         cfg: VerdictConfig,
         dt_s: float,
-        push_end_tick: int,
+        push: Pushing,
         feet_reach_m: float,
         cam_cap_nms: float,
         weight_n: float,
@@ -43,7 +54,7 @@ class Judge:
         self.cfg = cfg
         self.dt_s = dt_s
         self.every_ticks = max(1, round(cfg.check_every_s / dt_s))
-        self.push_end_tick = push_end_tick
+        self.push = push
         self.feet_reach_m = feet_reach_m
         self.cam_cap_nms = cam_cap_nms
         self.weight_n = weight_n
@@ -83,7 +94,7 @@ class Judge:
 
     def _back_on_walk(self, tick: int, state: ModelState) -> Verdict | None:
         """A survival, once the state has stayed on the unpushed walk for the window."""
-        if self.unpushed is None or tick < self.push_end_tick:
+        if self.unpushed is None or tick < self.push.end_tick:
             return None
         walk = self.unpushed.at(tick)
         cfg = self.cfg

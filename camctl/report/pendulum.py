@@ -1,0 +1,92 @@
+"""The pendulum runs' section: the Fig. 9 analog, its table beside the paper's, the Fig. 8 strip."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from pathlib import Path
+
+from camctl.report.figures import cam_and_cp_figure, save
+from camctl.report.folders import PushScenario, Run
+
+PAPER_FIG9 = {
+    "hqp_cam": ("-4.5", "0.17", "-10.1"),
+    "qp_cam": ("-4.3", "0.5", "-9.7"),
+    "zmp_only": ("-", "-", "not stabilised"),
+}
+"""The paper's walking experiment (Fig. 9): peak commanded CAM y and RMS CAM error over 0.5 s
+after the push (N m s), and how far the CP x was pushed (cm), measured on the real robot."""
+EXCURSION_WINDOW_S = 1.5
+"""After the onset, the window the CP's furthest excursion is taken over (s)."""
+ORDER = {"hqp_cam": 0, "qp_cam": 1, "zmp_only": 2}
+
+
+def _fmt(value: object, digits: int = 2) -> str:
+    return f"{value:.{digits}f}" if isinstance(value, float) and math.isfinite(value) else "-"
+
+
+def cp_excursion_cm(run: Run) -> float:
+    """The CP x's furthest move back from its value at the onset, within the window (cm)."""
+    ts, t0 = run.timeseries, run.push_start_s
+    window = ts[(ts["t_s"] >= t0) & (ts["t_s"] < t0 + EXCURSION_WINDOW_S)]
+    if not len(window):
+        return math.nan
+    return 100.0 * float(window["cp_x_m"].min() - window["cp_x_m"].iloc[0])
+
+
+def _row(run: Run, paper: bool) -> str:
+    """A run's row: what it received, its CAM and CP, beside the paper's experiment."""
+    m = run.metrics
+    outcome = "survives" if bool(m["survived"]) else f"falls at {m['fall_time_s']:.2f} s"
+    if str(m.get("outcome", "")) == "undecided":
+        outcome = "undecided"
+    received = f"{_fmt(m.get('push_impulse_ns'), 1)} ({_fmt(m.get('pendulum_received_ratio'))})"
+    theirs = " / ".join(PAPER_FIG9.get(run.controller, ("-",) * 3)) if paper else "-"
+    return (
+        f"| {run.label} | {outcome} | {received} | {_fmt(m.get('peak_cam_cmd_y_nms'))} | "
+        f"{_fmt(m.get('rms_cam_error_nms'), 3)} | {_fmt(cp_excursion_cm(run), 1)} | "
+        f"{_fmt(m.get('cp_recovery_time_s'))} | {theirs} | `{run.path}` |"
+    )
+
+
+def pendulum_section(
+    group: list[Run],
+    out: Path,
+    scenario: PushScenario,
+    written: list[Path],
+    snapshots: Callable[[list[Run]], list[str]],
+) -> list[str]:
+    """The CAM and CP figure, the table and the snapshot strip of a pendulum push's runs.
+
+    Args:
+        group: The runs of this push.
+        out: The report's folder.
+        scenario: Their push.
+        written: The files written so far, appended to.
+        snapshots: Makes the snapshot strip of some runs; its report.md lines.
+    """
+    runs = sorted((r for r in group if r.label in ORDER), key=lambda r: ORDER[r.label])
+    if not runs:
+        return []
+    name = f"cam_cp_{scenario.slug}"
+    peaks = {"hqp_cam": -4.5, "qp_cam": -4.3} if scenario.paper_pendulum else {}
+    written += save(cam_and_cp_figure(runs, peaks), out, name)
+    first = runs[0].metrics
+    return [
+        f"## {scenario.title}",
+        "",
+        f"![]({name}.png)",
+        "",
+        f"Nominal impulse m v = {_fmt(first.get('pendulum_nominal_ns'), 1)} N s; the bob is "
+        f"released at {_fmt(first.get('pendulum_release_s'))} s. CP x excursion: its furthest "
+        f"move back within {EXCURSION_WINDOW_S:g} s of the onset; CP recovery: from the onset "
+        "until the CP error is back under 1 cm.",
+        "",
+        "| controller | outcome | impulse received, N s (/ m v) | peak commanded CAM y "
+        "(N m s) | RMS CAM error, 0.5 s (N m s) | CP x excursion (cm) | CP recovery (s) | "
+        "paper (robot): peak / RMS / CP x | run folder |",
+        "|---|---|---|---|---|---|---|---|---|",
+        *(_row(r, scenario.paper_pendulum) for r in runs),
+        "",
+        *snapshots(runs),
+    ]
