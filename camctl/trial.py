@@ -123,6 +123,20 @@ def _gains(cfg: CamctlConfig, robot: Robot) -> tuple[np.ndarray, np.ndarray]:
     return kp, kd
 
 
+def load_scene(cfg: CamctlConfig) -> Robot:
+    """The robot of ``robot.*`` in the scene its push needs (a pendulum's rig).
+
+    Raises:
+        ConfigError: As ``load_robot``, or a rig the scene cannot give.
+    """
+    return load_robot(cfg.robot, scene_of(cfg.push, cfg.sim.dt_s))
+
+
+def scene_key(cfg: CamctlConfig) -> tuple[object, ...]:
+    """What ``load_scene`` builds from: scenes of equal keys are the same."""
+    return (cfg.robot, cfg.push.scene, cfg.sim.dt_s)
+
+
 def check_against_model(cfg: CamctlConfig, robot: Robot) -> None:
     """Refuse the values only the loaded model can judge, before any trial of them runs.
 
@@ -220,7 +234,7 @@ class Trial:
     ) -> None:
         self.cfg = cfg
         route_mujoco_warnings()
-        self.robot = robot = load_robot(cfg.robot, scene_of(cfg.push, cfg.sim.dt_s))
+        self.robot = robot = load_scene(cfg)
         self.data = data = initial_data(cfg, robot)
         q_init = data.qpos[robot.joints.mj_qpos].copy()
 
@@ -367,8 +381,7 @@ def _branch_push(cfg: CamctlConfig, branch: CamctlConfig, robot: Robot, tick: in
     """
     if dataclasses.replace(branch, push=cfg.push) != cfg:
         raise ConfigError("push", "a branch may change the push and nothing else")
-    old, new = cfg.push, branch.push
-    if (old.is_pendulum, old.pendulum.rig) != (new.is_pendulum, new.pendulum.rig):
+    if cfg.push.scene != branch.push.scene:
         raise ConfigError(
             "push.pendulum",
             "a branch may not change the scene: the profile pendulum, the bob, rod or contact",

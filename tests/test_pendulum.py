@@ -12,7 +12,7 @@ from camctl.config import load_config
 from camctl.errors import ConfigError
 from camctl.push.pendulum import PendulumPush
 from camctl.push.pendulum_params import PendulumConfig
-from camctl.push.pendulum_rig import BOB_BODY, rig_alone, simulate_swing
+from camctl.push.pendulum_rig import BOB_BODY, add_rig, rig_alone, simulate_swing
 from camctl.push.restitution import damping_ratio_for, measured_restitution
 from camctl.sim.sensors import GRAVITY_MPS2
 from camctl.trial import Trial
@@ -154,3 +154,26 @@ def test_a_branch_may_not_change_the_rig():
     )
     with pytest.raises(ConfigError, match=r"push\.pendulum: a branch may not change the scene"):
         parked.branch(heavier)
+
+
+@pytest.mark.parametrize("shape", ["sphere", "box"])  # the bob is geom 2, then geom 1, of the pair
+def test_the_impulse_received_is_the_struck_bodys_momentum_change(shape):
+    p = PendulumConfig()
+    spec = mujoco.MjSpec()
+    spec.option.timestep = DT_S
+    target = spec.worldbody.add_body(pos=[0.0, 0.0, 1.0])
+    target.add_joint(type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1.0, 0.0, 0.0])
+    geom_type = mujoco.mjtGeom.mjGEOM_SPHERE if shape == "sphere" else mujoco.mjtGeom.mjGEOM_BOX
+    target.add_geom(type=geom_type, size=[0.1, 0.1, 0.1], mass=50.0)
+    add_rig(spec, p, p.solref)
+    model = spec.compile()
+    data = mujoco.MjData(model)
+    body = 1  # the target, the first body after the world
+    push = PendulumPush(p, np.array([-1.0, 0, 0]), 1200, model, np.array([0.1, 0, 1.0]), body, DT_S)
+    for tick in range(1500):
+        push.apply(model, data, tick)
+        mujoco.mj_step(model, data)
+    assert push.strikes == 1 and push.end_tick < 1500
+    target_momentum_ns = 50.0 * data.qvel[0]
+    assert push.impulse_in_world_ns[0] == pytest.approx(target_momentum_ns, rel=1e-2)
+    assert target_momentum_ns < 0.0  # struck backwards

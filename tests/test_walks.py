@@ -36,3 +36,30 @@ def test_the_push_ticks_are_those_of_the_trials_push():
     cfg = load_config(["push.step=4", "push.phase=0.3", "push.duration_s=0.2"])
     push = Trial(cfg).push
     assert push_ticks(cfg) == (push.start_tick, push.end_tick)
+
+
+def test_a_pendulum_cell_branches_before_the_release_of_its_highest_drop():
+    from camctl.trial import Trial
+
+    base = ["push=pendulum_paper", "walking=paper_timing", "sweep=pendulum"]
+    cfg = load_config(base)
+    releases = {
+        h: Trial(load_config([*base, f"push.pendulum.drop_height_m={h}"])).push.first_tick
+        for h in (cfg.sweep.lo, cfg.sweep.hi)
+    }
+    assert releases[cfg.sweep.hi] < releases[cfg.sweep.lo]  # a higher drop swings longer
+    assert push_ticks(cfg, cfg.sweep)[0] == releases[cfg.sweep.hi]
+    assert push_ticks(cfg)[0] == Trial(cfg).push.first_tick  # the cell's own drop, 0.33 m
+
+
+def test_pendulums_of_different_rigs_walk_apart_and_of_different_drops_together():
+    base = ("push=pendulum_paper", "walking=paper_timing")
+    cells = [
+        _cell(*base, "push.pendulum.drop_height_m=0.2"),
+        _cell(*base, "push.pendulum.drop_height_m=0.5"),
+        _cell(*base, "push.pendulum.mass_kg=20"),
+        _cell("walking=paper_timing"),
+    ]
+    groups = walk_groups(cells)
+    assert groups[0] is groups[1]
+    assert len({id(g) for g in groups}) == 3

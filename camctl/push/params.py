@@ -75,6 +75,11 @@ class PushConfig:
         return self.profile == PENDULUM
 
     @property
+    def scene(self) -> tuple[object, ...]:
+        """What the push adds to the MuJoCo scene: pushes of equal ``scene`` share one model."""
+        return (self.is_pendulum, self.pendulum.rig) if self.is_pendulum else (False,)
+
+    @property
     def acts(self) -> bool:
         """Whether the configured magnitude (a pendulum's drop height) is non-zero."""
         if self.is_pendulum:

@@ -21,7 +21,7 @@ from camctl.report.atlas import (
 from camctl.report.factors import factor_figure, factor_markdown, factor_table
 from camctl.report.figures import ablation_figure, cam_and_cp_figure, save, table_figure
 from camctl.report.folders import PushScenario, Run, find_folders
-from camctl.report.pendulum import pendulum_section
+from camctl.report.pendulum import is_pendulum_sweep, pendulum_section, pendulum_sweep_section
 
 PAPER_FIG = {
     350.0: {"hqp_cam": (-9.4, 0.12), "qp_cam": (-7.3, 0.58)},
@@ -236,6 +236,11 @@ def _sweeps_sections(sweeps: list[Path], out: Path, written: list[Path]) -> list
     for i, group in enumerate(groups):
         md += _atlas_section(group, out, "" if i == 0 else f"_{i}", written)
     sweeps = [f for f in sweeps if f not in atlases]
+    tables = {f: pd.read_csv(f / "table.csv") for f in sweeps}
+    pendulums = [f for f in sweeps if is_pendulum_sweep(tables[f])]
+    for folder in pendulums:
+        md += pendulum_sweep_section(folder, list(tables.values()))
+    sweeps = [f for f in sweeps if f not in pendulums]
     studies = _studies(sweeps)
     for parent, rows in studies.items():
         md += _factor_section(parent, rows, out, len(studies) == 1, written)

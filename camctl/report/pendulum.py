@@ -6,8 +6,12 @@ import math
 from collections.abc import Callable
 from pathlib import Path
 
+import pandas as pd
+import yaml
+
 from camctl.report.figures import cam_and_cp_figure, save
 from camctl.report.folders import PushScenario, Run
+from camctl.sim.sensors import GRAVITY_MPS2
 
 PAPER_FIG9 = {
     "hqp_cam": ("-4.5", "0.17", "-10.1"),
@@ -90,3 +94,53 @@ def pendulum_section(
         "",
         *snapshots(runs),
     ]
+
+
+def is_pendulum_sweep(table: pd.DataFrame) -> bool:
+    """Whether a sweep's table searched a pendulum's drop height."""
+    return "max_drop_height_m" in table.columns
+
+
+def _pulse_impulses_ns(tables: list[pd.DataFrame]) -> dict[str, float]:
+    """Per controller, the impulse of its Table I threshold at the nominal foot (N s)."""
+    out: dict[str, float] = {}
+    for table in tables:
+        if {"controller", "robot.foot_scale", "max_force_n", "push_impulse_ns"} <= set(table):
+            nominal = table[table["robot.foot_scale"] == 1.0]
+            out.update(zip(nominal["controller"], nominal["push_impulse_ns"], strict=True))
+    return out
+
+
+def pendulum_sweep_section(folder: Path, table1: list[pd.DataFrame]) -> list[str]:
+    """A drop-height sweep's thresholds as drop, m v and impulse received, beside Table I's.
+
+    Args:
+        folder: The sweep folder (table.csv, config.yaml with the bob's mass).
+        table1: Other sweeps' tables: a Table I among them gives the force-pulse thresholds.
+    """
+    table = pd.read_csv(folder / "table.csv")
+    config = yaml.safe_load((folder / "config.yaml").read_text())
+    mass_kg = float(config["push"]["pendulum"]["mass_kg"])
+    pulses = _pulse_impulses_ns(table1)
+    md = [
+        f"## Pendulum thresholds `{folder}`",
+        "",
+        f"The highest drop of the {mass_kg:g} kg bob each controller survives, to the sweep's "
+        "resolution; m v = m sqrt(2 g h), the paper's nominal impact; the impulse the robot "
+        "received in that trial; Table I's 0.1 s pulse at the same threshold, as an impulse.",
+        "",
+        "| controller | max drop (m) | m v (N s) | received (N s) | received / m v | "
+        "Table I pulse (N s) | received / pulse | monotone |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for _, row in table.iterrows():
+        drop_m = float(row["max_drop_height_m"])
+        nominal = mass_kg * math.sqrt(2.0 * GRAVITY_MPS2 * drop_m)
+        received = float(row["push_impulse_ns"])
+        pulse = pulses.get(str(row.get("controller")), math.nan)
+        md.append(
+            f"| {row.get('controller', '-')} | {drop_m:.2f} | {nominal:.1f} | {received:.1f} | "
+            f"{_fmt(received / nominal)} | {_fmt(pulse, 1)} | {_fmt(received / pulse)} | "
+            f"{row['monotone']} |"
+        )
+    return [*md, ""]

@@ -135,8 +135,7 @@ def _checked_grid(
     Raises:
         ConfigError: The searched key is an axis, or a cell's configuration is not allowed.
     """
-    from camctl.robot.model import load_robot
-    from camctl.trial import check_against_model
+    from camctl.trial import check_against_model, load_scene, scene_key
 
     cells = grid(axes)
     if key in axes:
@@ -147,9 +146,9 @@ def _checked_grid(
         cfg = load_config([*overrides, *cell.overrides])
         for bound in (cfg.sweep.lo, cfg.sweep.hi):
             probe = with_value(cfg, key, bound)
-            if probe.robot not in robots:
-                robots[probe.robot] = load_robot(probe.robot)
-            check_against_model(probe, robots[probe.robot])
+            if scene_key(probe) not in robots:
+                robots[scene_key(probe)] = load_scene(probe)
+            check_against_model(probe, robots[scene_key(probe)])
         checked.append((cell, cfg))
     return checked
 

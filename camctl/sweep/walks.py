@@ -63,10 +63,7 @@ def push_ticks(cfg: CamctlConfig, search: SweepConfig | None = None) -> tuple[in
 
 def _walk_key(cfg: CamctlConfig) -> str:
     """What a cell's unpushed walk depends on: everything but the push, and the push's scene."""
-    push = cfg.push
-    return to_yaml(dataclasses.replace(cfg, push=PushConfig())) + repr(
-        (push.is_pendulum, push.pendulum.rig)
-    )
+    return to_yaml(dataclasses.replace(cfg, push=PushConfig())) + repr(cfg.push.scene)
 
 
 def walk_groups(
