@@ -37,6 +37,8 @@ class SimConfig:
         log_every: Ticks between time-series rows.
         snapshot_times_s: Times (s) at which the full MuJoCo qpos is saved (snapshots.csv),
             for the report's snapshot strip.
+        pose_fps: Frames per second of the poses saved for ``camctl render`` (poses.csv: the
+            qpos and the mocap positions, a pendulum's pivot); 0 saves none.
         fall: Fall-detection thresholds.
         verdict: When a trial's outcome is known early, and when its end is settled.
     """
@@ -49,6 +51,7 @@ class SimConfig:
     snapshot_times_s: list[float] = field(
         default_factory=lambda: [7.4, 7.7, 8.0, 8.4, 8.9, 9.6], metadata=allowed(ge=0.0)
     )
+    pose_fps: float = field(default=30.0, metadata=allowed(ge=0.0, le=200.0))
     fall: FallConfig = field(default_factory=FallConfig)
     verdict: VerdictConfig = field(default_factory=VerdictConfig)
 

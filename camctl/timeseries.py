@@ -11,8 +11,12 @@ if TYPE_CHECKING:
     import mujoco
 
 
+SNAPSHOT, POSE = 1, 2
+"""What a kept tick's pose is for: the snapshot strip, the video frames (or both)."""
+
+
 class TimeSeriesLog:
-    """One row every ``log_every`` ticks, and the full MuJoCo qpos at chosen ticks.
+    """One row every ``log_every`` ticks, and the full scene pose at chosen ticks.
 
     The log holds values only (no getters), so a trial that holds it pickles; the blocks'
     ``LogSpec`` write the rows.
@@ -21,18 +25,27 @@ class TimeSeriesLog:
         columns: The column names of a row.
         n_ticks: Ticks of the trial.
         log_every: Ticks between rows.
-        snapshot_ticks: Ticks at which the full qpos is kept.
+        snapshot_ticks: Ticks at which the pose is kept for the snapshot strip.
+        pose_ticks: Ticks at which it is kept for a video (``camctl render``).
     """
 
     def __init__(
-        self, columns: tuple[str, ...], n_ticks: int, log_every: int, snapshot_ticks: set[int]
+        self,
+        columns: tuple[str, ...],
+        n_ticks: int,
+        log_every: int,
+        snapshot_ticks: set[int],
+        pose_ticks: set[int] | None = None,
     ) -> None:
         self.columns = columns
         self.log_every = log_every
         self.rows = np.full((n_ticks // log_every + 1, len(columns)), np.nan)
         self.n_rows = 0
-        self.snapshot_ticks = snapshot_ticks
+        self.kept: dict[int, int] = dict.fromkeys(pose_ticks or (), POSE)
+        for tick in snapshot_ticks:
+            self.kept[tick] = self.kept.get(tick, 0) | SNAPSHOT
         self.snapshots: list[np.ndarray] = []
+        self.poses: list[np.ndarray] = []
 
     def row_for(self, tick: int) -> np.ndarray | None:
         """The row to fill at this tick (every ``log_every`` ticks), else None."""
@@ -43,9 +56,15 @@ class TimeSeriesLog:
         return row
 
     def snapshot(self, tick: int, t_s: float, data: mujoco.MjData) -> None:
-        """Keep qpos and the mocap positions with the time (s) if this is a snapshot tick."""
-        if tick in self.snapshot_ticks:
-            self.snapshots.append(np.concatenate([[t_s], data.qpos, data.mocap_pos.ravel()]))
+        """Keep qpos and the mocap positions with the time (s) if this tick is kept."""
+        kind = self.kept.get(tick)
+        if kind is None:
+            return
+        pose = np.concatenate([[t_s], data.qpos, data.mocap_pos.ravel()])
+        if kind & SNAPSHOT:
+            self.snapshots.append(pose)
+        if kind & POSE:
+            self.poses.append(pose)
 
     def timeseries(self) -> pd.DataFrame:
         """The rows so far."""
@@ -56,6 +75,15 @@ class TimeSeriesLog:
 
         A scene's mocap bodies (a pendulum's pivot) come as ``mocap_<i>_x``, ``_y``, ``_z``.
         """
-        mocap = [f"mocap_{i}_{axis}" for i in range(nmocap) for axis in "xyz"]
-        qpos = [f"qpos_{i}" for i in range(nq)]
-        return pd.DataFrame(self.snapshots, columns=["t_s", *qpos, *mocap])
+        return _pose_frame(self.snapshots, nq, nmocap)
+
+    def pose_frame(self, nq: int, nmocap: int = 0) -> pd.DataFrame:
+        """The video's poses so far, with the columns of ``snapshot_frame``."""
+        return _pose_frame(self.poses, nq, nmocap)
+
+
+def _pose_frame(poses: list[np.ndarray], nq: int, nmocap: int) -> pd.DataFrame:
+    """Poses as a frame: t_s, qpos_<i>, mocap_<i>_x/_y/_z."""
+    mocap = [f"mocap_{i}_{axis}" for i in range(nmocap) for axis in "xyz"]
+    qpos = [f"qpos_{i}" for i in range(nq)]
+    return pd.DataFrame(poses, columns=["t_s", *qpos, *mocap])

@@ -87,6 +87,7 @@ class TrialResult:
         fall_reason: Why the trial ended early, or "" if it did not.
         snapshots: Full MuJoCo qpos at ``sim.snapshot_times_s`` reached (time_s, qpos...,
             and a scene's mocap positions: a pendulum's pivot).
+        poses: The same at the video frames of ``sim.pose_fps``.
         stage_s: Wall time of each stage of the loop over the whole trial: ``state`` (sensors,
             the Pinocchio pass, fall check), ``controller``, ``pd`` (joint PD, push, logging),
             ``physics`` (mj_step).
@@ -97,6 +98,7 @@ class TrialResult:
     metrics: TrialMetrics
     fall_reason: str
     snapshots: pd.DataFrame
+    poses: pd.DataFrame
     stage_s: dict[str, float]
     ticks: int
 
@@ -253,7 +255,9 @@ class Trial:
 
         snapshot_ticks = {round(t / cfg.sim.dt_s) for t in cfg.sim.snapshot_times_s}
         columns = BASE_LOG.headers + self.controller.log_columns
-        self.log = TimeSeriesLog(columns, self.n_ticks, cfg.sim.log_every, snapshot_ticks)
+        self.log = TimeSeriesLog(
+            columns, self.n_ticks, cfg.sim.log_every, snapshot_ticks, _pose_ticks(cfg)
+        )
         self.tick = 0
         self.fall_time_s = math.nan
         self.stopped_by: Verdict | None = None  # the early verdict that ended the trial
@@ -341,14 +345,25 @@ class Trial:
         """The time series and metrics of the trial so far."""
         timeseries = self.log.timeseries()
         metrics = _metrics(self, timeseries)
+        model = self.robot.mj_model
         return TrialResult(
             timeseries=timeseries,
             metrics=metrics,
             fall_reason=metrics.fall_reason,
-            snapshots=self.log.snapshot_frame(self.robot.mj_model.nq, self.robot.mj_model.nmocap),
+            snapshots=self.log.snapshot_frame(model.nq, model.nmocap),
+            poses=self.log.pose_frame(model.nq, model.nmocap),
             stage_s=dict(self.stage_s),
             ticks=self.tick,
         )
+
+
+def _pose_ticks(cfg: CamctlConfig) -> set[int]:
+    """The ticks of the video frames at ``sim.pose_fps``: frame k at round(k / fps / dt)."""
+    fps, dt_s = cfg.sim.pose_fps, cfg.sim.dt_s
+    if fps <= 0.0:
+        return set()
+    frames = math.floor(cfg.sim.duration_s * fps + 1e-9)
+    return {round(k / fps / dt_s) for k in range(frames + 1)}
 
 
 def _stops_before_control(trial: Trial, tick: int, state: ModelState, end: int) -> bool:

@@ -1,5 +1,11 @@
+import ctypes.util
 import os
 import signal
+
+# Off-screen rendering (the snapshot strip, camctl render) where Mesa's EGL is installed; MuJoCo
+# reads MUJOCO_GL when it is imported, just below.
+if "MUJOCO_GL" not in os.environ and ctypes.util.find_library("EGL"):
+    os.environ["MUJOCO_GL"] = "egl"
 
 import mujoco
 import numpy as np

@@ -88,8 +88,10 @@ def test_a_short_run_writes_the_run_folder(tmp_path):
         "config.yaml",
         "meta.json",
         "metrics.csv",
+        "poses.csv",
         "timeseries.csv",
     ]
+    assert len(pd.read_csv(out / "poses.csv")) == 6  # 0.2 s at sim.pose_fps 30: frames 0 to 5
     metrics = pd.read_csv(out / "metrics.csv")
     assert len(metrics) == 1
     for column in ("survived", "fall_time_s", "peak_cp_error_m", "wall_time_s", "real_time_factor"):

@@ -12,7 +12,8 @@ from camctl import gl
 
 def test_a_missing_offscreen_library_drops_mujoco_gl_with_one_line(monkeypatch, capsys):
     monkeypatch.setenv("MUJOCO_GL", "osmesa")
-    monkeypatch.delenv(gl.UNAVAILABLE, raising=False)
+    monkeypatch.setenv(gl.UNAVAILABLE, "")  # recorded, so that the reason set below is undone
+    monkeypatch.delenv(gl.UNAVAILABLE)
     monkeypatch.setattr(ctypes.util, "find_library", lambda name: None)
     gl.guard_gl_backend()
     assert "MUJOCO_GL" not in os.environ

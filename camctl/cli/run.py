@@ -102,6 +102,8 @@ def _run_into(cfg: CamctlConfig, staging: Path, quiet: bool, started: float) -> 
     pd.DataFrame([result.metrics.columns()]).to_csv(staging / "metrics.csv", index=False)
     if len(result.snapshots):
         result.snapshots.to_csv(staging / "snapshots.csv", index=False, float_format="%.9g")
+    if len(result.poses):
+        result.poses.to_csv(staging / "poses.csv", index=False, float_format="%.9g")
     timings = {
         "total": time.perf_counter() - started,
         "simulation": result.metrics.base.wall_time_s,

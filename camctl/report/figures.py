@@ -32,18 +32,16 @@ STYLE: dict[Any, Any] = {
 
 
 def _push_span(ax: plt.Axes, run: Run) -> None:
-    """Shade the push interval."""
-    push = run.config["push"]
-    peak_n = float(run.metrics.get("push_peak_n", push["force_n"]))  # as resolved (by impulse)
-    if peak_n > 0 and push["duration_s"] > 0:
-        ax.axvspan(
-            run.push_start_s,
-            run.push_start_s + push["duration_s"],
-            color="#87ceeb",
-            alpha=0.5,
-            lw=0,
-            label=f"push {peak_n:.0f} N",
-        )
+    """Shade the push interval: a pulse's duration, or a pendulum's contact."""
+    push, m = run.config["push"], run.metrics
+    peak_n = float(m.get("push_peak_n", push["force_n"]))  # as resolved (by impulse)
+    start_s, duration_s = run.push_start_s, float(push["duration_s"])
+    label = f"push {peak_n:.0f} N"
+    if "pendulum_contact_s" in m:
+        start_s, duration_s = float(m["pendulum_contact_start_s"]), float(m["pendulum_contact_s"])
+        label = f"impact {m['push_impulse_ns']:.1f} N s, {1000 * duration_s:.0f} ms"
+    if peak_n > 0 and duration_s > 0:
+        ax.axvspan(start_s, start_s + duration_s, color="#87ceeb", alpha=0.5, lw=0, label=label)
 
 
 def save(fig: Figure, out: Path, name: str) -> list[Path]:
