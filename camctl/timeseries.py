@@ -2,14 +2,9 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
+import mujoco
 import numpy as np
 import pandas as pd
-
-if TYPE_CHECKING:
-    import mujoco
-
 
 SNAPSHOT, POSE = 1, 2
 """What a kept tick's pose is for: the snapshot strip, the video frames (or both)."""
@@ -56,11 +51,11 @@ class TimeSeriesLog:
         return row
 
     def snapshot(self, tick: int, t_s: float, data: mujoco.MjData) -> None:
-        """Keep qpos and the mocap positions with the time (s) if this tick is kept."""
+        """Keep the scene's pose (``pose_of``) with the time (s) if this tick is kept."""
         kind = self.kept.get(tick)
         if kind is None:
             return
-        pose = np.concatenate([[t_s], data.qpos, data.mocap_pos.ravel()])
+        pose = np.concatenate([[t_s], pose_of(data)])
         if kind & SNAPSHOT:
             self.snapshots.append(pose)
         if kind & POSE:
@@ -71,10 +66,7 @@ class TimeSeriesLog:
         return pd.DataFrame(self.rows[: self.n_rows], columns=list(self.columns))
 
     def snapshot_frame(self, nq: int, nmocap: int = 0) -> pd.DataFrame:
-        """The snapshots so far: t_s, the nq values of qpos, each mocap body's position (m).
-
-        A scene's mocap bodies (a pendulum's pivot) come as ``mocap_<i>_x``, ``_y``, ``_z``.
-        """
+        """The snapshots so far: t_s, then the pose's columns (``pose_columns``)."""
         return _pose_frame(self.snapshots, nq, nmocap)
 
     def pose_frame(self, nq: int, nmocap: int = 0) -> pd.DataFrame:
@@ -83,7 +75,29 @@ class TimeSeriesLog:
 
 
 def _pose_frame(poses: list[np.ndarray], nq: int, nmocap: int) -> pd.DataFrame:
-    """Poses as a frame: t_s, qpos_<i>, mocap_<i>_x/_y/_z."""
-    mocap = [f"mocap_{i}_{axis}" for i in range(nmocap) for axis in "xyz"]
-    qpos = [f"qpos_{i}" for i in range(nq)]
-    return pd.DataFrame(poses, columns=["t_s", *qpos, *mocap])
+    """Poses as a frame: t_s, then ``pose_columns``."""
+    return pd.DataFrame(poses, columns=["t_s", *pose_columns(nq, nmocap)])
+
+
+def pose_of(data: mujoco.MjData) -> np.ndarray:
+    """A scene's pose: qpos, then each mocap body's position (m) and quaternion (w, x, y, z).
+
+    The mocap bodies are a push rig's (a pendulum's pivot); the robot has none.
+    """
+    return np.concatenate([data.qpos, data.mocap_pos.ravel(), data.mocap_quat.ravel()])
+
+
+def pose_columns(nq: int, nmocap: int) -> list[str]:
+    """The columns of ``pose_of``: qpos_<i>, mocap_<i>_x/_y/_z, mocap_<i>_qw/_qx/_qy/_qz."""
+    position = [f"mocap_{i}_{axis}" for i in range(nmocap) for axis in "xyz"]
+    quat = [f"mocap_{i}_q{axis}" for i in range(nmocap) for axis in "wxyz"]
+    return [*(f"qpos_{i}" for i in range(nq)), *position, *quat]
+
+
+def set_pose(model: mujoco.MjModel, data: mujoco.MjData, pose: np.ndarray) -> None:
+    """Put a scene in a pose of ``pose_of`` and compute its kinematics (``mj_forward``)."""
+    nq, nmocap = model.nq, model.nmocap
+    data.qpos[:] = pose[:nq]
+    data.mocap_pos[:] = pose[nq : nq + 3 * nmocap].reshape(nmocap, 3)
+    data.mocap_quat[:] = pose[nq + 3 * nmocap :].reshape(nmocap, 4)
+    mujoco.mj_forward(model, data)

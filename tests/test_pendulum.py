@@ -177,3 +177,18 @@ def test_the_impulse_received_is_the_struck_bodys_momentum_change(shape):
     target_momentum_ns = 50.0 * data.qvel[0]
     assert push.impulse_in_world_ns[0] == pytest.approx(target_momentum_ns, rel=1e-2)
     assert target_momentum_ns < 0.0  # struck backwards
+
+
+def test_a_recorded_pose_puts_the_swinging_bob_where_the_simulation_has_it():
+    from camctl.timeseries import pose_of, set_pose
+
+    trial = _standing_trial([])
+    trial.run(until_tick=trial.push.start_tick - 100)  # the bob on its way, 50 ms before
+    model, data = trial.robot.mj_model, trial.data
+    mujoco.mj_forward(model, data)
+    again = mujoco.MjData(model)
+    set_pose(model, again, pose_of(data))
+    assert np.allclose(again.xpos, data.xpos, atol=1e-12)
+    bob = model.body(BOB_BODY).id
+    ahead = (data.xpos[bob] - data.xpos[trial.robot.pelvis_body]) @ trial.push.direction
+    assert ahead < 0.0  # in front of the pelvis, against the push's direction

@@ -73,8 +73,10 @@ def test_the_push_arrow_and_the_bob_are_drawn(tmp_path):
     view.close()
     pendulum = read_run(_run(tmp_path, "pendulum", PENDULUM))
     view = SceneView(pendulum, (160, 120))
-    pose = _pose(read_poses(pendulum), 0.6)  # the bob on its way, in front of the robot
+    poses = read_poses(pendulum)
+    pose = _pose(poses, 0.6)  # the bob on its way, in front of the robot
     parked = pose.copy()
-    parked[-3:] = (0.0, 0.0, 4.0)
+    pivot = [poses.columns.get_loc(f"mocap_0_{axis}") - 1 for axis in "xyz"]  # after t_s
+    parked[pivot] = (0.0, 0.0, 4.0)
     assert not np.array_equal(view.render(pose, None), view.render(parked, None))
     view.close()

@@ -20,6 +20,7 @@ from camctl.push.resolve import scene_of
 from camctl.report.folders import Run, known_config
 from camctl.robot.model import load_robot
 from camctl.robot.params import RobotConfig
+from camctl.timeseries import set_pose
 
 
 def render_poses(
@@ -29,7 +30,7 @@ def render_poses(
 
     Args:
         run: The run (its robot and push give the scene).
-        poses: One row per image: the scene's qpos, then its mocap positions (a pendulum's).
+        poses: One row per image: the scene's pose (``camctl.timeseries.pose_of``).
         size: Width and height (pixels).
 
     Raises:
@@ -49,9 +50,7 @@ def render_poses(
         renderer = mujoco.Renderer(model, size[0], size[1])
     with renderer:
         for pose in poses:
-            data.qpos[:] = pose[: model.nq]
-            data.mocap_pos[:] = pose[model.nq :].reshape(model.nmocap, 3)
-            mujoco.mj_forward(model, data)
+            set_pose(model, data, pose)
             camera.lookat[:] = [data.qpos[0], data.qpos[1], 0.75]
             renderer.update_scene(data, camera)
             images.append(renderer.render().copy())

@@ -1,6 +1,6 @@
 """A video of run folders: their recorded poses rendered offscreen, side by side.
 
-A run folder records what its video needs: the scene's pose (qpos, and the mocap positions of a
+A run folder records what its video needs: the scene's pose (qpos, and the mocap pose of a
 pendulum's pivot) at ``sim.pose_fps`` in poses.csv, beside the time series whose CP, ZMP and
 push force are drawn over it. Nothing is simulated again. Each frame shows, per run: the scene
 (with the pendulum's bob, if any), the push drawn as an arrow into the pushed body while a
@@ -29,6 +29,7 @@ from camctl.push.resolve import scene_of
 from camctl.report.folders import Run, known_config
 from camctl.robot.model import load_robot
 from camctl.robot.params import RobotConfig
+from camctl.timeseries import set_pose
 
 CP_RGBA = (0.15, 0.35, 0.95, 1.0)
 ZMP_RGBA = (1.0, 0.55, 0.0, 1.0)
@@ -103,11 +104,9 @@ class SceneView:
             self.renderer = mujoco.Renderer(self.model, size[1], size[0])
 
     def render(self, pose: np.ndarray, overlay: Overlay | None) -> np.ndarray:
-        """The image (H x W x 3) of the scene at a pose (qpos, then mocap positions)."""
+        """The image (H x W x 3) of the scene at a pose (``camctl.timeseries.pose_of``)."""
         model, data = self.model, self.data
-        data.qpos[:] = pose[: model.nq]
-        data.mocap_pos[:] = pose[model.nq :].reshape(model.nmocap, 3)
-        mujoco.mj_forward(model, data)
+        set_pose(model, data, pose)
         self.camera.lookat[:] = [data.qpos[0], data.qpos[1], 0.75]
         self.renderer.update_scene(data, self.camera)
         if overlay is not None:
