@@ -10,7 +10,7 @@ from scipy.special import ellipk
 
 from camctl.config import load_config
 from camctl.errors import ConfigError
-from camctl.push.pendulum import PendulumPush
+from camctl.push.pendulum import NEVER, PendulumPush
 from camctl.push.pendulum_params import PendulumConfig
 from camctl.push.pendulum_rig import BOB_BODY, add_rig, rig_alone, simulate_swing
 from camctl.push.restitution import damping_ratio_for, measured_restitution
@@ -192,3 +192,11 @@ def test_a_recorded_pose_puts_the_swinging_bob_where_the_simulation_has_it():
     bob = model.body(BOB_BODY).id
     ahead = (data.xpos[bob] - data.xpos[trial.robot.pelvis_body]) @ trial.push.direction
     assert ahead < 0.0  # in front of the pelvis, against the push's direction
+
+
+def test_an_uncaught_bob_swings_on_and_its_push_never_ends():
+    trial = _standing_trial(["push.pendulum.catch=false"]).run()
+    push = trial.push
+    assert push.strikes >= 1 and push.end_tick == NEVER
+    assert trial.result().metrics.columns()["pendulum_strikes"] == push.strikes
+    assert np.array_equal(trial.data.mocap_pos[0], push.pivot_in_world_m)  # never parked

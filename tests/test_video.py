@@ -80,3 +80,15 @@ def test_the_push_arrow_and_the_bob_are_drawn(tmp_path):
     parked[pivot] = (0.0, 0.0, 4.0)
     assert not np.array_equal(view.render(pose, None), view.render(parked, None))
     view.close()
+
+
+def test_without_the_video_extra_render_names_it_in_one_line(tmp_path, monkeypatch):
+    import sys
+
+    monkeypatch.setitem(sys.modules, "imageio_ffmpeg", None)  # import fails
+    result = runner.invoke(app, ["render", str(tmp_path), "--out", str(tmp_path / "v.mp4")])
+    assert result.exit_code == 2
+    assert result.output.strip().splitlines() == [
+        "camctl: error: camctl render needs imageio-ffmpeg, the video extra: "
+        "pip install 'camctl[video]'"
+    ]

@@ -35,9 +35,10 @@ def render(
     _check(fps, start, end, width, height)
     from camctl.gl import offscreen_problem
     from camctl.report.folders import read_run
-    from camctl.report.video import RenderError, video_frames, write_video
+    from camctl.report.video import RenderError, encoder, video_frames, write_video
     from camctl.run_folder import check_output
 
+    encoder()
     check_output(out[0], "file")
     if problem := offscreen_problem():
         raise RenderError(f"cannot render: {problem}; set MUJOCO_GL=egl or osmesa")

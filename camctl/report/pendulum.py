@@ -127,7 +127,8 @@ def pendulum_sweep_section(folder: Path, table1: list[pd.DataFrame]) -> list[str
         "",
         f"The highest drop of the {mass_kg:g} kg bob each controller survives, to the sweep's "
         "resolution; m v = m sqrt(2 g h), the paper's nominal impact; the impulse the robot "
-        "received in that trial; Table I's 0.1 s pulse at the same threshold, as an impulse.",
+        "received in that trial; Table I's threshold (a 0.1 s pulse at 7.5 s, nominal foot) "
+        "as an impulse, where a Table I is among the folders.",
         "",
         "| controller | max drop (m) | m v (N s) | received (N s) | received / m v | "
         "Table I pulse (N s) | received / pulse | monotone |",

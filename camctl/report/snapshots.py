@@ -83,8 +83,6 @@ def snapshot_strip(runs: Sequence[tuple[Run, pd.DataFrame]]) -> Figure:
         + (
             f" at {runs[0][0].push_start_s:g} s (the paper's Fig. 5)"
             if runs[0][0].scenario.paper_force_n
-            else " (the paper's Fig. 8)"
-            if runs[0][0].scenario.paper_pendulum
             else ""
         ),
         fontsize=10,

@@ -17,6 +17,7 @@ import warnings
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from types import ModuleType
 
 import mujoco
 import numpy as np
@@ -197,18 +198,28 @@ def video_frames(
             view.close()
 
 
-def write_video(frames: Iterator[np.ndarray], path: Path, fps: float) -> int:
-    """Encode frames to an H.264 MP4 with imageio-ffmpeg; returns the frames written.
+def encoder() -> ModuleType:
+    """imageio-ffmpeg, the ``video`` extra.
 
     Raises:
-        RenderError: imageio-ffmpeg is not installed.
+        RenderError: It is not installed; the line names the extra.
     """
     try:
         import imageio_ffmpeg
     except ImportError:
         raise RenderError(
-            "camctl render needs imageio-ffmpeg: pip install 'camctl[video]'"
+            "camctl render needs imageio-ffmpeg, the video extra: pip install 'camctl[video]'"
         ) from None
+    return imageio_ffmpeg
+
+
+def write_video(frames: Iterator[np.ndarray], path: Path, fps: float) -> int:
+    """Encode frames to an H.264 MP4 with imageio-ffmpeg; returns the frames written.
+
+    Raises:
+        RenderError: imageio-ffmpeg is not installed, or there is no frame.
+    """
+    imageio_ffmpeg = encoder()
     first = next(frames, None)
     if first is None:
         raise RenderError("no frame to write: the window holds no recorded pose")
