@@ -36,6 +36,7 @@ from camctl.metrics import (
     soft_limit_times,
     walking_metrics,
 )
+from camctl.push.params import onset_s
 from camctl.push.resolve import AnyPush, push_of, scene_of
 from camctl.robot.joints import CAM_JOINTS
 from camctl.robot.model import Robot, load_robot
@@ -152,8 +153,11 @@ def check_against_model(cfg: CamctlConfig, robot: Robot) -> None:
     _push(cfg, robot)
 
 
-def _push(cfg: CamctlConfig, robot: Robot) -> AnyPush:
+def _push(cfg: CamctlConfig, robot: Robot, controller: Controller | None = None) -> AnyPush:
     """The configured push, resolved against the model.
+
+    A pendulum is aimed where the controller's walking plan puts the robot at the onset: its
+    planned CoM's move from the start (``planned_shift_m``) added to the robot as it stands.
 
     Raises:
         ConfigError: A body the model does not have or that is not the robot's, or a bob
@@ -167,8 +171,11 @@ def _push(cfg: CamctlConfig, robot: Robot) -> AnyPush:
         raise ConfigError(
             "push.body", f"'{p.body}' does not move with the robot; a push on it never acts"
         )
-    initial = initial_data(cfg, robot) if p.is_pendulum else None
-    push = push_of(p, cfg.walking, robot.mj_model, body, cfg.sim.dt_s, initial)
+    aim = None
+    if p.is_pendulum:
+        onset_tick = round(onset_s(p, cfg.walking) / cfg.sim.dt_s)
+        aim = (initial_data(cfg, robot), planned_shift_m(controller, onset_tick))
+    push = push_of(p, cfg.walking, robot.mj_model, body, cfg.sim.dt_s, aim)
     if push.first_tick < 0 and p.acts:
         raise ConfigError(
             "push.pendulum.drop_height_m",
@@ -176,6 +183,17 @@ def _push(cfg: CamctlConfig, robot: Robot) -> AnyPush:
             f"robot, but the push's onset is {push.start_s:g} s into the trial",
         )
     return push
+
+
+def planned_shift_m(controller: Controller | None, tick: int) -> np.ndarray:
+    """How far (x, y; m) the controller's walking plan moves the CoM from the start to ``tick``.
+
+    Zero for a controller without a plan (``stand``) or a tick past it.
+    """
+    pattern = getattr(controller, "pattern", None)
+    if pattern is None or not 0 <= tick < len(pattern.com_ref_m):
+        return np.zeros(2)
+    return np.asarray(pattern.com_ref_m[tick] - pattern.com_ref_m[0], dtype=float)
 
 
 def initial_data(cfg: CamctlConfig, robot: Robot) -> mujoco.MjData:
@@ -242,14 +260,14 @@ class Trial:
 
         kp, kd = _gains(cfg, robot)
         self.pd = JointPD(kp, kd, robot.torque_limit_nm)
-        self.push = _push(cfg, robot)
         self.fall = _fall_detector(cfg, robot)
         self.sensors = Sensors(robot, data)
         state = self.sensors.state
-        self.judge = _judge(cfg, robot, self.push, state.lipm_omega_rad_s)
         self.n_ticks = round(cfg.sim.duration_s / cfg.sim.dt_s)
         self.controller = make_controller(cfg, robot, q_init, self.n_ticks)
         self.controller.reset(state)
+        self.push = _push(cfg, robot, self.controller)
+        self.judge = _judge(cfg, robot, self.push, state.lipm_omega_rad_s)
         if inspect is not None:
             inspect(self.controller)
 
@@ -276,7 +294,7 @@ class Trial:
             ConfigError: ``cfg`` differs from this trial's outside ``push``, or the new push
                 starts before the tick this trial is at.
         """
-        push = _branch_push(self.cfg, cfg, self.robot, self.tick)
+        push = _branch_push(self.cfg, cfg, self.robot, self.tick, self.controller)
         child = copy.deepcopy(self)
         child.cfg = cfg
         child.push = push
@@ -387,7 +405,9 @@ def _stops_before_control(trial: Trial, tick: int, state: ModelState, end: int) 
     return trial.done or tick == end
 
 
-def _branch_push(cfg: CamctlConfig, branch: CamctlConfig, robot: Robot, tick: int) -> AnyPush:
+def _branch_push(
+    cfg: CamctlConfig, branch: CamctlConfig, robot: Robot, tick: int, controller: Controller
+) -> AnyPush:
     """The push of a branch of a trial of ``cfg`` at ``tick``.
 
     Raises:
@@ -401,7 +421,7 @@ def _branch_push(cfg: CamctlConfig, branch: CamctlConfig, robot: Robot, tick: in
             "push.pendulum",
             "a branch may not change the scene: the profile pendulum, the bob, rod or contact",
         )
-    push = _push(branch, robot)
+    push = _push(branch, robot, controller)
     if push.first_tick < tick:
         raise ConfigError(
             "push.start_s",

@@ -1,5 +1,6 @@
 """The pendulum push: its release timing, its contact's restitution, the impulse it delivers."""
 
+import copy
 import itertools
 import math
 
@@ -12,21 +13,29 @@ from camctl.config import load_config
 from camctl.errors import ConfigError
 from camctl.push.pendulum import NEVER, PendulumPush
 from camctl.push.pendulum_params import PendulumConfig
-from camctl.push.pendulum_rig import BOB_BODY, add_rig, rig_alone, simulate_swing
-from camctl.push.restitution import damping_ratio_for, measured_restitution
-from camctl.sim.sensors import GRAVITY_MPS2
+from camctl.push.pendulum_rig import (
+    BOB_BODY,
+    MUJOCO_GRAVITY_MPS2,
+    add_rig,
+    rig_alone,
+    simulate_swing,
+)
+from camctl.push.restitution import damping_ratio_for, ideal_restitution, measured_restitution
 from camctl.trial import Trial
 
 DT_S = 0.0005
+GRAVITY_MPS2 = -MUJOCO_GRAVITY_MPS2[2]  # the scene's (m/s^2)
 STANDING = ["controller=zmp_only", "sim.log_every=1", "push=pendulum_paper", "push.step=null"]
 """A pendulum struck while the robot stands, before its walk (the swing takes 0.52 s)."""
 
 
 def _bob_velocity_in_world(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
-    """The bob centre's linear velocity (m/s)."""
-    mujoco.mj_forward(model, data)
+    """The bob centre's linear velocity (m/s), from a copy: ``data`` is left as it is."""
+    scratch = copy.copy(data)
+    mujoco.mj_forward(model, scratch)
     v = np.zeros(6)
-    mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_BODY, model.body(BOB_BODY).id, v, 0)
+    bob = model.body(BOB_BODY).id
+    mujoco.mj_objectVelocity(model, scratch, mujoco.mjtObj.mjOBJ_BODY, bob, v, 0)
     return v[3:]
 
 
@@ -71,6 +80,13 @@ def test_released_alone_the_bob_passes_the_collision_point_at_the_onset(azimuth_
     assert np.allclose(position, point - p.radius_m * direction, atol=1e-3)
 
 
+def test_the_restitution_is_a_linear_spring_dampers_only_at_low_damping():
+    p = PendulumConfig()
+    for zeta, apart in ((0.1, False), (0.2, False), (0.7, True), (1.0, True)):
+        gap = abs(measured_restitution(p, [0.005, zeta], DT_S) - ideal_restitution(zeta))
+        assert (gap > 0.1) is apart, (zeta, gap)
+
+
 def test_the_restitution_falls_with_the_damping_ratio_and_is_calibrated():
     p = PendulumConfig()
     e = [measured_restitution(p, [0.005, z], DT_S) for z in (0.05, 0.1, 0.2, 0.5, 1.0)]
@@ -90,16 +106,17 @@ def _standing_trial(extra: list[str]) -> Trial:
 def test_the_impulse_received_is_the_bobs_momentum_change_and_is_logged():
     trial = _standing_trial([])
     push, model, data = trial.push, trial.robot.mj_model, trial.data
-    trial.run(until_tick=push.start_tick - 20)
-    while push.first_contact_tick is None:
-        before = _bob_velocity_in_world(model, data)
-        trial.run(until_tick=trial.tick + 1)
+    trial.run(until_tick=push.start_tick - 40)
+    velocity = {}  # the bob's, in the state of each tick
     while push.end_tick > trial.tick:
-        after = _bob_velocity_in_world(model, data)
+        velocity[trial.tick] = _bob_velocity_in_world(model, data)
         trial.run(until_tick=trial.tick + 1)
+    # From the state before the first step in contact to the state after the last one:
+    before, after = velocity[push.first_contact_tick], velocity[push.last_contact_tick + 1]
     along = push.direction
     received = float(push.impulse_in_world_ns @ along)
     assert received == pytest.approx(-p_change(before, after, along, push.p.mass_kg), rel=1e-2)
+    assert 0.005 < (push.last_contact_tick - push.first_contact_tick) * DT_S < 0.03  # an impact
     assert 0.8 * push.nominal_impulse_ns < received < 1.2 * push.nominal_impulse_ns
     assert push.strikes == 1
     ts = trial.result().timeseries
@@ -117,7 +134,9 @@ def test_a_branch_at_the_release_continues_as_the_trial_from_the_start():
     parked = _standing_trial(["push.pendulum.drop_height_m=0.0"])
     branch_cfg = whole.cfg
     parked.run(until_tick=whole.push.first_tick)
-    branch = parked.branch(branch_cfg).run()
+    branch = parked.branch(branch_cfg)
+    assert branch.judge.push is branch.push  # the judge waits for this bob's catch
+    branch.run()
     assert np.array_equal(branch.data.qpos, whole.data.qpos)
     assert branch.push.impulse_in_world_ns.tolist() == whole.push.impulse_in_world_ns.tolist()
 
@@ -128,6 +147,8 @@ def test_a_branch_at_the_release_continues_as_the_trial_from_the_start():
         (["push.pendulum.drop_height_m=2.0"], "push.pendulum.drop_height_m"),
         (["push.azimuth_deg=null", "push.direction=[0,0,-1]"], "push.direction"),
         (["push.pendulum.solimp=[0.9,1.2,0.001,0.5,2]"], "push.pendulum.solimp"),
+        (["push.pendulum.solimp=[0.9,0.95,0.001,0.5,0.5]"], "push.pendulum.solimp"),
+        (["push.pendulum.solref=[0.0005,1]"], "push.pendulum.solref"),  # one tick: clamped
     ],
 )
 def test_a_rig_that_cannot_swing_is_refused_naming_its_key(overrides, key):
@@ -140,6 +161,8 @@ def test_a_rig_that_cannot_swing_is_refused_naming_its_key(overrides, key):
     [
         (["push.start_s=0.3"], "push.pendulum.drop_height_m"),  # released before t = 0
         (["push.start_s=0.75", "push.pendulum.restitution=0.99"], "push.pendulum.restitution"),
+        (["push.start_s=0.75", "push.pendulum.strike_height_m=-0.9"], "strike_height_m"),
+        (["push.start_s=0.75", "push.pendulum.strike_height_m=0.99"], "strike_height_m"),
     ],
 )
 def test_a_rig_the_scene_cannot_give_is_refused_naming_its_key(overrides, key):
@@ -200,3 +223,23 @@ def test_an_uncaught_bob_swings_on_and_its_push_never_ends():
     assert push.strikes >= 1 and push.end_tick == NEVER
     assert trial.result().metrics.columns()["pendulum_strikes"] == push.strikes
     assert np.array_equal(trial.data.mocap_pos[0], push.pivot_in_world_m)  # never parked
+
+
+def test_the_rigs_geoms_are_not_the_robots_for_the_fall_detector():
+    trial = _standing_trial([])
+    model = trial.robot.mj_model
+    bob = model.geom("pendulum_bob").id
+    forbidden = trial.fall._forbidden
+    assert forbidden and not any(bob in pair for pair in forbidden)
+    assert (trial.robot.floor_geom, model.geom("L_Sole_Box").id) not in forbidden
+
+
+def test_a_sweep_of_a_pendulum_key_without_a_pendulum_is_refused(tmp_path):
+    from typer.testing import CliRunner
+
+    from camctl.cli import app
+
+    result = CliRunner().invoke(app, ["sweep", "sweep=pendulum", "--out", str(tmp_path / "s")])
+    assert result.exit_code == 2
+    assert "sweep.key: push.pendulum.drop_height_m acts only on a pendulum push" in result.output
+    assert not (tmp_path / "s").exists()

@@ -39,7 +39,7 @@ def test_a_pendulum_run_is_reported_with_the_impulse_it_received(tmp_path):
     received = f"{metrics['push_impulse_ns']:.1f} ({metrics['pendulum_received_ratio']:.2f})"
     assert received in row
     assert 20.0 < metrics["push_impulse_ns"] < 30.0  # about m v = 25.9 N s
-    assert (out / "cam_cp_pendulum_10.2kg_0.33m_0.75s.png").is_file()
+    assert (out / "cam_cp_pendulum_10.2kg_0.33m_0.75s_az180.png").is_file()
 
 
 def test_a_drop_height_sweep_is_reported_as_drop_m_v_and_impulse_beside_table_1(tmp_path):

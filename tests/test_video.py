@@ -59,6 +59,20 @@ def test_a_video_of_two_runs_side_by_side_has_a_frame_per_recorded_pose(tmp_path
 
 
 @needs_gl
+def test_a_video_frame_at_a_snapshot_time_draws_the_snapshots_pose(tmp_path):
+    from camctl.report.folders import read_run
+    from camctl.report.video import Overlay, SceneView, labelled, video_frames
+
+    run = read_run(_run(tmp_path, "p", [*PENDULUM, "sim.snapshot_times_s=[0.6]"]))  # frame 18
+    (frame,) = video_frames([run], 30.0, 0.6, 0.6, (160, 120))
+    snapshot = pd.read_csv(run.path / "snapshots.csv")
+    view = SceneView(run, (160, 120))
+    drawn = view.render(snapshot.iloc[0, 1:].to_numpy(), Overlay.at(run.timeseries, 0.6))
+    view.close()
+    assert np.array_equal(frame, labelled(drawn, run.label, 0.6))
+
+
+@needs_gl
 def test_the_push_arrow_and_the_bob_are_drawn(tmp_path):
     from camctl.report.folders import read_run
     from camctl.report.video import Overlay, SceneView, read_poses

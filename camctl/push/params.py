@@ -183,7 +183,7 @@ def check_push(push: PushConfig, dt_s: float, duration_s: float, walking: Walkin
             "push.step", f"must be a step of the plan, 1 to {walking.n_steps}, got {push.step}"
         )
     if push.is_pendulum:
-        _check_pendulum_push(push)
+        _check_pendulum_push(push, dt_s)
     elif push.acts:
         _check_pulse(push, dt_s)
     if push.acts:
@@ -197,9 +197,9 @@ def check_push(push: PushConfig, dt_s: float, duration_s: float, walking: Walkin
             )
 
 
-def _check_pendulum_push(push: PushConfig) -> None:
+def _check_pendulum_push(push: PushConfig, dt_s: float) -> None:
     """A rig the bob can fall from, swung horizontally."""
-    check_pendulum(push.pendulum)
+    check_pendulum(push.pendulum, dt_s)
     direction = direction_in_world(push)
     if math.hypot(direction[0], direction[1]) < 1e-9:
         raise ConfigError(

@@ -23,13 +23,13 @@ from camctl.push.pendulum_rig import (
     BOB_BODY,
     BOB_GEOM,
     HINGE,
+    MUJOCO_GRAVITY_MPS2,
     PARKED_PIVOT_IN_WORLD_M,
     PIVOT_BODY,
     pivot_quat,
     release_angle_rad,
     swing,
 )
-from camctl.sim.sensors import GRAVITY_MPS2
 
 RAY_START_M = 5.0
 """How far before the robot, against the push, the ray that finds the collision point starts."""
@@ -71,8 +71,12 @@ class PendulumPush:
         self.direction /= np.linalg.norm(self.direction)
         self.quat = pivot_quat(self.direction)
         self.start_tick = onset_tick
-        if model.opt.integrator != mujoco.mjtIntegrator.mjINT_EULER:
-            raise ModelError("the pendulum's release is timed for MuJoCo's default integrator")
+        if model.opt.integrator != mujoco.mjtIntegrator.mjINT_EULER or not np.array_equal(
+            model.opt.gravity, MUJOCO_GRAVITY_MPS2
+        ):
+            raise ModelError(
+                "the pendulum's release is timed for MuJoCo's default integrator and gravity"
+            )
         self.first_tick = onset_tick - swing(p, dt_s).ticks
         self.end_tick = NEVER
         bob_at_bottom = collision_point_in_world_m - p.radius_m * self.direction
@@ -101,7 +105,7 @@ class PendulumPush:
     @property
     def nominal_impulse_ns(self) -> float:
         """The paper's measure: the bob's momentum at the lowest point, m sqrt(2 g h) (N s)."""
-        return self.p.mass_kg * math.sqrt(2.0 * GRAVITY_MPS2 * self.p.drop_height_m)
+        return self.p.mass_kg * math.sqrt(2.0 * -MUJOCO_GRAVITY_MPS2[2] * self.p.drop_height_m)
 
     def apply(self, model: mujoco.MjModel, data: mujoco.MjData, tick: int) -> np.ndarray:
         """Release, measure or catch the bob at this tick, before its step.
@@ -170,7 +174,9 @@ class PendulumPush:
             "pendulum_received_ratio": received / nominal if nominal > 0.0 else math.nan,
             "pendulum_impact_speed_m_s": self.impact_speed_m_s,
             "pendulum_contact_start_s": math.nan if first is None else first * self.dt_s,
-            "pendulum_contact_s": math.nan if first is None else (last - first + 1) * self.dt_s,
+            "pendulum_contact_s": (
+                math.nan if first is None or last is None else (last - first + 1) * self.dt_s
+            ),
             "pendulum_strikes": float(self.strikes),
         }
 

@@ -8,13 +8,19 @@ defaults below are a steel sphere of that mass on a 1 m rod, and a stiff, dead c
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 from camctl.errors import ConfigError
 from camctl.validation import allowed
 
 STEEL_DENSITY_KG_M3 = 7850.0
-"""Density of the default bob (steel): 10.2 kg is a sphere of radius 0.0678 m."""
+"""Density of the default bob (steel, kg/m^3): 10.2 kg is a sphere of radius 0.0677 m."""
+
+
+def _steel_sphere_radius_m(mass_kg: float) -> float:
+    """The radius (m) of a steel sphere of this mass, rounded to 0.1 mm."""
+    return round((3.0 * mass_kg / (4.0 * math.pi * STEEL_DENSITY_KG_M3)) ** (1.0 / 3.0), 4)
 
 
 @dataclass(frozen=True, slots=True)
@@ -38,8 +44,9 @@ class PendulumConfig:
         solref: MuJoCo's contact solref of the bob, [time constant (s), damping ratio]. The
             damping ratio sets the restitution (``camctl.push.restitution``); 1 is a dead hit,
             the paper's "assuming that the weight stops". The time constant sets how long the
-            impact lasts: 0.005 s gives a contact of about 15 ms, where MuJoCo's default 0.02 s
-            lets a 10 kg bob sink 2 cm into the robot over 80 ms.
+            impact lasts: 0.005 s gives a contact of about 12 ms on the robot (20 ms on a fixed
+            block), where MuJoCo's default 0.02 s lets a 10 kg bob sink 2 cm into the robot
+            over 80 ms. At least two ticks: MuJoCo clamps a shorter one.
         restitution: When set, the restitution wanted of the bob's contact: its damping ratio
             is then the one measured to give it (``camctl.push.restitution``), in place of
             ``solref``'s; 0.12 to 0.88 at the default time constant.
@@ -52,7 +59,7 @@ class PendulumConfig:
     """
 
     mass_kg: float = field(default=10.2, metadata=allowed(gt=0.0, le=1000.0))
-    radius_m: float = field(default=0.0678, metadata=allowed(gt=0.0, le=1.0))
+    radius_m: float = field(default=_steel_sphere_radius_m(10.2), metadata=allowed(gt=0.0, le=1.0))
     rod_length_m: float = field(default=1.0, metadata=allowed(gt=0.0, le=20.0))
     drop_height_m: float = field(default=0.33, metadata=allowed(ge=0.0, le=40.0))
     strike_height_m: float = field(default=0.0, metadata=allowed(ge=-1.0, le=1.0))
@@ -83,12 +90,13 @@ class PendulumConfig:
         )
 
 
-def check_pendulum(p: PendulumConfig) -> None:
-    """Relations between the rig's values: a release point the bob falls from.
+def check_pendulum(p: PendulumConfig, dt_s: float) -> None:
+    """The rig's relations: a release point the bob falls from, a contact MuJoCo keeps.
 
     Raises:
         ConfigError: A drop height the rod cannot reach (at most twice its length, where the
-            bob would balance on top), or a solimp MuJoCo refuses.
+            bob would balance on top), a solref time constant under two ticks, or a solimp
+            MuJoCo refuses or bends (widths below 1, a power below 1).
     """
     if p.drop_height_m >= 2.0 * p.rod_length_m:
         raise ConfigError(
@@ -97,7 +105,14 @@ def check_pendulum(p: PendulumConfig) -> None:
             f"where the bob would rest on top; got {p.drop_height_m:g}",
         )
     d0, dwidth = p.solimp[0], p.solimp[1]
-    if not (d0 < 1.0 and dwidth < 1.0):
+    if not (d0 < 1.0 and dwidth < 1.0 and p.solimp[4] >= 1.0):
         raise ConfigError(
-            "push.pendulum.solimp", f"its first two values must be below 1, got {p.solimp}"
+            "push.pendulum.solimp",
+            f"its first two values must be below 1 and its power at least 1, got {p.solimp}",
+        )
+    if p.solref[0] < 2.0 * dt_s:
+        raise ConfigError(
+            "push.pendulum.solref",
+            f"its time constant must be at least two ticks ({2.0 * dt_s:g} s; MuJoCo clamps a "
+            f"shorter one), got {p.solref[0]:g}",
         )

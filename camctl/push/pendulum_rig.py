@@ -28,6 +28,8 @@ PARKED_PIVOT_IN_WORLD_M = (0.0, 0.0, 4.0)
 """Where the pivot waits before the release and after the catch (m): the bob hangs 3 m up,
 above any reach of the 1.8 m robot and out of the report's views. Not farther: MuJoCo scales
 the renderer's near clipping plane by the scene's extent, which the parked bob sets."""
+MUJOCO_GRAVITY_MPS2 = (0.0, 0.0, -9.81)
+"""MuJoCo's default gravity (m/s^2), the scene's and the rig's swing alone."""
 BOB_RGBA = (0.85, 0.35, 0.1, 1.0)
 ROD_RGBA = (0.6, 0.6, 0.6, 1.0)
 ROD_DRAWN_RADIUS_M = 0.006

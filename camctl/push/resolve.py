@@ -42,7 +42,7 @@ def push_of(
     model: mujoco.MjModel,
     body: int,
     dt_s: float,
-    initial: mujoco.MjData | None = None,
+    aim: tuple[mujoco.MjData, np.ndarray] | None = None,
 ) -> AnyPush:
     """The push ``push.*`` configures, at the scene's ticks, its onset resolved on the plan.
 
@@ -52,28 +52,53 @@ def push_of(
         model: The scene (with the rig of a pendulum push).
         body: The MuJoCo body it acts at (a pendulum: the body it strikes in front of).
         dt_s: The tick (s).
-        initial: The scene at the trial's start, forwarded; a pendulum is placed in front of
-            the robot as it stands there.
+        aim: A pendulum's aim: the scene at the trial's start (forwarded), and how far (x, y;
+            m) the robot is planned to move from there by the onset. The bob's lowest point
+            touches the robot's surface found there, moved by that shift.
 
     Raises:
-        ConfigError: A pendulum that would meet none of the robot's geometry.
+        ConfigError: A pendulum that would meet none of the robot's geometry, or whose
+            lowest point is in the floor.
     """
     if not push.is_pendulum:
         return Push.from_config(push, walking, dt_s, body)
-    if initial is None:
-        raise ValueError("a pendulum push is placed from the scene at the trial's start")
+    if aim is None:
+        raise ValueError("a pendulum push is aimed from the scene at the trial's start")
     onset_tick = round(onset_s(push, walking) / dt_s)
     direction = direction_in_world(push)
     direction = np.array([direction[0], direction[1], 0.0]) / math.hypot(*direction[:2])
-    point = collision_point_in_world(model, initial, body, push.pendulum, direction)
+    point = _aimed_point(push, model, body, direction, aim)
+    root = int(model.body_rootid[body])
+    return PendulumPush(push.pendulum, direction, onset_tick, model, point, root, dt_s)
+
+
+def _aimed_point(
+    push: PushConfig,
+    model: mujoco.MjModel,
+    body: int,
+    direction: np.ndarray,
+    aim: tuple[mujoco.MjData, np.ndarray],
+) -> np.ndarray:
+    """Where the bob's lowest point touches the robot: found at the start, moved as planned.
+
+    Raises:
+        ConfigError: The ray meets none of the robot, or the bob would be in the floor.
+    """
+    initial, shift_m = aim
+    p = push.pendulum
+    key = "push.body" if p.strike_height_m == 0.0 else "push.pendulum.strike_height_m"
+    point = collision_point_in_world(model, initial, body, p, direction)
     if point is None:
         raise ConfigError(
-            "push.body",
+            key,
             f"a pendulum swung along {np.round(direction, 3).tolist()} at the height of "
             f"'{push.body}' (+ push.pendulum.strike_height_m) meets none of the robot",
         )
-    root = int(model.body_rootid[body])
-    return PendulumPush(push.pendulum, direction, onset_tick, model, point, root, dt_s)
+    if point[2] < p.radius_m:
+        raise ConfigError(
+            key, f"the bob's lowest point, {point[2]:.3f} m up, would be in the floor"
+        )
+    return point + np.array([shift_m[0], shift_m[1], 0.0])
 
 
 def scene_of(push: PushConfig, dt_s: float) -> SceneEdit | None:

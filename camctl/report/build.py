@@ -20,7 +20,7 @@ from camctl.report.atlas import (
 )
 from camctl.report.factors import factor_figure, factor_markdown, factor_table
 from camctl.report.figures import ablation_figure, cam_and_cp_figure, save, table_figure
-from camctl.report.folders import PushScenario, Run, find_folders
+from camctl.report.folders import PushScenario, Run, find_folders, fmt
 from camctl.report.pendulum import is_pendulum_sweep, pendulum_section, pendulum_sweep_section
 
 PAPER_FIG = {
@@ -30,10 +30,6 @@ PAPER_FIG = {
 """Peak commanded CAM y and RMS CAM error (N m s) of the paper's Figs. 6 and 7."""
 FIGURE_OF_FORCE = {350.0: " (the paper's Fig. 6)", 317.0: " (the paper's Fig. 7)"}
 PAPER_ABLATION = {"qp_cam 5:1": -7.8, "qp_cam 10:1": -8.1, "hqp_cam": -9.4, "qp_cam": -7.3}
-
-
-def _fmt(value: object, digits: int = 2) -> str:
-    return f"{value:.{digits}f}" if isinstance(value, float) and math.isfinite(value) else "-"
 
 
 def _snapshot_section(
@@ -137,9 +133,9 @@ def _paper_row(run: Run, scenario: PushScenario) -> str:
         else ("falls" if run.controller == "zmp_only" and papers_push else "-")
     )
     return (
-        f"| {run.label} | {outcome} | {_fmt(m.get('peak_cam_cmd_y_nms'))} | "
-        f"{_fmt(m.get('rms_cam_error_nms'), 3)} | {paper_s} | "
-        f"{_fmt(_min_cp_margin_cm(run), 1)} | `{run.path}` |"
+        f"| {run.label} | {outcome} | {fmt(m.get('peak_cam_cmd_y_nms'))} | "
+        f"{fmt(m.get('rms_cam_error_nms'), 3)} | {paper_s} | "
+        f"{fmt(_min_cp_margin_cm(run), 1)} | `{run.path}` |"
     )
 
 
@@ -205,8 +201,8 @@ def _ablation_section(
         m = r.metrics
         md.append(
             f"| {r.label} | {'survives' if bool(m['survived']) else 'falls'} | "
-            f"{_fmt(m.get('peak_cam_cmd_y_nms'))} | {paper.get(r.label, '-')} | "
-            f"{_fmt(m.get('pose_return_time_s'))} |"
+            f"{fmt(m.get('peak_cam_cmd_y_nms'))} | {paper.get(r.label, '-')} | "
+            f"{fmt(m.get('pose_return_time_s'))} |"
         )
     return [*md, ""]
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -77,7 +78,6 @@ class Run:
     def scenario(self) -> PushScenario:
         """The push of the run: the paper's (by force) or another (by its resolved values)."""
         p = self.config["push"]
-        azimuth = p.get("azimuth_deg")
         push = known_config(PushConfig, p)
         if push.is_pendulum:
             return self._pendulum_scenario(push)
@@ -85,29 +85,25 @@ class Run:
             return PushScenario(f"{self.force_n:.0f} N push", f"{self.force_n:.0f}n", self.force_n)
         peak = float(self.metrics.get("push_peak_n", self.force_n))
         impulse = float(self.metrics.get("push_impulse_ns", peak * p["duration_s"]))
-        where = (
-            f"azimuth {azimuth:g} deg" if azimuth is not None else f"direction {p.get('direction')}"
-        )
+        where, suffix = _direction_text(push)
         profile = p.get("profile", "rect")
         title = (
             f"{profile} push of {peak:.0f} N peak ({impulse:.1f} N s), {where}, "
             f"from {self.push_start_s:.2f} s"
         )
-        slug = f"{profile}_{peak:.0f}n_{self.push_start_s:.2f}s" + (
-            f"_az{azimuth:g}" if azimuth is not None else ""
-        )
+        slug = f"{profile}_{peak:.0f}n_{self.push_start_s:.2f}s{suffix}"
         return PushScenario(title, slug, None)
 
     def _pendulum_scenario(self, push: PushConfig) -> PushScenario:
         """The scenario of a pendulum push: its bob, drop, direction and onset."""
         walking = known_config(WalkingParams, self.config.get("walking", {}))
         b = push.pendulum
-        where = f"azimuth {push.azimuth_deg:g} deg" if push.azimuth_deg is not None else "-x"
+        where, suffix = _direction_text(push)
         title = (
             f"pendulum of {b.mass_kg:g} kg from {b.drop_height_m:g} m, {where}, "
             f"at {self.push_start_s:.2f} s"
         )
-        slug = f"pendulum_{b.mass_kg:g}kg_{b.drop_height_m:g}m_{self.push_start_s:.2f}s"
+        slug = f"pendulum_{b.mass_kg:g}kg_{b.drop_height_m:g}m_{self.push_start_s:.2f}s{suffix}"
         if is_papers_pendulum(push, walking):
             title += " (the paper's walking experiment, Figs. 8-9)"
         return PushScenario(title, slug, None, True, is_papers_pendulum(push, walking))
@@ -118,6 +114,18 @@ class Run:
         if "push_start_s" in self.metrics and pd.notna(self.metrics["push_start_s"]):
             return float(self.metrics["push_start_s"])
         return float(self.config["push"]["start_s"])
+
+
+def _direction_text(push: PushConfig) -> tuple[str, str]:
+    """A push's direction for a title, and for a file name (empty for the vector default)."""
+    if push.azimuth_deg is not None:
+        return f"azimuth {push.azimuth_deg:g} deg", f"_az{push.azimuth_deg:g}"
+    return f"direction {list(push.direction)}", ""
+
+
+def fmt(value: object, digits: int = 2) -> str:
+    """A float of a report's table to ``digits`` decimals; "-" for anything else or NaN."""
+    return f"{value:.{digits}f}" if isinstance(value, float) and math.isfinite(value) else "-"
 
 
 def known_config(cls: type, values: dict) -> Any:

@@ -9,9 +9,9 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
+from camctl.push.pendulum_rig import MUJOCO_GRAVITY_MPS2
 from camctl.report.figures import cam_and_cp_figure, save
-from camctl.report.folders import PushScenario, Run
-from camctl.sim.sensors import GRAVITY_MPS2
+from camctl.report.folders import PushScenario, Run, fmt
 
 PAPER_FIG9 = {
     "hqp_cam": ("-4.5", "0.17", "-10.1"),
@@ -23,10 +23,6 @@ after the push (N m s), and how far the CP x was pushed (cm), measured on the re
 EXCURSION_WINDOW_S = 1.5
 """After the onset, the window the CP's furthest excursion is taken over (s)."""
 ORDER = {"hqp_cam": 0, "qp_cam": 1, "zmp_only": 2}
-
-
-def _fmt(value: object, digits: int = 2) -> str:
-    return f"{value:.{digits}f}" if isinstance(value, float) and math.isfinite(value) else "-"
 
 
 def cp_excursion_cm(run: Run) -> float:
@@ -44,12 +40,12 @@ def _row(run: Run, paper: bool) -> str:
     outcome = "survives" if bool(m["survived"]) else f"falls at {m['fall_time_s']:.2f} s"
     if str(m.get("outcome", "")) == "undecided":
         outcome = "undecided"
-    received = f"{_fmt(m.get('push_impulse_ns'), 1)} ({_fmt(m.get('pendulum_received_ratio'))})"
+    received = f"{fmt(m.get('push_impulse_ns'), 1)} ({fmt(m.get('pendulum_received_ratio'))})"
     theirs = " / ".join(PAPER_FIG9.get(run.controller, ("-",) * 3)) if paper else "-"
     return (
-        f"| {run.label} | {outcome} | {received} | {_fmt(m.get('peak_cam_cmd_y_nms'))} | "
-        f"{_fmt(m.get('rms_cam_error_nms'), 3)} | {_fmt(cp_excursion_cm(run), 1)} | "
-        f"{_fmt(m.get('cp_recovery_time_s'))} | {theirs} | `{run.path}` |"
+        f"| {run.label} | {outcome} | {received} | {fmt(m.get('peak_cam_cmd_y_nms'))} | "
+        f"{fmt(m.get('rms_cam_error_nms'), 3)} | {fmt(cp_excursion_cm(run), 1)} | "
+        f"{fmt(m.get('cp_recovery_time_s'))} | {theirs} | `{run.path}` |"
     )
 
 
@@ -81,8 +77,8 @@ def pendulum_section(
         "",
         f"![]({name}.png)",
         "",
-        f"Nominal impulse m v = {_fmt(first.get('pendulum_nominal_ns'), 1)} N s; the bob is "
-        f"released at {_fmt(first.get('pendulum_release_s'))} s. CP x excursion: its furthest "
+        f"Nominal impulse m v = {fmt(first.get('pendulum_nominal_ns'), 1)} N s; the bob is "
+        f"released at {fmt(first.get('pendulum_release_s'))} s. CP x excursion: its furthest "
         f"move back within {EXCURSION_WINDOW_S:g} s of the onset; CP recovery: from the onset "
         "until the CP error is back under 1 cm.",
         "",
@@ -136,12 +132,12 @@ def pendulum_sweep_section(folder: Path, table1: list[pd.DataFrame]) -> list[str
     ]
     for _, row in table.iterrows():
         drop_m = float(row["max_drop_height_m"])
-        nominal = mass_kg * math.sqrt(2.0 * GRAVITY_MPS2 * drop_m)
+        nominal = mass_kg * math.sqrt(2.0 * -MUJOCO_GRAVITY_MPS2[2] * drop_m)
         received = float(row["push_impulse_ns"])
         pulse = pulses.get(str(row.get("controller")), math.nan)
         md.append(
             f"| {row.get('controller', '-')} | {drop_m:.2f} | {nominal:.1f} | {received:.1f} | "
-            f"{_fmt(received / nominal)} | {_fmt(pulse, 1)} | {_fmt(received / pulse)} | "
+            f"{fmt(received / nominal)} | {fmt(pulse, 1)} | {fmt(received / pulse)} | "
             f"{row['monotone']} |"
         )
     return [*md, ""]

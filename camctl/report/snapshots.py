@@ -23,6 +23,29 @@ from camctl.robot.params import RobotConfig
 from camctl.timeseries import set_pose
 
 
+def run_scene(run: Run) -> mujoco.MjModel:
+    """The MuJoCo scene a run ran in: its robot, and its push's rig if any."""
+    push = known_config(PushConfig, run.config["push"])
+    dt_s = float(run.config.get("sim", {}).get("dt_s", 0.0005))
+    return load_robot(RobotConfig(**run.config["robot"]), scene_of(push, dt_s)).mj_model
+
+
+def side_view(
+    model: mujoco.MjModel, height: int, width: int, elevation_deg: float, distance_m: float
+) -> tuple[mujoco.Renderer, mujoco.MjvCamera]:
+    """An off-screen renderer of the scene and a free camera on its side (+y looking at -y).
+
+    Raises:
+        RuntimeError: No OpenGL context can be made (MUJOCO_GL unset or unsupported).
+    """
+    camera = mujoco.MjvCamera()
+    camera.type = mujoco.mjtCamera.mjCAMERA_FREE
+    camera.azimuth, camera.elevation, camera.distance = 90.0, elevation_deg, distance_m
+    with warnings.catch_warnings():  # GLFW's "DISPLAY is missing": the error raised says so
+        warnings.filterwarnings("ignore", module="glfw")
+        return mujoco.Renderer(model, height, width), camera
+
+
 def render_poses(
     run: Run, poses: np.ndarray, size: tuple[int, int] = (360, 300)
 ) -> list[np.ndarray]:
@@ -31,23 +54,15 @@ def render_poses(
     Args:
         run: The run (its robot and push give the scene).
         poses: One row per image: the scene's pose (``camctl.timeseries.pose_of``).
-        size: Width and height (pixels).
+        size: Height and width (pixels).
 
     Raises:
         RuntimeError: No OpenGL context can be made (MUJOCO_GL unset or unsupported).
     """
-    push = known_config(PushConfig, run.config["push"])
-    dt_s = float(run.config.get("sim", {}).get("dt_s", 0.0005))
-    robot = load_robot(RobotConfig(**run.config["robot"]), scene_of(push, dt_s))
-    model = robot.mj_model
+    model = run_scene(run)
     data = mujoco.MjData(model)
-    camera = mujoco.MjvCamera()
-    camera.type = mujoco.mjtCamera.mjCAMERA_FREE
-    camera.azimuth, camera.elevation, camera.distance = 90.0, -8.0, 2.6
+    renderer, camera = side_view(model, size[0], size[1], -8.0, 2.6)
     images = []
-    with warnings.catch_warnings():  # GLFW's "DISPLAY is missing": the error raised says so
-        warnings.filterwarnings("ignore", module="glfw")
-        renderer = mujoco.Renderer(model, size[0], size[1])
     with renderer:
         for pose in poses:
             set_pose(model, data, pose)

@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import itertools
 import math
-import warnings
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -26,10 +25,8 @@ from PIL import Image, ImageDraw
 
 from camctl.errors import CamctlError
 from camctl.push.params import PushConfig
-from camctl.push.resolve import scene_of
 from camctl.report.folders import Run, known_config
-from camctl.robot.model import load_robot
-from camctl.robot.params import RobotConfig
+from camctl.report.snapshots import run_scene, side_view
 from camctl.timeseries import set_pose
 
 CP_RGBA = (0.15, 0.35, 0.95, 1.0)
@@ -92,17 +89,11 @@ class SceneView:
 
     def __init__(self, run: Run, size: tuple[int, int]) -> None:
         push = known_config(PushConfig, run.config["push"])
-        dt_s = float(run.config.get("sim", {}).get("dt_s", 0.0005))
-        self.model = load_robot(RobotConfig(**run.config["robot"]), scene_of(push, dt_s)).mj_model
+        self.model = run_scene(run)
         self.data = mujoco.MjData(self.model)
         self.body = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, push.body)
         self.draws_push = not push.is_pendulum  # a pendulum's bob is in the scene itself
-        self.camera = mujoco.MjvCamera()
-        self.camera.type = mujoco.mjtCamera.mjCAMERA_FREE
-        self.camera.azimuth, self.camera.elevation, self.camera.distance = 90.0, -20.0, 3.2
-        with warnings.catch_warnings():  # GLFW's "DISPLAY is missing": the error says so
-            warnings.filterwarnings("ignore", module="glfw")
-            self.renderer = mujoco.Renderer(self.model, size[1], size[0])
+        self.renderer, self.camera = side_view(self.model, size[1], size[0], -20.0, 3.2)
 
     def render(self, pose: np.ndarray, overlay: Overlay | None) -> np.ndarray:
         """The image (H x W x 3) of the scene at a pose (``camctl.timeseries.pose_of``)."""
@@ -162,7 +153,7 @@ def frame_times_s(
     return start_s + np.arange(max(count, 0)) / fps
 
 
-def _labelled(image: np.ndarray, label: str, t_s: float) -> np.ndarray:
+def labelled(image: np.ndarray, label: str, t_s: float) -> np.ndarray:
     """The image with its run's name and the time written in its top-left corner."""
     picture = Image.fromarray(image)
     ImageDraw.Draw(picture).text((8, 6), f"{label}   t = {t_s:5.2f} s", fill=(255, 255, 255))
@@ -191,7 +182,7 @@ def video_frames(
             for run, view, pose, cols in zip(runs, views, poses, columns, strict=True):
                 k = int(np.abs(pose["t_s"].to_numpy() - t_s).argmin())
                 image = view.render(pose[cols].iloc[k].to_numpy(), Overlay.at(run.timeseries, t_s))
-                images.append(_labelled(image, run.label, t_s))
+                images.append(labelled(image, run.label, t_s))
             yield np.concatenate(images, axis=1)
     finally:
         for view in views:

@@ -144,6 +144,12 @@ def _checked_grid(
     checked = []
     for cell in cells:  # fail on a bad axis, bound or body before any work is started
         cfg = load_config([*overrides, *cell.overrides])
+        if key.startswith("push.pendulum.") and not cfg.push.is_pendulum:
+            raise ConfigError(
+                "sweep.key",
+                f"{key} acts only on a pendulum push: add push=pendulum_paper "
+                f"(or push.profile=pendulum); this cell's push.profile is {cfg.push.profile}",
+            )
         for bound in (cfg.sweep.lo, cfg.sweep.hi):
             probe = with_value(cfg, key, bound)
             if scene_key(probe) not in robots:
