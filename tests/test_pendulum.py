@@ -116,7 +116,14 @@ def test_the_impulse_received_is_the_bobs_momentum_change_and_is_logged():
     along = push.direction
     received = float(push.impulse_in_world_ns @ along)
     assert received == pytest.approx(-p_change(before, after, along, push.p.mass_kg), rel=1e-2)
-    assert 0.005 < (push.last_contact_tick - push.first_contact_tick) * DT_S < 0.03  # an impact
+    contact_s = (push.last_contact_tick - push.first_contact_tick + 1) * DT_S
+    assert 0.005 < contact_s < 0.03  # an impact
+    assert push.peak_n * contact_s > np.linalg.norm(push.impulse_in_world_ns)  # peak > mean
+    speed = math.sqrt(2 * GRAVITY_MPS2 * push.p.drop_height_m)
+    assert push.impact_speed_m_s == pytest.approx(speed, rel=1e-2)
+    assert np.linalg.norm(before) == pytest.approx(push.impact_speed_m_s, rel=1e-6)
+    caught_after = push.end_tick - push.last_contact_tick  # the catch, clear of the robot
+    assert caught_after == round(push.p.catch_after_s / DT_S) + 1
     assert 0.8 * push.nominal_impulse_ns < received < 1.2 * push.nominal_impulse_ns
     assert push.strikes == 1
     ts = trial.result().timeseries

@@ -3,6 +3,7 @@
 import math
 
 import pandas as pd
+import pytest
 import yaml
 from typer.testing import CliRunner
 
@@ -86,3 +87,17 @@ def test_a_drop_height_sweep_is_reported_as_drop_m_v_and_impulse_beside_table_1(
         "34.0",
         f"{32 / 34:.2f}",
     ]
+
+
+def test_the_cp_excursion_is_taken_from_the_onsets_row_even_a_bit_after_it():
+    from types import SimpleNamespace
+
+    from camctl.report.pendulum import cp_excursion_cm
+
+    t_s = [7.84, 7.845, 7.85, 7.855, 7.86, 7.865]
+    cp_x_m = [0.072, 0.072, 0.072, 0.03, 0.004, 0.006]
+    run = SimpleNamespace(
+        timeseries=pd.DataFrame({"t_s": t_s, "cp_x_m": cp_x_m}), push_start_s=1570 * 0.005
+    )
+    assert run.push_start_s > 7.85  # 7.8500000000000005: the onset's row is 7.85's
+    assert cp_excursion_cm(run) == pytest.approx(-6.8)

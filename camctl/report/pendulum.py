@@ -26,11 +26,17 @@ ORDER = {"hqp_cam": 0, "qp_cam": 1, "zmp_only": 2}
 
 
 def cp_excursion_cm(run: Run) -> float:
-    """The CP x's furthest move back from its value at the onset, within the window (cm)."""
+    """The CP x's furthest move back from its value at the onset, within the window (cm).
+
+    The onset's row is the one nearest it (an onset in ticks need not equal a row's time to
+    the last bit).
+    """
     ts, t0 = run.timeseries, run.push_start_s
-    window = ts[(ts["t_s"] >= t0) & (ts["t_s"] < t0 + EXCURSION_WINDOW_S)]
-    if not len(window):
+    if not len(ts):
         return math.nan
+    t_s = ts["t_s"].to_numpy()
+    start = t_s[int(abs(t_s - t0).argmin())]
+    window = ts[(t_s >= start) & (t_s < start + EXCURSION_WINDOW_S)]
     return 100.0 * float(window["cp_x_m"].min() - window["cp_x_m"].iloc[0])
 
 
