@@ -15,6 +15,7 @@ sim:
   - 8.4
   - 8.9
   - 9.6
+  pose_fps: 30.0
   fall:
     min_pelvis_height_m: 0.55
     max_trunk_tilt_deg: 45.0
@@ -46,7 +47,7 @@ push:
   body: base_link
   pendulum:
     mass_kg: 10.2
-    radius_m: 0.0678
+    radius_m: 0.0677
     rod_length_m: 1.0
     drop_height_m: 0.33
     strike_height_m: 0.0

@@ -48,7 +48,7 @@ push:
   body: base_link
   pendulum:
     mass_kg: 10.2
-    radius_m: 0.0678
+    radius_m: 0.0677
     rod_length_m: 1.0
     drop_height_m: 0.33
     strike_height_m: 0.0
