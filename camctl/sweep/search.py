@@ -57,6 +57,11 @@ class _Phase(enum.Enum):
     DONE = enum.auto()
 
 
+def on_grid(value: float, resolution: float) -> float:
+    """The value rounded to the resolution grid."""
+    return round(value / resolution) * resolution
+
+
 def _probes(lo: float, hi: float, n: int, resolution: float, split: float) -> list[float]:
     """Up to n distinct values on the resolution grid strictly inside (lo, hi).
 
@@ -65,10 +70,10 @@ def _probes(lo: float, hi: float, n: int, resolution: float, split: float) -> li
     inner = math.floor((hi - lo) / resolution) - 1
     n = max(1, min(n, inner))
     fractions = [split] if n == 1 else [(i + 1) / (n + 1) for i in range(n)]
-    values = sorted({round((lo + (hi - lo) * s) / resolution) * resolution for s in fractions})
+    values = sorted({on_grid(lo + (hi - lo) * s, resolution) for s in fractions})
     inside = [f for f in values if lo < f < hi]
     if not inside and inner >= 1:  # rounding put the probe on a bound: take the nearest inside
-        nearest = round((lo + (hi - lo) * split) / resolution) * resolution
+        nearest = on_grid(lo + (hi - lo) * split, resolution)
         inside = [min(max(nearest, lo + resolution), hi - resolution)]
     return inside
 
@@ -122,13 +127,9 @@ class ThresholdSearch:
         self._gallop = math.nan  # the next gallop point
         self._direction = 0  # +1 up, -1 down once the outcomes point one way
         if guess is not None:
-            first = self._on_grid(guess)
+            first = on_grid(guess, self.resolution)
             if lo_bound < first < hi_bound:
                 self._phase, self._gallop = _Phase.GALLOP, first
-
-    def _on_grid(self, value: float) -> float:
-        """The value rounded to the resolution grid."""
-        return round(value / self.resolution) * self.resolution
 
     @property
     def done(self) -> bool:
@@ -194,7 +195,7 @@ class ThresholdSearch:
             ]
         else:
             offsets = [self._direction * (2**j - 1) for j in range(self.probes)]
-        points = {self._on_grid(g + o * s) for o in offsets}
+        points = {on_grid(g + o * s, self.resolution) for o in offsets}
         return sorted(p for p in points if self.lo < p < self.hi) or [g]
 
     def _gallop_on(self, values: Sequence[float]) -> None:
@@ -216,7 +217,7 @@ class ThresholdSearch:
         else:
             n = len(values)
             nxt, step = g + d * s * (2**n - 1), s * 2**n
-        self._direction, nxt = d, self._on_grid(nxt)
+        self._direction, nxt = d, on_grid(nxt, self.resolution)
         if self.lo < nxt < self.hi:
             self._gallop, self._step = nxt, step
         else:
