@@ -86,8 +86,8 @@ class TrialResult:
             controller's own.
         metrics: Its metrics; ``metrics.columns()`` is metrics.csv's row.
         fall_reason: Why the trial ended early, or "" if it did not.
-        snapshots: Full MuJoCo qpos at ``sim.snapshot_times_s`` reached (time_s, qpos...,
-            and a scene's mocap positions: a pendulum's pivot).
+        snapshots: The scene's pose at ``sim.snapshot_times_s`` reached: time_s, then
+            ``camctl.timeseries.pose_columns`` (qpos, and a pendulum pivot's mocap pose).
         poses: The same at the video frames of ``sim.pose_fps``.
         stage_s: Wall time of each stage of the loop over the whole trial: ``state`` (sensors,
             the Pinocchio pass, fall check), ``controller``, ``pd`` (joint PD, push, logging),
@@ -167,7 +167,8 @@ def _push(cfg: CamctlConfig, robot: Robot, controller: Controller | None = None)
     body = mujoco.mj_name2id(robot.mj_model, mujoco.mjtObj.mjOBJ_BODY, p.body)
     if body < 0:
         raise ConfigError("push.body", f"the model has no body '{p.body}'")
-    if robot.mj_model.body_rootid[body] == 0:  # the world, or a body fixed to it
+    roots = robot.mj_model.body_rootid
+    if roots[body] != roots[robot.pelvis_body]:  # the world, a body fixed to it, or a rig's
         raise ConfigError(
             "push.body", f"'{p.body}' does not move with the robot; a push on it never acts"
         )
