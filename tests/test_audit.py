@@ -14,18 +14,19 @@ ROWS = [  # outcome, early_outcome, early_time_s, simulated_s (push at 7.5 s)
 ]
 
 
-def _folder(tmp_path, rows=ROWS, key="push.force_n", early_stop="false"):
+def _folder(tmp_path, rows=ROWS, key="push.force_n", early_stop="false", na_rep=""):
     frame = pd.DataFrame(rows, columns=["outcome", "early_outcome", "early_time_s", "simulated_s"])
     frame.insert(0, key.rsplit(".", 1)[-1], range(len(rows)))
     frame.insert(0, "cell", "controller=hqp_cam")
     frame["push_start_s"] = 7.5
-    frame.to_csv(tmp_path / "trials.csv", index=False)
+    frame.to_csv(tmp_path / "trials.csv", index=False, na_rep=na_rep)
     (tmp_path / "config.yaml").write_text(f"sweep:\n  key: {key}\n  early_stop: {early_stop}\n")
     return tmp_path
 
 
-def test_the_audit_counts_agreements_and_the_time_the_early_verdicts_save(tmp_path):
-    s = summarize(read_audited([_folder(tmp_path)]))
+@pytest.mark.parametrize("na_rep", ["", "nan"])  # "nan": as a sweep's trials.csv has it
+def test_the_audit_counts_agreements_and_the_time_the_early_verdicts_save(tmp_path, na_rep):
+    s = summarize(read_audited([_folder(tmp_path, na_rep=na_rep)]))
     assert (s.trials, s.early, s.disagreements, s.undecided) == (4, 3, 1, 0)
     assert s.early_fell == (1, 1) and s.early_survived == (2, 1)
     assert s.simulated_s == pytest.approx(3.0 + 16.5 + 16.5 + 5.5)

@@ -79,7 +79,8 @@ def read_audited(folders: list[Path]) -> pd.DataFrame:
         if not path.is_file():
             raise OutputError(f"{folder}: no trials.csv; not a sweep folder")
         key = audited_key(folder)
-        frame = pd.read_csv(path, keep_default_na=False, na_values=[""])
+        # A trial without an early verdict has "" as its outcome and "nan" as its time.
+        frame = pd.read_csv(path, keep_default_na=False, na_values=["", "nan"])
         if "early_outcome" not in frame.columns:
             raise OutputError(f"{path}: no early verdicts recorded (made before them)")
         frame = frame.rename(columns={value_column(key): "value"})
