@@ -87,6 +87,7 @@ class PendulumPush:
         self._qpos = int(model.joint(HINGE).qposadr[0])
         self._dof = int(model.joint(HINGE).dofadr[0])
         self._robot_geom = model.body_rootid[model.geom_bodyid] == robot_root
+        self._catch_ticks = round(p.catch_after_s / dt_s)
         self._out = False  # released and not caught
         self._omega_rad_s = 0.0  # the hinge's speed at the last tick
         self.impulse_in_world_ns = np.zeros(3)
@@ -142,11 +143,10 @@ class PendulumPush:
             self.impulse_in_world_ns += force * self.dt_s
             self.peak_n = max(self.peak_n, float(np.linalg.norm(force)))
         self._omega_rad_s = float(data.qvel[self._dof])
-        catch_ticks = round(self.p.catch_after_s / self.dt_s)
         if (
             self.p.catch
             and self.last_contact_tick is not None
-            and step - self.last_contact_tick >= catch_ticks
+            and step - self.last_contact_tick >= self._catch_ticks
         ):
             self._park(data)
             self.end_tick = tick

@@ -65,8 +65,15 @@ def add_rig(spec: mujoco.MjSpec, p: PendulumConfig, solref: list[float]) -> None
         conaffinity=0,
         rgba=list(ROD_RGBA),
     )
-    bob.add_geom(
-        name=BOB_GEOM,
+    add_bob_geom(bob, p, solref).name = BOB_GEOM
+
+
+def add_bob_geom(body: mujoco.MjsBody, p: PendulumConfig, solref: list[float]) -> mujoco.MjsGeom:
+    """The bob's sphere on a body: its mass, and the contact it imposes on every contact it has.
+
+    Its contact priority makes its solref, solimp and friction those of each of its contacts.
+    """
+    return body.add_geom(
         type=mujoco.mjtGeom.mjGEOM_SPHERE,
         size=[p.radius_m, 0.0, 0.0],
         mass=p.mass_kg,

@@ -18,6 +18,7 @@ import mujoco
 
 from camctl.errors import ConfigError
 from camctl.push.pendulum_params import PendulumConfig
+from camctl.push.pendulum_rig import add_bob_geom
 
 STRIKE_SPEED_M_S = 2.54
 """The speed of the calibration strike: the paper's bob at its lowest point (m/s)."""
@@ -53,15 +54,7 @@ def measured_restitution(
     spec.worldbody.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.5, 0.5, 0.1], pos=[0, 0, -0.1])
     bob = spec.worldbody.add_body(pos=[0.0, 0.0, p.radius_m + 1e-3])
     bob.add_freejoint()
-    bob.add_geom(
-        type=mujoco.mjtGeom.mjGEOM_SPHERE,
-        size=[p.radius_m, 0.0, 0.0],
-        mass=p.mass_kg,
-        priority=1,
-        solref=list(solref),
-        solimp=list(p.solimp),
-        friction=list(p.friction),
-    )
+    add_bob_geom(bob, p, solref)
     model = spec.compile()
     data = mujoco.MjData(model)
     data.qvel[2] = -speed_m_s
