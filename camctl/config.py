@@ -13,7 +13,7 @@ import dataclasses
 import functools
 import types
 import typing
-from typing import Any
+from typing import Any, TypeVar
 
 from hydra import compose, initialize_config_dir
 from hydra.core.config_store import ConfigStore
@@ -50,19 +50,20 @@ __all__ = [
     "SweepConfig",
     "compose_config",
     "load_config",
+    "section_config",
     "to_yaml",
     "validate",
 ]
 
 
-def _writable_schema() -> DictConfig:
-    """The schema as an OmegaConf node that Hydra can merge into.
+def _writable_schema(schema: type = CamctlConfig) -> DictConfig:
+    """A schema (the whole, or a section's dataclass) as an OmegaConf node to merge into.
 
     OmegaConf marks every node of a frozen dataclass read-only; Hydra must merge the YAML files
     and overrides into it first, so the flags are cleared here. ``OmegaConf.to_object`` still
     builds the frozen dataclasses at the end.
     """
-    node = OmegaConf.structured(CamctlConfig)
+    node = OmegaConf.structured(schema)
 
     def clear(n: Any) -> None:
         OmegaConf.set_readonly(n, None)
@@ -75,7 +76,19 @@ def _writable_schema() -> DictConfig:
     return node
 
 
+T = TypeVar("T")
+
 ConfigStore.instance().store(name="camctl_schema", node=_writable_schema())
+
+
+def section_config(schema: type[T], section: dict[str, Any]) -> T:
+    """The typed dataclass of a saved config's section (``config["robot"]``).
+
+    A key missing from the section (a file older than the key) takes its default.
+    """
+    merged = OmegaConf.merge(_writable_schema(schema), section)
+    typed: T = OmegaConf.to_object(merged)  # type: ignore[assignment]
+    return typed
 
 
 def _schema_keys(path: str) -> list[str] | None:

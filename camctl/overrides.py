@@ -27,6 +27,7 @@ CONF_DIR = Path(str(importlib.resources.files("camctl") / "conf"))
 GROUPS = (
     "robot",
     "sim",
+    "sensing",
     "push",
     "controller",
     "gains",

@@ -11,6 +11,7 @@ from camctl.balance.params import BalanceConfig
 from camctl.cam.params import CamParams
 from camctl.push.params import PushConfig
 from camctl.robot.params import RobotConfig
+from camctl.sensing.params import SensingConfig
 from camctl.validation import allowed
 from camctl.verdict.params import VerdictConfig
 from camctl.walking.plan import WalkingParams
@@ -39,6 +40,7 @@ class SimConfig:
             for the report's snapshot strip.
         pose_fps: Frames per second of the poses saved for ``camctl render`` (poses.csv: the
             qpos and the mocap positions, a pendulum's pivot); 0 saves none.
+        seed: Seed of the trial's random draws (``sensing``'s noise and bias).
         fall: Fall-detection thresholds.
         verdict: When a trial's outcome is known early, and when its end is settled.
     """
@@ -52,6 +54,7 @@ class SimConfig:
         default_factory=lambda: [7.4, 7.7, 8.0, 8.4, 8.9, 9.6], metadata=allowed(ge=0.0)
     )
     pose_fps: float = field(default=30.0, metadata=allowed(ge=0.0, le=200.0))
+    seed: int = field(default=0, metadata=allowed(ge=0, le=1e18))
     fall: FallConfig = field(default_factory=FallConfig)
     verdict: VerdictConfig = field(default_factory=VerdictConfig)
 
@@ -155,6 +158,7 @@ class CamctlConfig:
 
     robot: RobotConfig = field(default_factory=RobotConfig)
     sim: SimConfig = field(default_factory=SimConfig)
+    sensing: SensingConfig = field(default_factory=SensingConfig)
     push: PushConfig = field(default_factory=PushConfig)
     controller: ControllerConfig = field(default_factory=ControllerConfig)
     gains: GainsConfig = field(default_factory=GainsConfig)

@@ -40,6 +40,8 @@ from camctl.push.params import onset_s
 from camctl.push.resolve import AnyPush, push_of, scene_of
 from camctl.robot.joints import CAM_JOINTS
 from camctl.robot.model import Robot, load_robot
+from camctl.sensing.delay import TorqueDelay
+from camctl.sensing.measured import Measurement
 from camctl.sim.fall import FallDetector, route_mujoco_warnings
 from camctl.sim.pd import JointPD
 from camctl.sim.sensors import GRAVITY_MPS2, ModelState, Sensors
@@ -137,7 +139,7 @@ def load_scene(cfg: CamctlConfig) -> Robot:
 
 def scene_key(cfg: CamctlConfig) -> tuple[object, ...]:
     """What ``load_scene`` builds from: scenes of equal keys are the same."""
-    return (cfg.robot, cfg.push.scene, cfg.sim.dt_s)
+    return (repr(cfg.robot), cfg.push.scene, cfg.sim.dt_s)  # repr: the mismatch holds lists
 
 
 def check_against_model(cfg: CamctlConfig, robot: Robot) -> None:
@@ -263,10 +265,13 @@ class Trial:
         self.pd = JointPD(kp, kd, robot.torque_limit_nm)
         self.fall = _fall_detector(cfg, robot)
         self.sensors = Sensors(robot, data)
+        """The simulator's exact state: what the judge, the fall detector and the log read."""
+        self.measurement, self.measured = _measured(cfg, robot, data, self.sensors)
+        self.delay = TorqueDelay(cfg.sensing.delay_ticks, robot.joints.n)
         state = self.sensors.state
         self.n_ticks = round(cfg.sim.duration_s / cfg.sim.dt_s)
         self.controller = make_controller(cfg, robot, q_init, self.n_ticks)
-        self.controller.reset(state)
+        self.controller.reset(self.measured.state)
         self.push = _push(cfg, robot, self.controller)
         self.judge = _judge(cfg, robot, self.push, state.lipm_omega_rad_s)
         if inspect is not None:
@@ -323,6 +328,8 @@ class Trial:
     def _advance(self, end: int, progress: Callable[[float], None] | None) -> None:
         """The loop of ``run``: one iteration per tick."""
         cfg, data, sensors, controller = self.cfg, self.data, self.sensors, self.controller
+        measurement, measured = self.measurement, self.measured
+        delayed = self.delay.delayed if self.delay.delay_ticks else None
         model, log, dt = self.robot.mj_model, self.log, cfg.sim.dt_s
         n_base = len(BASE_LOG)
         progress_every = max(1, self.n_ticks // 100)
@@ -336,10 +343,12 @@ class Trial:
             if _stops_before_control(self, tick, state, end):
                 break
             self.slip.update(state.fz_n, state.sole_pos_in_world_m)
+            seen = state if measurement is None else measured.read(measurement.read(data))
             t1 = clock()
-            command = controller.update(state)
+            command = controller.update(seen)
             t2 = clock()
-            data.ctrl[:] = self.pd.torques(command, state)
+            torques_nm = self.pd.torques(command, seen)
+            data.ctrl[:] = torques_nm if delayed is None else delayed(torques_nm)
             push_n = self.push.apply(model, data, tick)
             log.snapshot(tick, tick * dt, data)
             row = log.row_for(tick)
@@ -374,6 +383,19 @@ class Trial:
             stage_s=dict(self.stage_s),
             ticks=self.tick,
         )
+
+
+def _measured(
+    cfg: CamctlConfig, robot: Robot, data: mujoco.MjData, exact: Sensors
+) -> tuple[Measurement | None, Sensors]:
+    """What the controller reads: the exact ``Sensors``, or a ``Measurement`` and its ``Sensors``.
+
+    With ``sensing``'s errors the controller's ``Sensors`` read the ``Measurement``'s readings.
+    """
+    if cfg.sensing.exact:
+        return None, exact
+    measurement = Measurement(cfg.sensing, cfg.sim.seed, robot, cfg.sim.dt_s, data)
+    return measurement, Sensors(robot, measurement.readings)
 
 
 def _pose_ticks(cfg: CamctlConfig) -> set[int]:

@@ -15,7 +15,7 @@ runner = CliRunner()
 BAD_INPUTS = [
     (
         ["foo.bar=1"],
-        "foo.bar: unknown key; top-level keys: robot, sim, push, controller, gains, walking",
+        "foo.bar: unknown key; top-level keys: robot, sim, sensing, push, controller, gains",
     ),
     (["push.foo=1"], "push.foo: unknown key; allowed keys in push: force_n, impulse_ns, profile"),
     (["push=huge"], "push: unknown option 'huge'; choose one of: none, paper_317n, paper_350n"),

@@ -4,6 +4,7 @@ defaults:
   - camctl_schema
   - robot: tocabi
   - sim: default
+  - sensing: ideal
   - push: paper_350n
   - controller: hqp_cam
   - gains: authors_sim

@@ -123,6 +123,7 @@ def atlas_frame(*folders: Path) -> pd.DataFrame:
 
 def _folder_frame(folder: Path) -> pd.DataFrame:
     """One atlas folder's table.csv with the onset, support and impulse columns."""
+    from camctl.config import section_config
     from camctl.robot.model import load_robot
     from camctl.robot.params import RobotConfig
 
@@ -132,7 +133,7 @@ def _folder_frame(folder: Path) -> pd.DataFrame:
     df["onset_support"] = _support_at(df["onset_s"].to_numpy(), config["walking"])
     df["max_impulse_ns"] = df["push_impulse_ns"]
     df["max_impulse_nskg"] = (
-        df["max_impulse_ns"] / load_robot(RobotConfig(**config["robot"])).mass_kg
+        df["max_impulse_ns"] / load_robot(section_config(RobotConfig, config["robot"])).mass_kg
     )
     return df
 

@@ -15,6 +15,7 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
+from camctl.config import section_config
 from camctl.push.params import PushConfig
 from camctl.push.resolve import scene_of
 from camctl.report.folders import Run, known_config
@@ -27,7 +28,9 @@ def run_scene(run: Run) -> mujoco.MjModel:
     """The MuJoCo scene a run ran in: its robot, and its push's rig if any."""
     push = known_config(PushConfig, run.config["push"])
     dt_s = float(run.config.get("sim", {}).get("dt_s", 0.0005))
-    return load_robot(RobotConfig(**run.config["robot"]), scene_of(push, dt_s)).mj_model
+    return load_robot(
+        section_config(RobotConfig, run.config["robot"]), scene_of(push, dt_s)
+    ).mj_model
 
 
 def side_view(

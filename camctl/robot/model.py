@@ -21,7 +21,9 @@ import yaml
 
 from camctl.errors import ConfigError, ModelError
 from camctl.robot.joints import JointMap, build_joint_map
+from camctl.robot.mismatch import apply_mismatch
 from camctl.robot.params import RobotConfig
+from camctl.robot.spec_inertia import set_spec_inertia, spec_inertia
 from camctl.validation import check_fields
 
 MODELS_DIR = Path(str(importlib.resources.files("camctl") / "models"))
@@ -141,17 +143,6 @@ def _pin_inertia(entry: dict[str, list[float] | float]) -> pin.Inertia:
     return pin.Inertia(float(entry["mass"]), np.array(entry["pos"], dtype=float), about_com)  # type: ignore[arg-type]
 
 
-def _about_com(body: mujoco.MjsBody) -> np.ndarray:
-    """A spec body's inertia matrix about its CoM in the body frame, from either MJCF form."""
-    if not np.isnan(body.fullinertia[0]):
-        xx, yy, zz, xy, xz, yz = body.fullinertia
-        return np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
-    principal = np.zeros(9)
-    mujoco.mju_quat2Mat(principal, np.array(body.iquat))
-    rot = principal.reshape(3, 3)
-    return rot @ np.diag(body.inertia) @ rot.T
-
-
 def _replace_inertials(
     spec: mujoco.MjSpec, pin_model: pin.Model, bodies: dict[str, dict[str, list[float] | float]]
 ) -> None:
@@ -165,7 +156,7 @@ def _replace_inertials(
         if body is None or not pin_model.existBodyName(name):
             raise ModelError(f"inertials: the model has no body '{name}'")
         frame = pin_model.frames[pin_model.getBodyId(name)]
-        old = pin.Inertia(body.mass, np.array(body.ipos), _about_com(body))
+        old = spec_inertia(body)
         new = _pin_inertia(entry)
         joint_inertia = pin_model.inertias[frame.parentJoint]
         params = (
@@ -174,16 +165,7 @@ def _replace_inertials(
             + frame.placement.act(new).toDynamicParameters()
         )
         pin_model.inertias[frame.parentJoint] = pin.Inertia.FromDynamicParameters(params)
-        # MuJoCo takes the principal moments and axes (a right-handed eigenbasis).
-        moments, axes = np.linalg.eigh(new.inertia)
-        axes[:, 2] *= np.sign(np.linalg.det(axes))
-        quat = np.zeros(4)
-        mujoco.mju_mat2Quat(quat, axes.ravel())
-        body.mass = new.mass
-        body.ipos = new.lever.copy()
-        body.inertia = moments
-        body.iquat = quat
-        body.fullinertia = np.full(6, np.nan)  # the principal form only
+        set_spec_inertia(body, new)
 
 
 SceneEdit = Callable[[mujoco.MjSpec], None]
@@ -191,25 +173,30 @@ SceneEdit = Callable[[mujoco.MjSpec], None]
 
 
 def _build_models(
-    path: Path, foot_scale: float, actuators: str, inertials: str, scene: SceneEdit | None
-) -> tuple[mujoco.MjModel, pin.Model]:
-    """The compiled MuJoCo model with the load-time edits, and the Pinocchio model of its bodies.
+    path: Path, c: RobotConfig, scene: SceneEdit | None
+) -> tuple[mujoco.MjModel, pin.Model, np.ndarray]:
+    """The compiled MuJoCo model with the edits, the Pinocchio model, the nominal torque limits.
 
     Args:
         path: The MJCF file.
-        foot_scale: Scale of the sole boxes (length, width and forward offset).
-        actuators: Actuator set (``RobotConfig.actuators``).
-        inertials: Inertial set (``RobotConfig.inertials``), applied to both models.
+        c: ``robot.*``: the foot scale and actuator set (MuJoCo), the inertial set (both
+            models), the mismatch (MuJoCo only, after the limits are read).
         scene: What else the scene holds, added after the robot (its qpos after the robot's).
+
+    Returns:
+        The MuJoCo model, the Pinocchio model, and each actuator's nominal torque limit (N m,
+        actuator order): what the controller's joint PD clips to.
     """
     spec = mujoco.MjSpec.from_file(str(path))
-    _scale_soles(spec, foot_scale)
-    _apply_actuator_set(spec, path, actuators)
+    _scale_soles(spec, c.foot_scale)
+    _apply_actuator_set(spec, path, c.actuators)
     pin_model = pin.buildModelFromMJCF(str(path))
-    _replace_inertials(spec, pin_model, _inertial_table(path, inertials))
+    _replace_inertials(spec, pin_model, _inertial_table(path, c.inertials))
+    limits_nm = np.array([float(a.ctrlrange[1]) for a in spec.actuators])
+    apply_mismatch(spec, c.mismatch)
     if scene is not None:
         scene(spec)
-    return spec.compile(), pin_model
+    return spec.compile(), pin_model, limits_nm
 
 
 def _keyframe_id(mj_model: mujoco.MjModel, keyframe: str) -> int:
@@ -271,6 +258,7 @@ def _robot(
     joints: JointMap,
     foot_scale: float,
     key_id: int,
+    torque_limit_nm: np.ndarray,
 ) -> Robot:
     """The robot of two loaded models, every index looked up by name.
 
@@ -297,7 +285,7 @@ def _robot(
         ft_force_adr=_per_side(sensor_adr, "{}F_Force"),
         ft_torque_adr=_per_side(sensor_adr, "{}F_Torque"),
         imu_site=site("Pelvis_IMU"),
-        torque_limit_nm=mj_model.actuator_ctrlrange[:, 1].copy(),
+        torque_limit_nm=torque_limit_nm,
         ankle_height_m=float(-mj_model.site_pos[sole_sites[0]][2]),
     )
 
@@ -320,8 +308,7 @@ def load_robot(config: RobotConfig | None = None, scene: SceneEdit | None = None
     """
     c = RobotConfig() if config is None else config
     check_fields(c, "robot")
-    mj_model, pin_model = _build_models(
-        model_path(c.model), c.foot_scale, c.actuators, c.inertials, scene
-    )
+    mj_model, pin_model, limits_nm = _build_models(model_path(c.model), c, scene)
     joints = build_joint_map(mj_model, pin_model)
-    return _robot(mj_model, pin_model, joints, c.foot_scale, _keyframe_id(mj_model, c.keyframe))
+    key_id = _keyframe_id(mj_model, c.keyframe)
+    return _robot(mj_model, pin_model, joints, c.foot_scale, key_id, limits_nm)

@@ -4,6 +4,7 @@ duration_s: 24.0
 log_every: 10            # time-series decimation: one row every 10 ticks (200 Hz)
 snapshot_times_s: [7.4, 7.7, 8.0, 8.4, 8.9, 9.6]   # full poses saved for the report's snapshot strip
 pose_fps: 30.0           # poses saved for camctl render (poses.csv); 0: none
+seed: 0                 # seeds the trial's random draws (sensing noise and bias)
 fall:
   min_pelvis_height_m: 0.55
   max_trunk_tilt_deg: 45.0

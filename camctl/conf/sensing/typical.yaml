@@ -1,0 +1,17 @@
+# A real robot's sensing, one tick of latency. Sources (README, fidelity table):
+# latency: one EtherCAT cycle (the command computed from a frame's inputs leaves with the next);
+# IMU: an industrial AHRS of the MicroStrain 3DM-GX5-25 class (attitude +-0.25 deg static,
+#   gyro noise density 0.005 deg/s/sqrt(Hz) over a 1 kHz band, turn-on bias 0.04 deg/s);
+# encoders: a 17-bit absolute joint encoder's quantization (2 pi / 2^17 / sqrt(12)) and a
+#   joint-zero calibration error of about 0.06 deg (assumed);
+# joint velocity: the encoders' backward difference low-passed at 100 Hz (assumed: the public
+#   code does not show how the robot's joint velocities are made);
+# F/T: strain-gauge six-axis sensors, resolution-level noise and a drift after taring (assumed).
+delay_ticks: 1
+imu_orientation_rad: {noise: 0.001, bias: 0.0044}
+imu_angular_velocity_rad_s: {noise: 0.0028, bias: 0.0007}
+encoder_position_rad: {noise: 0.000014, bias: 0.001}
+joint_velocity: difference
+joint_velocity_cutoff_hz: 100.0
+ft_force_n: {noise: 0.5, bias: 2.0}
+ft_moment_nm: {noise: 0.02, bias: 0.1}

@@ -1,0 +1,1 @@
+"""What the controller sees of the simulated robot: sensor noise and bias, and the latency."""
