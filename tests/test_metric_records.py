@@ -27,7 +27,7 @@ from camctl.trial import Trial
 
 CAM_TRIAL_COLUMNS = (
     "survived,outcome,fall_time_s,early_outcome,early_time_s,peak_cp_error_m,pelvis_z_settled_m,pelvis_z_max_dev_m,simulated_s,"
-    "wall_time_s,real_time_factor,rms_cp_tracking_m,rms_zmp_tracking_m,min_cp_x_m,"
+    "wall_time_s,real_time_factor,rms_cp_tracking_m,rms_zmp_tracking_m,min_cp_x_m,cp_excursion_x_m,"
     "cp_recovery_time_s,zmp_saturated_time_s,peak_cam_cmd_y_nms,peak_cam_des_y_nms,"
     "peak_cam_y_nms,peak_cam_cmd_x_nms,peak_cam_cmd_xy_nms,rms_cam_error_nms,pose_return_time_s,"
     "cam_cmd_y_integral_nms2,j_eq_x_ns,cam_cmd_x_integral_nms2,j_eq_y_ns,"
@@ -68,7 +68,7 @@ def _cam() -> TrialMetrics:
     """A CAM controller's trial's metrics: every group."""
     return TrialMetrics(
         base=BaseMetrics(True, "survived", math.nan, "", math.nan, *_numbers(6)),
-        walking=WalkingMetrics(*_numbers(5, 10.0)),
+        walking=WalkingMetrics(*_numbers(6, 10.0)),
         cam=CamMetrics(*_numbers(7, 20.0)),
         cam_integral=CamIntegralMetrics(*_numbers(4, 30.0)),
         soft_limits=SoftLimitTimes(dict(zip(CAM_JOINTS, _numbers(8, 40.0), strict=True))),
@@ -90,7 +90,7 @@ def test_a_cam_trial_has_every_column_of_metrics_csv_in_its_order():
 
 def test_a_group_a_controller_lacks_leaves_its_columns_out():
     columns = _stand().columns()
-    assert list(columns) == [*CAM_TRIAL_COLUMNS[:11], *CAM_TRIAL_COLUMNS[35:39], "fall_reason"]
+    assert list(columns) == [*CAM_TRIAL_COLUMNS[:11], *CAM_TRIAL_COLUMNS[36:40], "fall_reason"]
     assert columns["survived"] is False and columns["fall_reason"] == "trunk_tilt"
 
 

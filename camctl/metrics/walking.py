@@ -12,6 +12,8 @@ from camctl.metrics.record import MetricRecord
 
 CP_RECOVERED_M = 0.01
 """|xi - xi_ref| below this counts as recovered."""
+EXCURSION_WINDOW_S = 1.5
+"""After the push's onset, the window the CP's furthest excursion is taken over (s)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -22,6 +24,8 @@ class WalkingMetrics(MetricRecord):
         rms_cp_tracking_m: RMS of |xi - xi_ref| over the walk (m).
         rms_zmp_tracking_m: RMS of |p - p_z_des| (measured ZMP) over the walk (m).
         min_cp_x_m: Smallest CP x from the push start on (m, world).
+        cp_excursion_x_m: How far the CP x moved back from its value at the push's onset, at
+            its furthest within ``EXCURSION_WINDOW_S`` (m; negative: backward).
         cp_recovery_time_s: From the push start until |xi - xi_ref| is back under
             ``CP_RECOVERED_M`` after its peak (s); NaN if never.
         zmp_saturated_time_s: Time either ZMP axis was saturated (s).
@@ -30,6 +34,7 @@ class WalkingMetrics(MetricRecord):
     rms_cp_tracking_m: float
     rms_zmp_tracking_m: float
     min_cp_x_m: float
+    cp_excursion_x_m: float
     cp_recovery_time_s: float
     zmp_saturated_time_s: float
 
@@ -44,6 +49,20 @@ def _recovery_time_s(after: pd.DataFrame, push_start_s: float) -> float:
     peak = int(np.argmax(err))
     back = np.nonzero(err[peak:] < CP_RECOVERED_M)[0]
     return float(after["t_s"].iloc[peak + back[0]] - push_start_s) if len(back) else math.nan
+
+
+def cp_excursion_x_m(ts: pd.DataFrame, push_start_s: float) -> float:
+    """The CP x's furthest move back from its value at the onset, within the window (m).
+
+    The onset's row is the one nearest it (an onset in ticks need not equal a row's time to
+    the last bit). NaN without rows.
+    """
+    if not len(ts):
+        return math.nan
+    t_s = ts["t_s"].to_numpy()
+    start = t_s[int(abs(t_s - push_start_s).argmin())]
+    window = ts[(t_s >= start) & (t_s < start + EXCURSION_WINDOW_S)]
+    return float(window["cp_x_m"].min() - window["cp_x_m"].iloc[0])
 
 
 def walking_metrics(
@@ -67,6 +86,7 @@ def walking_metrics(
         rms_cp_tracking_m=float(np.sqrt(np.nanmean(cp_err**2))) if len(walk) else math.nan,
         rms_zmp_tracking_m=float(np.sqrt(np.nanmean(zmp_err**2))) if len(walk) else math.nan,
         min_cp_x_m=float(after["cp_x_m"].min()) if len(after) else math.nan,
+        cp_excursion_x_m=cp_excursion_x_m(ts, push_start_s),
         cp_recovery_time_s=_recovery_time_s(after, push_start_s),
         zmp_saturated_time_s=float(saturated.sum() * dt_log_s),
     )

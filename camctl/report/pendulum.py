@@ -9,6 +9,7 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
+from camctl.metrics.walking import EXCURSION_WINDOW_S, cp_excursion_x_m
 from camctl.push.pendulum_rig import MUJOCO_GRAVITY_MPS2
 from camctl.report.figures import cam_and_cp_figure, save
 from camctl.report.folders import PushScenario, Run, fmt
@@ -20,24 +21,12 @@ PAPER_FIG9 = {
 }
 """The paper's walking experiment (Fig. 9): peak commanded CAM y and RMS CAM error over 0.5 s
 after the push (N m s), and how far the CP x was pushed (cm), measured on the real robot."""
-EXCURSION_WINDOW_S = 1.5
-"""After the onset, the window the CP's furthest excursion is taken over (s)."""
 ORDER = {"hqp_cam": 0, "qp_cam": 1, "zmp_only": 2}
 
 
 def cp_excursion_cm(run: Run) -> float:
-    """The CP x's furthest move back from its value at the onset, within the window (cm).
-
-    The onset's row is the one nearest it (an onset in ticks need not equal a row's time to
-    the last bit).
-    """
-    ts, t0 = run.timeseries, run.push_start_s
-    if not len(ts):
-        return math.nan
-    t_s = ts["t_s"].to_numpy()
-    start = t_s[int(abs(t_s - t0).argmin())]
-    window = ts[(t_s >= start) & (t_s < start + EXCURSION_WINDOW_S)]
-    return 100.0 * float(window["cp_x_m"].min() - window["cp_x_m"].iloc[0])
+    """The CP x's furthest move back from its value at the onset (cm; ``cp_excursion_x_m``)."""
+    return 100.0 * cp_excursion_x_m(run.timeseries, run.push_start_s)
 
 
 def _row(run: Run, paper: bool) -> str:
