@@ -4,7 +4,9 @@
 # block at x0.85). zmp_only runs only in rows whose factor can change it: every other factor
 # acts on the CAM path alone and leaves zmp_only's trials unchanged (tests/test_factors.py).
 # Row 13 is the later public model as published (its inertials and its actuators); rows 14 and
-# 19 take its actuators and its inertials (a heavier head) one at a time.
+# 19 take its actuators and its inertials (a heavier head) one at a time. Row 20 takes together
+# the four factors that each helped (damping limit physical, torque cap 40 N m, waist pitch
+# +-40 deg, wide arm ranges).
 # Rows run two at a time on one core each; every row resumes, so the study may be continued
 # later by rerunning this script. About 1 hour on a 2-core machine.
 # Then: camctl report reports/ablation --out reports/ablation (table.md, factors.csv, factors.png).
@@ -40,6 +42,8 @@ rows=(
   "17_block_waist_30|hqp_cam|0.85|controller.cam.soft_ranges_deg.Waist2_Joint=[-30,30]"
   "18_block_waist_40|hqp_cam|0.85|controller.cam.soft_ranges_deg.Waist2_Joint=[-40,40]"
   "19_inertials_latest|zmp_only,hqp_cam|1.0,0.7|robot.inertials=latest"
+  "20_four_factors|qp_cam,hqp_cam|1.0,0.7|balance.cmp.damping_limit=physical \
+balance.cmp.torque_cap_nm=40 controller.cam.soft_ranges_deg.Waist2_Joint=[-40,40] $WIDE_ARMS"
 )
 run_row() {
   local name controllers feet overrides

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# The reality gap's baseline question: zmp_only's CP excursion at the paper's 317 and 350 N
-# pushes, and zmp_only's and hqp_cam's thresholds (Table I's search, foot 1.0, 1 N), against each
-# candidate for camctl's stronger ankle-only baseline: a sensor-to-actuator latency, a real
-# robot's sensing (sensing=typical, seed 0), the paper's 100 kg (a 5.79 kg payload on the upper
-# body). Resumable: rerun the same command. Usage: reality_gap.sh [FOLDER] [JOBS]
+# The reality gap's baseline question: the CP excursion of zmp_only at the paper's 317 and 350 N
+# pushes and of hqp_cam at 350 N (Figs. 7 and 6), and the thresholds of zmp_only and hqp_cam
+# (Table I's search, foot 1.0, 1 N), against each candidate for camctl's stronger ankle-only
+# baseline: a sensor-to-actuator latency, a real robot's sensing (sensing=typical, seed 0), the
+# paper's 100 kg (a 5.79 kg payload on the upper body). Resumable: rerun the same command.
+# Usage: reality_gap.sh [FOLDER] [JOBS]
 set -euo pipefail
 out="${1:-reports/reality_gap}"
 jobs="${2:-2}"
@@ -12,6 +13,7 @@ candidates=(
   "nominal:"
   "delay_2:sensing.delay_ticks=2"
   "delay_4:sensing.delay_ticks=4"
+  "delay_6:sensing.delay_ticks=6"
   "delay_8:sensing.delay_ticks=8"
   "delay_16:sensing.delay_ticks=16"
   "mass_100kg:robot.mismatch.payload_kg=5.79"
@@ -20,9 +22,11 @@ candidates=(
 for c in "${candidates[@]}"; do
   name=${c%%:*}
   override=${c#*:}
-  for force in 317 350; do
-    run="$out/runs/${name}_${force}n"
-    [ -d "$run" ] || camctl run controller=zmp_only push.force_n="$force" $override \
+  for pair in zmp_only:317 zmp_only:350 hqp_cam:350; do  # Fig. 7's baseline; Fig. 6
+    controller=${pair%%:*}
+    force=${pair#*:}
+    run="$out/runs/${name}_${controller}_${force}n"
+    [ -d "$run" ] || camctl run controller="$controller" push.force_n="$force" $override \
       sim.duration_s=10 --out "$run" -q
   done
 done
