@@ -30,8 +30,15 @@ for c in "${candidates[@]}"; do
       sim.duration_s=10 --out "$run" -q
   done
 done
-camctl sweep --out "$out/sweeps/delay" --jobs "$jobs" -q \
-  --axis controller=zmp_only,hqp_cam --axis sensing.delay_ticks=0,2,4,8,16
+# Thresholds where the walk stands up to the latency: zmp_only to 4 ticks; hqp_cam to 2 (at 4
+# ticks its trial at 344 N neither falls nor settles in 24 s, the run below; from 8 ticks the
+# unpushed walk falls, the runs above).
+camctl sweep controller=zmp_only --out "$out/sweeps/delay_zmp_only" --jobs "$jobs" -q \
+  --axis sensing.delay_ticks=0,2,4
+camctl sweep controller=hqp_cam --out "$out/sweeps/delay_hqp_cam" --jobs "$jobs" -q \
+  --axis sensing.delay_ticks=0,2
+[ -d "$out/runs/delay_4_hqp_cam_344n" ] || camctl run controller=hqp_cam push.force_n=344 \
+  sensing.delay_ticks=4 --out "$out/runs/delay_4_hqp_cam_344n" -q || true
 camctl sweep robot.mismatch.payload_kg=5.79 --out "$out/sweeps/mass_100kg" --jobs "$jobs" -q \
   --axis controller=zmp_only,hqp_cam
 camctl sweep sensing=typical --out "$out/sweeps/typical" --jobs "$jobs" -q \
