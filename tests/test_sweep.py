@@ -182,6 +182,29 @@ def test_a_folder_of_another_sweep_is_refused(tmp_path):
         run_sweep(QUICK, tmp_path, axes=AXES)
 
 
+def test_a_folder_written_before_a_key_existed_resumes_and_one_of_other_values_does_not(tmp_path):
+    import yaml
+
+    from camctl.errors import OutputError
+    from camctl.sweep.runner import AXES_MARK, _check_folder, _signature
+
+    signature = _signature(load_config(QUICK), AXES)
+    config, _, axes = signature.partition(AXES_MARK)
+    older = yaml.safe_load(config)
+    del older["sensing"], older["sim"]["seed"], older["robot"]["mismatch"]  # keys added later
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(older) + AXES_MARK + axes)
+    _check_folder(tmp_path, signature)  # resumes: the keys it lacks take their defaults
+    older["sim"]["duration_s"] += 1.0
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(older) + AXES_MARK + axes)
+    with pytest.raises(OutputError, match="different configuration"):
+        _check_folder(tmp_path, signature)
+    older["sim"]["duration_s"] -= 1.0
+    older["sensing"] = {"delay_ticks": 3}  # a key it has, at another value than the default
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(older) + AXES_MARK + axes)
+    with pytest.raises(OutputError, match="different configuration"):
+        _check_folder(tmp_path, signature)
+
+
 def kept_row(survived: bool) -> dict:
     """What ``run_value`` returns, all None but the outcome."""
     outcome = "survived" if survived else "fell"

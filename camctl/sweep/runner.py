@@ -19,8 +19,9 @@ from pathlib import Path
 from typing import Any
 
 import yaml
+from omegaconf.errors import OmegaConfBaseException
 
-from camctl.config import CamctlConfig, load_config, to_yaml, with_value
+from camctl.config import CamctlConfig, load_config, section_config, to_yaml, with_value
 from camctl.errors import ConfigError, OutputError, StudyError
 from camctl.run_folder import check_output
 from camctl.schema import SweepConfig
@@ -75,9 +76,35 @@ def _signature(cfg: CamctlConfig, axes: dict[str, list[Any]]) -> str:
     )
     return (
         to_yaml(dataclasses.replace(cfg, sweep=what))
-        + "\n# axes\n"
+        + AXES_MARK
         + yaml.safe_dump({"axes": axes}, sort_keys=False)
     )
+
+
+AXES_MARK = "\n# axes\n"
+"""Where config.yaml's grid starts, after its configuration."""
+
+
+def _typed(config: str) -> CamctlConfig | None:
+    """A config.yaml's configuration as the schema's dataclasses; None if it is none.
+
+    A key the text lacks (a folder an older camctl wrote, before the key existed) takes its
+    default, which reproduces what that camctl ran.
+    """
+    try:
+        return section_config(CamctlConfig, yaml.safe_load(config) or {})
+    except (yaml.YAMLError, OmegaConfBaseException, TypeError, ValueError):
+        return None
+
+
+def _same_sweep(held: str, signature: str) -> bool:
+    """Whether a held config.yaml is this sweep's: the same grid, the same values of its keys."""
+    if held == signature:
+        return True
+    held_config, _, held_axes = held.partition(AXES_MARK)
+    config, _, axes = signature.partition(AXES_MARK)
+    typed = _typed(held_config)
+    return held_axes == axes and typed is not None and typed == _typed(config)
 
 
 def _check_folder(folder: Path, signature: str) -> None:
@@ -94,7 +121,7 @@ def _check_folder(folder: Path, signature: str) -> None:
         held = config.read_text() if config.is_file() else None
     except OSError as exc:
         raise OutputError(f"--out {folder}: cannot read its config.yaml ({exc.strerror})") from exc
-    if held is not None and held != signature:
+    if held is not None and not _same_sweep(held, signature):
         raise OutputError(
             f"--out {folder}: holds a sweep of a different configuration or grid; "
             "choose a new folder, or rerun with the same overrides to resume"
