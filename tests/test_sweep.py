@@ -597,3 +597,19 @@ def test_a_resumed_guessing_sweep_keeps_its_cells_guesses_and_runs_no_trial_twic
     assert not after.duplicated(["cell", "force_n"]).any()
     kept = after.groupby("cell")["guess"].first()
     assert kept.loc[before["cell"].unique()].equals(before.groupby("cell")["guess"].first())
+
+
+def test_a_sweep_over_seeds_without_noise_gives_f50_at_the_max_force(tmp_path):
+    results = run_sweep(QUICK, tmp_path, axes={"sim.seed": [0, 1, 2]})
+    table = write_tables(results, tmp_path)
+    survival = pd.read_csv(tmp_path / "survival.csv")
+    assert len(survival) == 1 and survival["seeds"].iloc[0] == 3
+    assert table["max_force_n"].nunique() == 1  # no noise: every seed is the same trial
+    max_n = table["max_force_n"].iloc[0]
+    assert max_n <= survival["f50_force_n"].iloc[0] <= max_n + 100  # within the resolution
+    assert survival["sigma_force_n"].iloc[0] == 0.0
+    assert "Survival over seeds" in (tmp_path / "table.md").read_text()
+    from camctl.report.build import build_report
+
+    written = build_report([tmp_path], tmp_path / "report")
+    assert tmp_path / "report" / "survival.png" in written

@@ -22,6 +22,7 @@ from camctl.report.factors import factor_figure, factor_markdown, factor_table
 from camctl.report.figures import ablation_figure, cam_and_cp_figure, save, table_figure
 from camctl.report.folders import PushScenario, Run, find_folders, fmt
 from camctl.report.pendulum import is_pendulum_sweep, pendulum_section, pendulum_sweep_section
+from camctl.report.survival import survival_figure
 
 PAPER_FIG = {
     350.0: {"hqp_cam": (-9.4, 0.12), "qp_cam": (-7.3, 0.58)},
@@ -214,6 +215,10 @@ def _sweep_section(folder: Path, i: int, out: Path, written: list[Path]) -> list
     if {"controller", "robot.foot_scale"} <= set(table.columns):
         name = "table1" if i == 0 else f"table1_{i}"
         written += save(table_figure(table), out, name)
+        md += [f"![]({name}.png)", ""]
+    if (folder / "survival.csv").is_file():
+        name = "survival" if i == 0 else f"survival_{i}"
+        written += save(survival_figure(folder), out, name)
         md += [f"![]({name}.png)", ""]
     return [*md, (folder / "table.md").read_text(), ""]
 

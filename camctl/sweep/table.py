@@ -11,6 +11,7 @@ from camctl.config import CamctlConfig
 from camctl.push.params import is_papers_push as papers_push
 from camctl.push.params import onset_s
 from camctl.sweep.runner import CellResult
+from camctl.sweep.survival import LEVEL, SEED_AXIS, survival_frame
 from camctl.sweep.trial_log import value_column
 
 PAPER_TABLE_I_N: dict[tuple[str, float], float] = {
@@ -119,5 +120,25 @@ def write_tables(
         f"The largest {key} survived, to the sweep's resolution"
         + ("; paper: the paper's Table I." if with_paper else "."),
     ]
+    axes = [k for k, _ in results[0].cell.values] if results else []
+    if SEED_AXIS in axes and df[SEED_AXIS].nunique() > 1:
+        survival = survival_frame(df, axes, leaf)
+        survival.to_csv(folder / "survival.csv", index=False)
+        lines += ["", _survival_text(survival, leaf)]
     (folder / "table.md").write_text("\n".join(lines) + "\n")
     return df
+
+
+def _survival_text(survival: pd.DataFrame, leaf: str) -> str:
+    """table.md's survival section: each group's F50 with its interval, F10 and spread."""
+    return "\n".join(
+        [
+            f"## Survival over seeds (`{SEED_AXIS}`)",
+            "",
+            survival.to_markdown(index=False, floatfmt=".4g"),
+            "",
+            f"P(survive | {leaf}) = Phi((F50 - F) / sigma), fitted to the seeds' thresholds "
+            f"(camctl.sweep.survival): F50 with its {LEVEL:.0%} interval, F10 survived 90 % "
+            "of the time.",
+        ]
+    )
