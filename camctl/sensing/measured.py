@@ -27,7 +27,10 @@ from camctl.sensing.params import ChannelNoise, SensingConfig
 
 @dataclass(slots=True)
 class Readings:
-    """One tick's sensor readings, in MuJoCo's layout (the fields ``Sensors.read`` reads)."""
+    """One tick's sensor readings in MuJoCo's layout.
+
+    They are the fields of ``mujoco.MjData`` that ``Sensors.read`` reads, so it reads either.
+    """
 
     time: float
     qpos: np.ndarray

@@ -9,30 +9,21 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, fields
-from typing import Any, Protocol
+from typing import Any
 
+import mujoco
 import numpy as np
 import pinocchio as pin
 
 from camctl.robot.model import Robot
 from camctl.robot.rotations import point_in_world
 from camctl.robot.state import StateConverter
+from camctl.sensing.measured import Readings
 
 GRAVITY_MPS2 = 9.80665
 _WORLD_ALIGNED = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 CONTACT_FORCE_MIN_N = 5.0
 """A foot with less vertical ground reaction than this does not enter the measured ZMP."""
-
-
-class SensorSource(Protocol):
-    """What ``Sensors.read`` reads: MuJoCo data, or the readings of a ``Measurement``."""
-
-    time: float
-    qpos: np.ndarray
-    qvel: np.ndarray
-    sensordata: np.ndarray
-    site_xmat: np.ndarray
-    site_xpos: np.ndarray
 
 
 def _zeros(*shape: int) -> np.ndarray:
@@ -131,7 +122,7 @@ class Sensors:
         initial: MuJoCo data at the trial's start; fixes the LIPM omega of the capture point.
     """
 
-    def __init__(self, robot: Robot, initial: SensorSource) -> None:
+    def __init__(self, robot: Robot, initial: mujoco.MjData | Readings) -> None:
         self.robot = robot
         self._pin_data = robot.pin_model.createData()
         self.converter = StateConverter(robot.joints, robot.pin_model.nq, robot.pin_model.nv)
@@ -169,7 +160,7 @@ class Sensors:
         self.state = read_only_views(self._buffers)
         self.state.t_s, self.state.lipm_omega_rad_s = floats.t_s, floats.lipm_omega_rad_s
 
-    def read(self, data: SensorSource) -> ModelState:
+    def read(self, data: mujoco.MjData | Readings) -> ModelState:
         """Update and return the state (the same object every call)."""
         robot, s = self.robot, self._buffers
         self.state.t_s = data.time
@@ -198,7 +189,7 @@ class Sensors:
         self._read_feet(data)
         return self.state
 
-    def _read_feet(self, data: SensorSource) -> None:
+    def _read_feet(self, data: mujoco.MjData | Readings) -> None:
         """Foot moments, vertical forces, per-foot CoP and the measured ZMP from the F/T sensors.
 
         The sensors report the wrench the foot receives from the leg; the ground reaction at
