@@ -25,7 +25,7 @@ def survival_figure(folder: Path) -> Figure:
     """P(survive | F) per group: the fitted probit, the seeds' empirical curve, F50's interval.
 
     The empirical curve is the fraction of the group's seeds whose threshold (the middle of
-    its bracket) is at or above F; a mark is each seed's threshold.
+    its bracket) is at or above F, stepping down past each; a mark is each seed's threshold.
     """
     table = pd.read_csv(folder / "table.csv")
     survival = pd.read_csv(folder / "survival.csv")
@@ -56,8 +56,15 @@ def survival_figure(folder: Path) -> Figure:
                 color=color,
                 label=f"{label}: F50 {fit.f50:.0f}, F10 {fit.f10:.0f}",
             )
-            share = 1.0 - np.arange(len(thresholds)) / len(thresholds)
-            ax.step(thresholds, share, where="post", color=color, alpha=0.5, lw=1)
+            above = 1.0 - np.arange(1, len(thresholds) + 1) / len(thresholds)  # past each one
+            ax.step(
+                np.r_[thresholds[0] - span, thresholds],
+                np.r_[1.0, above],
+                where="post",
+                color=color,
+                alpha=0.5,
+                lw=1,
+            )
             ax.plot(thresholds, np.full(len(thresholds), -0.04), "|", color=color, ms=8)
             ax.axvspan(fit.f50_lo, fit.f50_hi, color=color, alpha=0.15)
         ax.set_xlabel(f"searched value ({leaf})")
