@@ -22,6 +22,12 @@ from camctl.report.factors import factor_figure, factor_markdown, factor_table
 from camctl.report.figures import ablation_figure, cam_and_cp_figure, save, table_figure
 from camctl.report.folders import PushScenario, Run, find_folders, fmt
 from camctl.report.pendulum import is_pendulum_sweep, pendulum_section, pendulum_sweep_section
+from camctl.report.robustness import (
+    is_robustness,
+    robustness_figure,
+    robustness_frame,
+    robustness_markdown,
+)
 from camctl.report.survival import survival_figure
 
 PAPER_FIG = {
@@ -223,9 +229,27 @@ def _sweep_section(folder: Path, i: int, out: Path, written: list[Path]) -> list
     return [*md, (folder / "table.md").read_text(), ""]
 
 
+def _robustness_section(
+    push_folder: Path, out: Path, suffix: str, written: list[Path]
+) -> list[str]:
+    """One push of the robustness study: its F50 figure and table (robustness.csv)."""
+    df = robustness_frame(push_folder)
+    df.to_csv(out / f"robustness{suffix}.csv", index=False)
+    title = f"Robustness `{push_folder}`: F50 against one imperfection at a time"
+    written += [
+        out / f"robustness{suffix}.csv",
+        *save(robustness_figure(df, title), out, f"robustness{suffix}"),
+    ]
+    return [f"![](robustness{suffix}.png)", "", robustness_markdown(df, title), ""]
+
+
 def _sweeps_sections(sweeps: list[Path], out: Path, written: list[Path]) -> list[str]:
-    """The atlases, then the factor studies, then the other sweeps; the report.md lines."""
+    """Robustness studies, atlases, factor studies, then other sweeps: the report.md lines."""
     md: list[str] = []
+    robust = sorted({f.parent for f in sweeps if is_robustness(f.parent)})
+    for i, push_folder in enumerate(robust):
+        md += _robustness_section(push_folder, out, "" if i == 0 else f"_{i}", written)
+    sweeps = [f for f in sweeps if f.parent not in robust]
     atlases = [f for f in sweeps if is_atlas(pd.read_csv(f / "table.csv"))]
     groups: list[list[Path]] = []
     for folder in atlases:  # atlases of the same pushes are drawn together
