@@ -259,17 +259,16 @@ class Trial:
         route_mujoco_warnings()
         self.robot = robot = load_scene(cfg)
         self.data = data = initial_data(cfg, robot)
-        q_init = data.qpos[robot.joints.mj_qpos].copy()
-
         kp, kd = _gains(cfg, robot)
         self.pd = JointPD(kp, kd, robot.torque_limit_nm)
         self.fall = _fall_detector(cfg, robot)
-        self.sensors = Sensors(robot, data)
+        self.sensors = Sensors(robot.simulated(), data)
         """The simulator's exact state: what the judge, the fall detector and the log read."""
         self.measurement, self.measured = _measured(cfg, robot, data, self.sensors)
         self.delay = TorqueDelay(cfg.sensing.delay_ticks, robot.joints.n)
         state = self.sensors.state
         self.n_ticks = round(cfg.sim.duration_s / cfg.sim.dt_s)
+        q_init = self.measured.state.q_rad.copy()  # the pose as the controller measures it
         self.controller = make_controller(cfg, robot, q_init, self.n_ticks)
         self.controller.reset(self.measured.state)
         self.push = _push(cfg, robot, self.controller)
@@ -329,6 +328,7 @@ class Trial:
         """The loop of ``run``: one iteration per tick."""
         cfg, data, sensors, controller = self.cfg, self.data, self.sensors, self.controller
         measurement, measured = self.measurement, self.measured
+        exact = measured is sensors
         delayed = self.delay.delayed if self.delay.delay_ticks else None
         model, log, dt = self.robot.mj_model, self.log, cfg.sim.dt_s
         n_base = len(BASE_LOG)
@@ -343,7 +343,10 @@ class Trial:
             if _stops_before_control(self, tick, state, end):
                 break
             self.slip.update(state.fz_n, state.sole_pos_in_world_m)
-            seen = state if measurement is None else measured.read(measurement.read(data))
+            if exact:
+                seen = state
+            else:
+                seen = measured.read(data if measurement is None else measurement.read(data))
             t1 = clock()
             command = controller.update(seen)
             t2 = clock()
@@ -388,12 +391,14 @@ class Trial:
 def _measured(
     cfg: CamctlConfig, robot: Robot, data: mujoco.MjData, exact: Sensors
 ) -> tuple[Measurement | None, Sensors]:
-    """What the controller reads: the exact ``Sensors``, or a ``Measurement`` and its ``Sensors``.
+    """What the controller reads: the exact ``Sensors``, or its own, and a ``Measurement``.
 
-    With ``sensing``'s errors the controller's ``Sensors`` read the ``Measurement``'s readings.
+    With ``sensing``'s errors the controller's ``Sensors`` read the ``Measurement``'s readings;
+    with a ``robot.mismatch`` of the bodies they compute with the nominal model, the exact ones
+    with the simulated robot's.
     """
     if cfg.sensing.exact:
-        return None, exact
+        return None, exact if robot.simulated() is robot else Sensors(robot, data)
     measurement = Measurement(cfg.sensing, cfg.sim.seed, robot, cfg.sim.dt_s, data)
     return measurement, Sensors(robot, measurement.readings)
 
@@ -518,7 +523,7 @@ def _judge(cfg: CamctlConfig, robot: Robot, push: AnyPush, omega_rad_s: float) -
     cmp = cfg.balance.cmp
     feet_m = sole_reach_m(cmp.foot_toe_m, cmp.foot_heel_m, cmp.foot_half_width_m)
     feet_m *= max(1.0, cfg.robot.foot_scale)
-    weight_n = robot.mass_kg * GRAVITY_MPS2
+    weight_n = robot.simulated().mass_kg * GRAVITY_MPS2
     return Judge(
         cfg.sim.verdict, cfg.sim.dt_s, push, feet_m, cmp.cam_cap_nms, weight_n, omega_rad_s
     )

@@ -31,7 +31,7 @@ for c in "${candidates[@]}"; do
   done
 done
 # Thresholds where the walk stands up to the latency: zmp_only to 4 ticks; hqp_cam to 2 (at 4
-# ticks its trial at 344 N neither falls nor settles in 24 s, the run below; from 8 ticks the
+# ticks its trial at 344 N neither falls nor settles in 24 s, the run below; from 6 ticks the
 # unpushed walk falls, the runs above).
 camctl sweep controller=zmp_only --out "$out/sweeps/delay_zmp_only" --jobs "$jobs" -q \
   --axis sensing.delay_ticks=0,2,4

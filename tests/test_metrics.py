@@ -229,3 +229,11 @@ def test_a_joint_exactly_at_the_soft_limit_threshold_has_reached_it():
     ts["q_cmd_Waist2_rad"] = [0.0, 0.0, 0.0, hi - SOFT_LIMIT_REACHED_RAD, 0.0]
     at_hi = soft_limit_times(ts, PUSH_S, {"Waist2_Joint": (lo, hi)})
     assert (at_lo.times_s["Waist2_Joint"], at_hi.times_s["Waist2_Joint"]) == (1.0, 1.25)
+
+
+def test_the_cp_excursion_of_a_trial_that_ended_before_the_push_is_nan():
+    from camctl.metrics.walking import cp_excursion_x_m
+
+    ts = pd.DataFrame({"t_s": [6.0, 6.005, 6.01], "cp_x_m": [0.02, 0.01, -0.3]})
+    assert np.isnan(cp_excursion_x_m(ts, 7.5))
+    assert cp_excursion_x_m(ts, 6.0) == pytest.approx(-0.32)

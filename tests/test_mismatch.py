@@ -115,15 +115,38 @@ def test_the_friction_scale_scales_the_floor_and_the_soles(robot):
         assert slippery.mj_model.geom_friction[g][1] == robot.mj_model.geom_friction[g][1]
 
 
-def test_a_nominal_mismatch_compiles_to_the_same_model(robot):
-    same = load_robot(RobotConfig(mismatch=MismatchConfig()))
-    for name in (
-        "body_mass",
-        "body_inertia",
-        "body_ipos",
-        "body_iquat",
-        "dof_damping",
-        "actuator_ctrlrange",
-        "geom_friction",
-    ):
-        np.testing.assert_array_equal(getattr(same.mj_model, name), getattr(robot.mj_model, name))
+def test_a_nominal_mismatch_leaves_the_spec_untouched():
+    import mujoco
+
+    from camctl.robot.mismatch import apply_mismatch
+
+    spec = mujoco.MjSpec.from_file(str(robot_path()))
+    before = spec.to_xml()
+    assert apply_mismatch(spec, MismatchConfig()) == {}
+    assert spec.to_xml() == before
+    heavier = MismatchConfig(legs=BodyGroupError(mass_scale=1.1))
+    assert set(apply_mismatch(spec, heavier)) and spec.to_xml() != before  # the check can fail
+
+
+def test_the_exact_state_is_the_simulated_robots_and_the_controller_keeps_the_nominal():
+    from camctl.config import load_config
+    from camctl.trial import Trial
+
+    base = ["controller=zmp_only", "push=none", "sim.duration_s=0.1", "walking.stand_s=0.05"]
+    trial = Trial(load_config([*base, "robot.mismatch.payload_kg=5.79"])).run(until_tick=20)
+    mujoco.mj_forward(trial.robot.mj_model, trial.data)  # subtree_com of this qpos (the run ends)
+    truth = trial.data.subtree_com[trial.robot.pelvis_body]
+    trial.sensors.read(trial.data)
+    np.testing.assert_allclose(trial.sensors.state.com_in_world_m, truth, atol=1e-9)
+    trial.measured.read(trial.data)
+    assert np.linalg.norm(trial.measured.state.com_in_world_m - truth) > 0.005
+    assert trial.robot.simulated().mass_kg == pytest.approx(trial.robot.mass_kg + 5.79)
+    plain = Trial(load_config(base))
+    assert plain.measured is plain.sensors and plain.robot.simulated() is plain.robot
+
+
+def test_a_mismatch_mujoco_cannot_simulate_is_one_config_error():
+    from camctl.errors import ConfigError
+
+    with pytest.raises(ConfigError, match=r"robot.mismatch: MuJoCo cannot compile"):
+        _mismatched(inertia_scale=1e-15)

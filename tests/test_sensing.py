@@ -75,6 +75,9 @@ def test_a_trials_draws_are_a_function_of_its_seed(robot):
 
 def test_the_imu_orientation_error_is_a_rotation_in_the_pelvis_frame(robot):
     m, data = _measurement(robot, 5, imu_orientation_rad=ChannelNoise(bias=0.01))
+    half = 0.5  # a pelvis yawed by 1 rad: an error applied in the world frame would show
+    data.qpos[3:7] = [np.cos(half), 0.0, 0.0, np.sin(half)]
+    mujoco.mj_forward(robot.mj_model, data)
     rotations = []
     for _ in range(5):
         measured = m.read(data).qpos[3:7]
@@ -86,6 +89,23 @@ def test_the_imu_orientation_error_is_a_rotation_in_the_pelvis_frame(robot):
     assert 0.0 < np.linalg.norm(bias_rad) < 0.05
     np.testing.assert_allclose(rotations[0], bias_rad, atol=1e-12)
     assert np.linalg.norm(m.readings.qpos[3:7]) == pytest.approx(1.0, abs=1e-12)
+
+
+def test_ft_forces_and_moments_get_their_own_errors(robot):
+    m, data = _measurement(
+        robot, 2, ft_force_n=ChannelNoise(noise=1.0), ft_moment_nm=ChannelNoise(noise=1e-3)
+    )
+    deltas = np.array([m.read(data).sensordata - data.sensordata for _ in range(400)])
+    for force, torque in zip(robot.ft_force_adr, robot.ft_torque_adr, strict=True):
+        assert deltas[:, force : force + 3].std() == pytest.approx(1.0, rel=0.1)
+        assert deltas[:, torque : torque + 3].std() == pytest.approx(1e-3, rel=0.1)
+
+
+def test_the_gyro_error_is_on_the_pelvis_angular_velocity_alone(robot):
+    m, data = _measurement(robot, 3, imu_angular_velocity_rad_s=ChannelNoise(bias=0.01))
+    delta = m.read(data).qvel - data.qvel
+    np.testing.assert_array_equal(delta[3:6], m._bias[3:6])  # the drawn bias of the channel
+    assert np.all(delta[3:6] != 0.0) and np.all(np.delete(delta, [3, 4, 5]) == 0.0)
 
 
 def test_ft_errors_reach_the_ft_channels_and_nothing_else(robot):
@@ -122,11 +142,31 @@ def test_a_differentiated_velocity_follows_a_ramp_through_its_low_pass(robot):
 
 
 def test_with_noise_the_controller_reads_the_measurement_and_the_log_the_truth():
-    cfg = load_config([*SCENARIO, "sensing=typical"])
+    cfg = load_config([*SCENARIO, "sensing.encoder_position_rad.bias=0.002"])
     trial = Trial(cfg).run(until_tick=50)
     adr = trial.robot.joints.mj_qpos
-    np.testing.assert_array_equal(trial.sensors.state.q_rad, trial.data.qpos[adr])
-    assert not np.array_equal(trial.measured.state.q_rad, trial.data.qpos[adr])
+    exact = trial.sensors.read(trial.data).q_rad.copy()
+    seen = trial.measured.read(trial.measurement.read(trial.data)).q_rad
+    np.testing.assert_array_equal(exact, trial.data.qpos[adr])
+    bias = trial.measurement._bias[6 : 6 + len(adr)]  # the encoders' drawn bias
+    np.testing.assert_allclose(seen - exact, bias, atol=1e-15)
+    assert np.abs(bias).min() > 0.0
+
+
+def test_the_controller_holds_the_start_pose_it_measures(monkeypatch):
+    import camctl.trial
+
+    captured = []
+    build = camctl.trial.make_controller
+    monkeypatch.setattr(
+        camctl.trial,
+        "make_controller",
+        lambda cfg, robot, q, n: captured.append(q) or build(cfg, robot, q, n),
+    )
+    trial = Trial(load_config([*SCENARIO, "sensing.encoder_position_rad.bias=0.002"]))
+    truth = trial.data.qpos[trial.robot.joints.mj_qpos]
+    bias = trial.measurement._bias[6 : 6 + len(truth)]
+    np.testing.assert_allclose(captured[0], truth + bias, atol=1e-15)
 
 
 @pytest.mark.slow

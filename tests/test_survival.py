@@ -43,11 +43,11 @@ def test_the_interval_covers_the_true_f50_at_its_level_with_few_seeds():
     assert stats.t.ppf(0.95, 4) > 2.0  # the width that makes the difference
 
 
-def test_seeds_outside_the_bounds_are_left_out_and_none_inside_is_an_error():
+def test_seeds_outside_the_bounds_are_left_out_and_a_group_without_one_inside_is_nan():
     fit = fit_thresholds(np.array([300.0, np.nan, 310.0]), np.array([301.0, 150.0, 311.0]))
     assert fit.seeds == 2 and fit.f50 == pytest.approx(305.5)
-    with pytest.raises(ValueError, match="no seed"):
-        fit_thresholds(np.array([np.nan]), np.array([150.0]))
+    none = fit_thresholds(np.array([np.nan]), np.array([150.0]))  # every seed fell at the bound
+    assert none.seeds == 0 and np.isnan([none.f50, none.f50_lo, none.f10, none.sigma]).all()
 
 
 def test_the_cells_that_differ_only_in_their_seed_are_one_group():

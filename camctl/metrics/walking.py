@@ -55,12 +55,14 @@ def cp_excursion_x_m(ts: pd.DataFrame, push_start_s: float) -> float:
     """The CP x's furthest move back from its value at the onset, within the window (m).
 
     The onset's row is the one nearest it (an onset in ticks need not equal a row's time to
-    the last bit). NaN without rows.
+    the last bit). NaN without rows, or when the trial ended (fell) before the onset.
     """
-    if not len(ts):
+    if len(ts) < 2:
         return math.nan
     t_s = ts["t_s"].to_numpy()
     start = t_s[int(abs(t_s - push_start_s).argmin())]
+    if abs(start - push_start_s) > t_s[1] - t_s[0]:  # no row at the onset: it never came
+        return math.nan
     window = ts[(t_s >= start) & (t_s < start + EXCURSION_WINDOW_S)]
     return float(window["cp_x_m"].min() - window["cp_x_m"].iloc[0])
 

@@ -60,13 +60,21 @@ def _inertials_nominal(m: MismatchConfig) -> bool:
     )
 
 
-def _edit_inertials(spec: mujoco.MjSpec, m: MismatchConfig) -> None:
+InertiaEdits = dict[str, tuple[pin.Inertia, pin.Inertia]]
+"""Body name -> its (nominal, simulated) inertial."""
+
+
+def _edit_inertials(spec: mujoco.MjSpec, m: MismatchConfig) -> InertiaEdits:
     """Every moving body's inertial per its group's error, the payload on the upper body."""
-    if spec.body(PAYLOAD_BODY) is None:
+    if m.payload_kg > 0.0 and spec.body(PAYLOAD_BODY) is None:
         raise ModelError(f"the model has no body '{PAYLOAD_BODY}' for a payload")
+    edits: InertiaEdits = {}
     for body in spec.bodies:
         if body.name != "world":
-            set_spec_inertia(body, _body_inertia(body, getattr(m, body_group(body)), m))
+            nominal = spec_inertia(body)
+            edits[body.name] = (nominal, _body_inertia(body, getattr(m, body_group(body)), m))
+            set_spec_inertia(body, edits[body.name][1])
+    return edits
 
 
 def _edit_joints(spec: mujoco.MjSpec, m: MismatchConfig) -> None:
@@ -81,14 +89,17 @@ def _edit_joints(spec: mujoco.MjSpec, m: MismatchConfig) -> None:
         actuator.ctrlrange = np.asarray(actuator.ctrlrange) * m.torque_limit_scale
 
 
-def apply_mismatch(spec: mujoco.MjSpec, m: MismatchConfig) -> None:
+def apply_mismatch(spec: mujoco.MjSpec, m: MismatchConfig) -> InertiaEdits:
     """Make the MuJoCo spec's robot differ from nominal as ``m`` says.
+
+    Returns:
+        The bodies whose inertial it changed (empty when no key of ``m`` changes one): what
+        a Pinocchio model of the simulated robot needs.
 
     Raises:
         ModelError: The model lacks the payload's body or a friction geom.
     """
-    if not _inertials_nominal(m):
-        _edit_inertials(spec, m)
+    edits = {} if _inertials_nominal(m) else _edit_inertials(spec, m)
     if (m.damping_scale, m.frictionloss_scale, m.armature_kgm2, m.torque_limit_scale) != (
         1.0,
         1.0,
@@ -102,3 +113,4 @@ def apply_mismatch(spec: mujoco.MjSpec, m: MismatchConfig) -> None:
             if geom is None:
                 raise ModelError(f"the model has no geom '{name}'")
             geom.friction[0] *= m.friction_scale
+    return edits

@@ -8,6 +8,7 @@ Pinocchio model, so both always describe the same rigid bodies.
 
 from __future__ import annotations
 
+import dataclasses
 import importlib.resources
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -21,7 +22,7 @@ import yaml
 
 from camctl.errors import ConfigError, ModelError
 from camctl.robot.joints import JointMap, build_joint_map
-from camctl.robot.mismatch import apply_mismatch
+from camctl.robot.mismatch import InertiaEdits, apply_mismatch
 from camctl.robot.params import RobotConfig
 from camctl.robot.spec_inertia import set_spec_inertia, spec_inertia
 from camctl.validation import check_fields
@@ -54,6 +55,8 @@ class Robot:
         imu_site: MuJoCo site id of the pelvis IMU.
         torque_limit_nm: Actuator torque limit per actuated joint (actuator order).
         ankle_height_m: Height of the ankle joints above the sole plane.
+        simulated_pin_model: The Pinocchio model of the robot MuJoCo simulates: ``pin_model``
+            itself unless ``robot.mismatch`` changes a body's inertial.
     """
 
     mj_model: mujoco.MjModel
@@ -73,6 +76,18 @@ class Robot:
     imu_site: int
     torque_limit_nm: np.ndarray
     ankle_height_m: float
+    simulated_pin_model: pin.Model
+
+    def simulated(self) -> Robot:
+        """This robot as MuJoCo simulates it: the simulated robot's Pinocchio model and mass.
+
+        What the exact state (judge, fall check, log) is computed with; the controller keeps
+        the nominal ``self``.
+        """
+        if self.simulated_pin_model is self.pin_model:
+            return self
+        mass_kg = float(pin.computeTotalMass(self.simulated_pin_model))
+        return dataclasses.replace(self, pin_model=self.simulated_pin_model, mass_kg=mass_kg)
 
 
 def model_path(name: str) -> Path:
@@ -155,17 +170,30 @@ def _replace_inertials(
         body = spec.body(name)
         if body is None or not pin_model.existBodyName(name):
             raise ModelError(f"inertials: the model has no body '{name}'")
-        frame = pin_model.frames[pin_model.getBodyId(name)]
-        old = spec_inertia(body)
         new = _pin_inertia(entry)
-        joint_inertia = pin_model.inertias[frame.parentJoint]
-        params = (
-            joint_inertia.toDynamicParameters()
-            - frame.placement.act(old).toDynamicParameters()
-            + frame.placement.act(new).toDynamicParameters()
-        )
-        pin_model.inertias[frame.parentJoint] = pin.Inertia.FromDynamicParameters(params)
+        _swap_pin_inertia(pin_model, name, spec_inertia(body), new)
         set_spec_inertia(body, new)
+
+
+def _swap_pin_inertia(pin_model: pin.Model, name: str, old: pin.Inertia, new: pin.Inertia) -> None:
+    """Replace a body's inertial (body frame) in the Pinocchio joint inertia that holds it."""
+    frame = pin_model.frames[pin_model.getBodyId(name)]
+    params = (
+        pin_model.inertias[frame.parentJoint].toDynamicParameters()
+        - frame.placement.act(old).toDynamicParameters()
+        + frame.placement.act(new).toDynamicParameters()
+    )
+    pin_model.inertias[frame.parentJoint] = pin.Inertia.FromDynamicParameters(params)
+
+
+def _simulated_pin_model(pin_model: pin.Model, edits: InertiaEdits) -> pin.Model:
+    """The Pinocchio model of the simulated robot: the nominal one with the mismatch's bodies."""
+    if not edits:
+        return pin_model
+    simulated = pin_model.copy()
+    for name, (old, new) in edits.items():
+        _swap_pin_inertia(simulated, name, old, new)
+    return simulated
 
 
 SceneEdit = Callable[[mujoco.MjSpec], None]
@@ -174,8 +202,8 @@ SceneEdit = Callable[[mujoco.MjSpec], None]
 
 def _build_models(
     path: Path, c: RobotConfig, scene: SceneEdit | None
-) -> tuple[mujoco.MjModel, pin.Model, np.ndarray]:
-    """The compiled MuJoCo model with the edits, the Pinocchio model, the nominal torque limits.
+) -> tuple[mujoco.MjModel, pin.Model, pin.Model, np.ndarray]:
+    """The compiled MuJoCo model with the edits, the Pinocchio models, the nominal torque limits.
 
     Args:
         path: The MJCF file.
@@ -184,8 +212,12 @@ def _build_models(
         scene: What else the scene holds, added after the robot (its qpos after the robot's).
 
     Returns:
-        The MuJoCo model, the Pinocchio model, and each actuator's nominal torque limit (N m,
-        actuator order): what the controller's joint PD clips to.
+        The MuJoCo model; the Pinocchio model (nominal: the controller's) and that of the
+        simulated robot (the same object without an inertial mismatch); each actuator's
+        nominal torque limit (N m, actuator order): what the controller's joint PD clips to.
+
+    Raises:
+        ConfigError: A mismatch that leaves MuJoCo a body it cannot simulate.
     """
     spec = mujoco.MjSpec.from_file(str(path))
     _scale_soles(spec, c.foot_scale)
@@ -193,10 +225,14 @@ def _build_models(
     pin_model = pin.buildModelFromMJCF(str(path))
     _replace_inertials(spec, pin_model, _inertial_table(path, c.inertials))
     limits_nm = np.array([float(a.ctrlrange[1]) for a in spec.actuators])
-    apply_mismatch(spec, c.mismatch)
+    simulated = _simulated_pin_model(pin_model, apply_mismatch(spec, c.mismatch))
     if scene is not None:
         scene(spec)
-    return spec.compile(), pin_model, limits_nm
+    try:
+        mj_model = spec.compile()
+    except ValueError as exc:  # MuJoCo's compiler: e.g. a mass or inertia below mjMINVAL
+        raise ConfigError("robot.mismatch", f"MuJoCo cannot compile the model: {exc}") from exc
+    return mj_model, pin_model, simulated, limits_nm
 
 
 def _keyframe_id(mj_model: mujoco.MjModel, keyframe: str) -> int:
@@ -259,6 +295,7 @@ def _robot(
     foot_scale: float,
     key_id: int,
     torque_limit_nm: np.ndarray,
+    simulated_pin_model: pin.Model,
 ) -> Robot:
     """The robot of two loaded models, every index looked up by name.
 
@@ -286,6 +323,7 @@ def _robot(
         ft_torque_adr=_per_side(sensor_adr, "{}F_Torque"),
         imu_site=site("Pelvis_IMU"),
         torque_limit_nm=torque_limit_nm,
+        simulated_pin_model=simulated_pin_model,
         ankle_height_m=float(-mj_model.site_pos[sole_sites[0]][2]),
     )
 
@@ -308,7 +346,7 @@ def load_robot(config: RobotConfig | None = None, scene: SceneEdit | None = None
     """
     c = RobotConfig() if config is None else config
     check_fields(c, "robot")
-    mj_model, pin_model, limits_nm = _build_models(model_path(c.model), c, scene)
+    mj_model, pin_model, simulated, limits_nm = _build_models(model_path(c.model), c, scene)
     joints = build_joint_map(mj_model, pin_model)
     key_id = _keyframe_id(mj_model, c.keyframe)
-    return _robot(mj_model, pin_model, joints, c.foot_scale, key_id, limits_nm)
+    return _robot(mj_model, pin_model, joints, c.foot_scale, key_id, limits_nm, simulated)

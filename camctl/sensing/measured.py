@@ -58,7 +58,8 @@ class Measurement:
         seed: The trial's seed (``sim.seed``).
         robot: The loaded robot (its joint and sensor addresses).
         dt_s: Tick (s), for a differentiated joint velocity.
-        initial: MuJoCo data at the trial's start (the difference's first sample).
+        initial: MuJoCo data at the trial's start, measured once here: the controller's first
+            reading (the pose it holds, the difference's first sample).
     """
 
     def __init__(
@@ -90,6 +91,7 @@ class Measurement:
             initial.site_xpos,
         )
         self._q_prev_rad: np.ndarray | None = None
+        self.read(initial)  # the first measurement: the start's pose as the controller sees it
 
     def read(self, data: mujoco.MjData) -> Readings:
         """This tick's readings of ``data`` (the same object every call, overwritten)."""

@@ -21,8 +21,8 @@ class ChannelNoise:
         bias: Standard deviation of the constant bias, drawn once per trial.
     """
 
-    noise: float = field(default=0.0, metadata=allowed(ge=0.0))
-    bias: float = field(default=0.0, metadata=allowed(ge=0.0))
+    noise: float = field(default=0.0, metadata=allowed(ge=0.0, le=1e4))
+    bias: float = field(default=0.0, metadata=allowed(ge=0.0, le=1e4))
 
     @property
     def zero(self) -> bool:

@@ -61,17 +61,16 @@ class SurvivalFit:
 def fit_thresholds(max_survived: np.ndarray, min_fallen: np.ndarray) -> SurvivalFit:
     """The normal (probit) fit of seeds' thresholds, each between its two bracketing values.
 
-    A seed whose threshold is outside the search's bounds (a NaN end) is left out.
-
-    Raises:
-        ValueError: No seed with a threshold inside the bounds.
+    A seed whose threshold is outside the search's bounds (a NaN end: censored) is left out,
+    which biases the fit towards the bounds' inside; ``seeds`` says how many were kept. With
+    none kept every value is NaN.
     """
     lo, hi = np.asarray(max_survived, dtype=float), np.asarray(min_fallen, dtype=float)
     inside = np.isfinite(lo) & np.isfinite(hi)
     thresholds = (lo[inside] + hi[inside]) / 2.0
     n = thresholds.size
     if n == 0:
-        raise ValueError("no seed has a threshold inside the search's bounds")
+        return SurvivalFit(math.nan, math.nan, math.nan, math.nan, math.nan, 0)
     f50 = float(thresholds.mean())
     sigma = float(thresholds.std(ddof=1)) if n > 1 else 0.0
     if sigma == 0.0:  # one seed, or equal thresholds: the interval is the resolution step
