@@ -99,6 +99,26 @@ def test_a_dask_local_cluster_gives_the_same_table(reference, tmp_path):
     pd.testing.assert_frame_equal(dask_table, table)
 
 
+@pytest.mark.slow
+def test_a_noisy_seed_gives_the_same_trials_on_the_local_and_the_dask_executor(tmp_path):
+    pytest.importorskip("dask.distributed")
+    noisy = [*QUICK, "sensing=typical"]
+    axes = {"sim.seed": [0, 1]}
+    tables = {}
+    for name, executor in (("local", LocalExecutor(2)), ("dask", DaskExecutor(jobs=2))):
+        try:
+            run_sweep(noisy, tmp_path / name, executor=executor, axes=axes)
+        finally:
+            executor.close()
+        trials = pd.read_csv(tmp_path / name / "trials.csv")
+        tables[name] = trials.drop(columns=["wall_time_s"]).sort_values(["cell", "force_n"])
+    pd.testing.assert_frame_equal(
+        tables["local"].reset_index(drop=True), tables["dask"].reset_index(drop=True)
+    )
+    peaks = tables["local"].groupby("cell")["peak_cp_error_m"].apply(tuple)
+    assert peaks.iloc[0] != peaks.iloc[1]  # the seeds differ: the check could fail
+
+
 def _die_once(marker, value):
     """Kill the worker process on the first call (marker file absent), return value after."""
     if not os.path.exists(marker):
