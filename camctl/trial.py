@@ -49,7 +49,7 @@ from camctl.sim.slip import FootSlip
 from camctl.timeseries import TimeSeriesLog
 from camctl.verdict.judge import Judge
 from camctl.verdict.outcome import Outcome, Verdict
-from camctl.verdict.reach import sole_reach_m
+from camctl.verdict.reach import sole_reach_m, stepping_reach_m
 from camctl.verdict.settled import final_outcome, settled_at_end
 
 
@@ -517,12 +517,14 @@ def _judge(cfg: CamctlConfig, robot: Robot, push: AnyPush, omega_rad_s: float) -
     """The early verdicts of ``sim.verdict`` for a trial of ``cfg`` with ``push``.
 
     The feet's reach is the configured sole's (``balance.cmp``), grown with a foot scale above
-    1; the CAM budget is ``balance.cmp.cam_cap_nms`` for every controller, the most any of
-    them commands.
+    1, and by the steps' reach for a controller that steps (``stepping_reach_m``); the CAM
+    budget is ``balance.cmp.cam_cap_nms`` for every controller, the most any of them commands.
     """
     cmp = cfg.balance.cmp
     feet_m = sole_reach_m(cmp.foot_toe_m, cmp.foot_heel_m, cmp.foot_half_width_m)
     feet_m *= max(1.0, cfg.robot.foot_scale)
+    if cfg.walking.step_adjustment.enabled:
+        feet_m += stepping_reach_m(cfg.walking.step_adjustment, omega_rad_s)
     weight_n = robot.simulated().mass_kg * GRAVITY_MPS2
     return Judge(
         cfg.sim.verdict, cfg.sim.dt_s, push, feet_m, cmp.cam_cap_nms, weight_n, omega_rad_s

@@ -24,6 +24,7 @@ from camctl.sim.pd import JointCommand
 from camctl.sim.sensors import ModelState
 from camctl.stage_clock import StageClock
 from camctl.walking.pattern import DOUBLE_SUPPORT, WalkingParams, WalkingPattern, build_pattern
+from camctl.walking.stepper import Stepper
 from camctl.walking.support_frame import PlanFrame, SupportFrame
 
 if TYPE_CHECKING:
@@ -165,7 +166,10 @@ class WalkingController:
         self.legs = LegTargets(robot, balance, dt_s)
         self.legs.reset(q_init_rad[self.legs.joints], 0.0)
         self.upper_body = upper_body
-        self.log_columns = WALKER_LOG.headers + upper_body.log_columns
+        stepping = walking.step_adjustment.enabled
+        self.log_columns = (
+            WALKER_LOG.headers + (STEPPER_LOG.headers if stepping else ()) + upper_body.log_columns
+        )
         self.joint_command = JointCommandMerge(q_init_rad, self.legs.joints, self.legs.ankle_joints)
         self.pattern: WalkingPattern | None = None
         self.tick = 0
@@ -174,6 +178,9 @@ class WalkingController:
         self._share = np.zeros(2)
         self._com_plan = np.zeros(2)
         self.support_frame = SupportFrame(round(balance.support_switch_blend_s / dt_s))
+        self._q_legs_prev: np.ndarray | None = None
+        self.stepper: Stepper | None = None
+        """Step adjustment, when ``walking.step_adjustment.enabled`` (made by ``reset``)."""
         self.clock = StageClock("walking", "balance", "upper_body")
         """Wall time (s) in walking (plan frame, pelvis target, leg IK, the joint command), in
         balance (CP feedback, Algorithm 1, the ZMP controller, gravity compensation) and in the
@@ -185,6 +192,9 @@ class WalkingController:
         ankles[:, 2] += self.robot.ankle_height_m
         com, omega = state.com_in_world_m, state.lipm_omega_rad_s
         self.pattern = build_pattern(self.walking, self.n_ticks + 1, self.dt, ankles, com, omega)
+        steps = self.walking.step_adjustment
+        if steps.enabled:
+            self.stepper = Stepper(steps, self.walking, self.pattern, ankles, com[:2])
         self.balance.reset(omega, state.com_vel_in_world_m_s[:2])
         self.support_frame.reset()
         self.legs.reset(state.q_rad[self.legs.joints], float(ankles[:, 2].mean()))
@@ -195,9 +205,15 @@ class WalkingController:
         pat = self.pattern
         assert pat is not None, "reset() builds the pattern before the first update"
         run, tick = self.clock.run, self.tick
-        frame = run("walking", self._plan_frame, state, min(tick, len(pat.support) - 1))
+        k = min(tick, len(pat.support) - 1)
+        if self.stepper is not None:
+            run("walking", self.stepper.before_tick, k)
+        frame = run("walking", self._plan_frame, state, k)
         self.frame = frame
         balance = run("balance", self.balance.update, state, frame, pat)
+        if self.stepper is not None:
+            cp = balance.cp
+            run("walking", self.stepper.update, k, cp.cp_in_plan_m, cp.cp_error_m)
         com_ref = pat.com_ref_m[frame.k]
         legs = run("walking", self.legs.update, state, frame, com_ref, balance.zmp, tick)
         upper = run("upper_body", self.upper_body.update, state, balance.cmp.h_des_nms)
@@ -205,8 +221,26 @@ class WalkingController:
         if self.gravity is not None:
             gravity = run("balance", self._gravity_torques, state, frame)
         command = run("walking", self.joint_command.merge, legs, balance.zmp, upper, gravity)
+        if self.stepper is not None:
+            run("walking", self._swing_feedforward, k, legs, command)
         self.tick += 1
         return command
+
+    def _swing_feedforward(self, k: int, legs: LegCommand, command: JointCommand) -> None:
+        """A re-planned swing leg's joint velocity targets: its IK targets' rate (rad/s).
+
+        A re-targeted swing moves much faster than a planned one; with a zero velocity target
+        the joint PD's damping holds it back. Other ticks and legs keep zero.
+        """
+        assert self.stepper is not None
+        joints = self.legs.joints
+        qd = command.qd_des_rad_s
+        qd[joints] = 0.0
+        swing = self.stepper.adjusted_swing(k)
+        if swing is not None and self._q_legs_prev is not None:
+            leg = slice(6 * swing, 6 * swing + 6)
+            qd[joints[leg]] = (legs.q_legs_rad[leg] - self._q_legs_prev[leg]) / self.dt
+        self._q_legs_prev = legs.q_legs_rad.copy()
 
     def _plan_frame(self, state: ModelState, k: int) -> PlanFrame:
         """Step 3: this tick's plan references and the measured CoM in plan coordinates.
@@ -241,9 +275,13 @@ class WalkingController:
         return plan_m + self.support_frame.offset_m
 
     def log_values(self, out: np.ndarray) -> None:
-        """The controller's time-series columns (``WALKER_LOG``, then the upper body's)."""
+        """Its columns: ``WALKER_LOG``, ``STEPPER_LOG`` if it steps, then the upper body's."""
         WALKER_LOG.write(self, out)
-        self.upper_body.log_values(out[len(WALKER_LOG) :])
+        start = len(WALKER_LOG)
+        if self.stepper is not None:
+            STEPPER_LOG.write(self, out[start:])
+            start += len(STEPPER_LOG)
+        self.upper_body.log_values(out[start:])
 
     def metrics(self) -> dict[str, float]:
         """Wall time in walking, balance and the upper body over the trial (s); the upper body's."""
@@ -251,6 +289,7 @@ class WalkingController:
             "walking_s": self.clock.seconds["walking"],
             "balance_s": self.clock.seconds["balance"],
             "upper_body_s": self.clock.seconds["upper_body"],
+            **({} if self.stepper is None else self.stepper.metrics()),
             **self.upper_body.metrics(),
         }
 
@@ -286,6 +325,31 @@ WALKER_LOG: LogSpec[WalkingController] = LogSpec(
 (positions translated from plan coordinates by the support frame's offset); cp_ref is the
 capture-point reference, dp_c the CP feedback's CMP correction (m) and h_des the desired CAM
 (N m s)."""
+
+
+def _landing(w: WalkingController) -> np.ndarray:
+    """The current (or last) step's planned landing, world frame; NaN before the first step."""
+    assert w.stepper is not None
+    if not w.stepper.steps:
+        return np.full(2, np.nan)
+    return w._world(w.stepper.steps[-1].landing_xy_m)
+
+
+def _touchdown_s(w: WalkingController) -> float:
+    """The current (or last) step's planned touchdown (s); NaN before the first step."""
+    assert w.stepper is not None
+    steps = w.stepper.steps
+    return steps[-1].touchdown_tick * w.dt if steps else float("nan")
+
+
+STEPPER_LOG: LogSpec[WalkingController] = LogSpec(
+    [
+        Column(xy("step_landing"), "m", _landing),
+        Column(("step_touchdown",), "s", _touchdown_s),
+    ]
+)
+"""The step adjuster's columns: where and when the current step's swing ankle is planned to
+land (world frame), as last re-planned."""
 
 
 def make_walking_controller(

@@ -38,6 +38,7 @@ CAM_TRIAL_COLUMNS = (
     "qp_solve_us_mean,qp_solve_us_p99,fall_reason"
 ).split(",")
 """metrics.csv's header of a CAM controller's run, as camctl has written it."""
+STEP_COLUMNS = ["steps_adjusted", "step_replans", "step_move_max_m"]
 PENDULUM_COLUMNS = (
     "pendulum_release_s,pendulum_nominal_ns,pendulum_received_ratio,pendulum_impact_speed_m_s,"
     "pendulum_contact_start_s,pendulum_contact_s,pendulum_strikes"
@@ -82,7 +83,14 @@ def _cam() -> TrialMetrics:
 def test_a_cam_trial_has_every_column_of_metrics_csv_in_its_order():
     assert list(_cam().columns()) == CAM_TRIAL_COLUMNS
     after_push = CAM_TRIAL_COLUMNS.index("push_impulse_ns") + 1
-    every = [*CAM_TRIAL_COLUMNS[:after_push], *PENDULUM_COLUMNS, *CAM_TRIAL_COLUMNS[after_push:]]
+    before_stepping = CAM_TRIAL_COLUMNS.index("qp_solve_us_p99") + 1
+    every = [
+        *CAM_TRIAL_COLUMNS[:after_push],
+        *PENDULUM_COLUMNS,
+        *CAM_TRIAL_COLUMNS[after_push:before_stepping],
+        *STEP_COLUMNS,
+        *CAM_TRIAL_COLUMNS[before_stepping:],
+    ]
     assert list(TrialMetrics.column_names()) == every
     assert _cam().columns()["soft_limit_time_L_Elbow_s"] == 42.0  # the fifth joint
     assert _cam()["qp_solve_us_p99"] == 90.0
@@ -147,12 +155,14 @@ def test_a_block_that_reports_an_unknown_or_too_few_metrics_fails_naming_it():
         PushMetrics.from_columns({"push_start_s": 1.0, "push_impulse_ns": 2.0})
 
 
-GROUPS = {  # controller -> (walking, CAM, walker timing, QP statistics)
-    "stand": (False, False, False, False),
-    "zmp_only": (True, False, True, False),
-    "qp_cam": (True, True, True, True),
-    "hqp_cam": (True, True, True, True),
-    "busy_arms": (True, True, True, True),
+GROUPS = {  # controller -> (walking, CAM, walker timing, QP statistics, stepping)
+    "stand": (False, False, False, False, False),
+    "zmp_only": (True, False, True, False, False),
+    "qp_cam": (True, True, True, True, False),
+    "hqp_cam": (True, True, True, True, False),
+    "busy_arms": (True, True, True, True, False),
+    "zmp_step": (True, False, True, False, True),
+    "hqp_cam_step": (True, True, True, True, True),
 }
 
 
@@ -160,11 +170,12 @@ GROUPS = {  # controller -> (walking, CAM, walker timing, QP statistics)
 def test_every_controller_has_the_groups_it_computes(controller):
     cfg = load_config([f"controller={controller}", "push.start_s=0.01", "sim.duration_s=0.02"])
     metrics = Trial(cfg).run().result().metrics
-    walking, cam, walker, qp = GROUPS[controller]
+    walking, cam, walker, qp, stepping = GROUPS[controller]
     assert (metrics.walking is not None) is walking
     assert (metrics.cam is not None) is (metrics.soft_limits is not None) is cam
     assert (metrics.controller.walker is not None) is walker
     assert (metrics.controller.qp is not None) is qp
+    assert (metrics.controller.stepping is not None) is stepping
     assert set(metrics.columns()) <= set(TrialMetrics.column_names())
 
 

@@ -25,8 +25,12 @@ REGISTRY: dict[str, str] = {
     "qp_cam": "camctl.controllers.qp_cam",
     "hqp_cam": "camctl.controllers.hqp_cam",
     "busy_arms": "camctl.controllers.busy_arms",
+    "zmp_step": "camctl.controllers.zmp_only",
+    "hqp_cam_step": "camctl.controllers.hqp_cam",
 }
-"""Controller name -> the module whose ``build`` (a ``ControllerFactory``) makes it."""
+"""Controller name -> the module whose ``build`` (a ``ControllerFactory``) makes it. The ``*_step``
+variants are their base controller's module with ``walking.step_adjustment.enabled`` (their
+preset sets it)."""
 
 
 def controller_factory(name: str) -> ControllerFactory:

@@ -8,7 +8,13 @@ from camctl.metrics.base import BaseMetrics, base_metrics
 from camctl.metrics.cam import POSE_RETURNED_RAD, CamMetrics, cam_metrics
 from camctl.metrics.cam_integral import CamIntegralMetrics, cam_integral_metrics
 from camctl.metrics.record import Metric, MetricRecord, UnknownMetricError, check_metric_names
-from camctl.metrics.reported import ControllerMetrics, PushMetrics, QpStats, WalkerTiming
+from camctl.metrics.reported import (
+    ControllerMetrics,
+    PushMetrics,
+    QpStats,
+    StepStats,
+    WalkerTiming,
+)
 from camctl.metrics.row import TrialMetrics
 from camctl.metrics.soft_limits import SOFT_LIMIT_REACHED_RAD, SoftLimitTimes, soft_limit_times
 from camctl.metrics.walking import CP_RECOVERED_M, WalkingMetrics, walking_metrics
@@ -26,6 +32,7 @@ __all__ = [
     "PushMetrics",
     "QpStats",
     "SoftLimitTimes",
+    "StepStats",
     "TrialMetrics",
     "UnknownMetricError",
     "WalkerTiming",

@@ -70,6 +70,21 @@ class WalkerTiming(MetricRecord):
 
 
 @dataclass(frozen=True, slots=True)
+class StepStats(MetricRecord):
+    """What the step adjuster did over the trial (``Stepper``).
+
+    Attributes:
+        steps_adjusted: Steps whose landing or touchdown was re-planned (a count, as a float).
+        step_replans: Re-plans of the walk (a count, as a float).
+        step_move_max_m: The farthest a re-planned landing moved from its nominal one (m).
+    """
+
+    steps_adjusted: float
+    step_replans: float
+    step_move_max_m: float
+
+
+@dataclass(frozen=True, slots=True)
 class QpStats(MetricRecord):
     """The CAM upper body's QP statistics over the trial (``CamUpperBody``).
 
@@ -91,7 +106,9 @@ class ControllerMetrics(MetricRecord):
     Attributes:
         walker: The walking controllers' block timing; None for ``stand``.
         qp: The CAM controllers' QP statistics; None for the others.
+        stepping: The step adjuster's; None for a controller that does not step.
     """
 
     walker: WalkerTiming | None
     qp: QpStats | None
+    stepping: StepStats | None = None

@@ -1,10 +1,12 @@
-"""Early fall: the capture point past any recovery the feet and the CAM budget allow."""
+"""Early fall: the capture point past any recovery the feet, the steps and the CAM allow."""
 
 from __future__ import annotations
 
 import math
 
 import numpy as np
+
+from camctl.walking.step_params import StepAdjustmentParams
 
 
 def outside_feet_m(cp_xy_m: np.ndarray, soles_xy_m: np.ndarray, reach_m: float) -> np.ndarray:
@@ -54,3 +56,16 @@ def cam_reach_m(
 def sole_reach_m(toe_m: float, heel_m: float, half_width_m: float) -> float:
     """Farthest a point of a rectangular sole is from the sole origin (m)."""
     return math.hypot(max(toe_m, heel_m), half_width_m)
+
+
+def stepping_reach_m(steps: StepAdjustmentParams, omega_rad_s: float) -> float:
+    """How far past the feet steps can still catch the CP (m): any number of them.
+
+    Each step lands at most ``L`` (the longest bound) from the stance foot, one single
+    support of at least ``ssp_min_s`` after the last, while the CP's distance from the stance
+    grows by exp(omega T); the CP is caught by no number of steps beyond
+    L / (1 - exp(-omega T_min)) (the N-step capture region of the LIPM as N grows; Koolen et
+    al., "Capturability-based analysis and control of legged locomotion", 2012).
+    """
+    longest = max(steps.length_fwd_m, steps.length_back_m, steps.width_max_m)
+    return longest / (1.0 - math.exp(-omega_rad_s * steps.ssp_min_s))

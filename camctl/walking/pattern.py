@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from camctl.walking.plan import FootstepPlan, WalkingParams, in_place_plan, zmp_reference
-from camctl.walking.preview import preview_gains, preview_trajectory
+from camctl.walking.preview import PreviewGains, preview_gains, preview_trajectory
 from camctl.walking.swing import smoothstep, swing_height
 
 DOUBLE_SUPPORT = -1
@@ -36,6 +36,7 @@ class WalkingPattern:
         feet_m: Ankle targets per tick, (N, 2 feet, 3).
         step_index: Step per tick (-1 standing, n_steps after the walk).
         feet_xy_plan: Footstep plan positions, (n_steps + 1, 2, 2).
+        footstep_support: Support foot of each step of the plan, (n_steps,).
     """
 
     dt_s: float
@@ -51,6 +52,12 @@ class WalkingPattern:
     feet_m: np.ndarray
     step_index: np.ndarray
     feet_xy_plan: np.ndarray
+    footstep_support: np.ndarray
+
+    @property
+    def plan(self) -> FootstepPlan:
+        """The footstep plan (its arrays are the pattern's)."""
+        return FootstepPlan(self.footstep_support, self.feet_xy_plan)
 
 
 @dataclass(frozen=True, slots=True)
@@ -74,25 +81,9 @@ class _GaitPhase:
     support: np.ndarray
 
 
-def _preview_com(
-    params: WalkingParams,
-    dt_s: float,
-    horizon: int,
-    p_ref: np.ndarray,
-    com_xy: np.ndarray,
-    n_ticks: int,
-) -> tuple[np.ndarray, np.ndarray]:
-    """The preview controller's CoM position (m) and velocity (m/s) per tick, each (N, 2).
-
-    Args:
-        params: Walking parameters (the preview controller's).
-        dt_s: Tick (s).
-        horizon: Preview horizon in ticks.
-        p_ref: Reference ZMP (m) for ticks 0..n_ticks + horizon - 1, (N + horizon, 2).
-        com_xy: Initial CoM (x, y) (m), at rest.
-        n_ticks: Number of ticks N.
-    """
-    gains = preview_gains(
+def walking_preview_gains(params: WalkingParams, dt_s: float, horizon: int) -> PreviewGains:
+    """The preview controller's gains for the walk's cart-table (``preview_*``)."""
+    return preview_gains(
         dt_s,
         params.preview_com_height_m,
         horizon,
@@ -100,6 +91,19 @@ def _preview_com(
         q_e=params.preview_q_e,
         r=params.preview_r,
     )
+
+
+def _preview_com(
+    gains: PreviewGains, p_ref: np.ndarray, com_xy: np.ndarray, n_ticks: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """The preview controller's CoM position (m) and velocity (m/s) per tick, each (N, 2).
+
+    Args:
+        gains: The preview controller's gains.
+        p_ref: Reference ZMP (m) for ticks 0..n_ticks + horizon - 1, (N + horizon, 2).
+        com_xy: Initial CoM (x, y) (m), at rest.
+        n_ticks: Number of ticks N.
+    """
     com = np.zeros((n_ticks, 2))
     com_vel = np.zeros((n_ticks, 2))
     for axis in range(2):
@@ -168,6 +172,52 @@ def _left_weight_share(p_plain: np.ndarray, feet: np.ndarray, support: np.ndarra
     return alpha
 
 
+@dataclass(frozen=True, slots=True)
+class GaitReferences:
+    """The references a footstep plan gives at a run of times (world frame, m).
+
+    Attributes:
+        zmp_ref_m: Reference ZMP with the inward offset at every time, (M, 2).
+        zmp_ref_plain_m: Without the offset, at the first N times, (N, 2).
+        phase: The gait phase at the first N times.
+        feet_m: Ankle targets at the first N times, (N, 2 feet, 3).
+        alpha: The left foot's weight share at the first N times.
+    """
+
+    zmp_ref_m: np.ndarray
+    zmp_ref_plain_m: np.ndarray
+    phase: _GaitPhase
+    feet_m: np.ndarray
+    alpha: np.ndarray
+
+
+def gait_references(
+    params: WalkingParams,
+    plan: FootstepPlan,
+    t_s: np.ndarray,
+    n_ticks: int,
+    initial_feet_m: np.ndarray,
+    initial_com_xy_m: np.ndarray,
+) -> GaitReferences:
+    """Every reference but the preview's CoM, at times ``t_s`` (s; the walk's own clock).
+
+    Args:
+        params: Walking parameters.
+        plan: Footstep plan.
+        t_s: Times (s); the ZMP reference covers all of them (the preview's horizon included),
+            the rest the first ``n_ticks``.
+        n_ticks: How many of ``t_s`` are ticks of the trial.
+        initial_feet_m: Measured initial ankle positions, (2, 3), left then right.
+        initial_com_xy_m: Measured initial CoM (x, y).
+    """
+    p_ref = zmp_reference(t_s, params, plan, initial_com_xy_m, params.zmp_inward_offset_m)
+    p_plain = zmp_reference(t_s[:n_ticks], params, plan, initial_com_xy_m, 0.0)
+    phase = _gait_phase(params, plan, t_s[:n_ticks])
+    feet = _ankle_targets(params, plan, phase, initial_feet_m)
+    alpha = _left_weight_share(p_plain, feet, phase.support)
+    return GaitReferences(p_ref, p_plain, phase, feet, alpha)
+
+
 def build_pattern(
     params: WalkingParams,
     n_ticks: int,
@@ -190,23 +240,22 @@ def build_pattern(
     horizon = round(params.preview_horizon_s / dt_s)
     t_all = np.arange(n_ticks + horizon) * dt_s
     com_xy = initial_com_m[:2]
-    p_ref = zmp_reference(t_all, params, plan, com_xy, params.zmp_inward_offset_m)
-    p_plain = zmp_reference(t_all[:n_ticks], params, plan, com_xy, 0.0)
-    com, com_vel = _preview_com(params, dt_s, horizon, p_ref, com_xy, n_ticks)
-    phase = _gait_phase(params, plan, t_all[:n_ticks])
-    feet = _ankle_targets(params, plan, phase, initial_feet_m)
+    refs = gait_references(params, plan, t_all, n_ticks, initial_feet_m, com_xy)
+    gains = walking_preview_gains(params, dt_s, horizon)
+    com, com_vel = _preview_com(gains, refs.zmp_ref_m, com_xy, n_ticks)
     return WalkingPattern(
         dt_s=dt_s,
         omega_rad_s=omega_rad_s,
-        zmp_ref_m=p_ref[:n_ticks],
-        zmp_ref_plain_m=p_plain,
+        zmp_ref_m=refs.zmp_ref_m[:n_ticks],
+        zmp_ref_plain_m=refs.zmp_ref_plain_m,
         com_ref_m=com,
         com_vel_ref_m_s=com_vel,
         cp_ref_m=com + com_vel / omega_rad_s,
-        support=phase.support,
-        step_support=phase.step_support,
-        alpha=_left_weight_share(p_plain, feet, phase.support),
-        feet_m=feet,
-        step_index=phase.step,
+        support=refs.phase.support,
+        step_support=refs.phase.step_support,
+        alpha=refs.alpha,
+        feet_m=refs.feet_m,
+        step_index=refs.phase.step,
         feet_xy_plan=plan.feet_xy,
+        footstep_support=plan.support,
     )

@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from camctl.validation import allowed
+from camctl.walking.step_params import StepAdjustmentParams
 
 LEFT, RIGHT = 0, 1
 
@@ -35,6 +36,8 @@ class WalkingParams:
         preview_gravity_mps2: Gravity in the preview model.
         preview_q_e: ZMP-error weight.
         preview_r: Jerk-increment weight.
+        step_adjustment: Step position and timing adapted from the measured CP (not in the
+            paper; off unless a ``*_step`` controller turns it on).
     """
 
     stand_s: float = field(default=4.0, metadata=allowed(gt=0.0, le=60.0))
@@ -49,6 +52,7 @@ class WalkingParams:
     preview_gravity_mps2: float = field(default=9.81, metadata=allowed(gt=0.0))
     preview_q_e: float = field(default=1.0, metadata=allowed(gt=0.0))
     preview_r: float = field(default=1e-6, metadata=allowed(gt=0.0))
+    step_adjustment: StepAdjustmentParams = field(default_factory=StepAdjustmentParams)
 
     @property
     def ssp_s(self) -> float:

@@ -1,0 +1,186 @@
+"""Step adjustment inside the walk: each single-support tick, the step QP and a re-plan.
+
+In single support, once the step is triggered (``walking.step_adjustment.trigger``), the step
+adjuster (``step_adjust.py``) solves for the swing foot's landing and the touchdown time from
+the measured capture point, every tick until touchdown. A solution that moves the landing by
+more than ``replan_tolerance_m`` or the touchdown by more than ``replan_tolerance_ticks``
+re-plans the walk (``replan.py``). Within ``swing_left_min_s`` of touchdown the step is frozen.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from camctl.walking.pattern import DOUBLE_SUPPORT, WalkingPattern
+from camctl.walking.plan import WalkingParams
+from camctl.walking.replan import Replanner
+from camctl.walking.step_adjust import StepAdjuster, StepProblem, StepSolution
+from camctl.walking.step_params import StepAdjustmentParams
+
+
+@dataclass(slots=True)
+class StepRecord:
+    """One step as the adjuster last planned it.
+
+    Attributes:
+        step: The step's index.
+        swing: The swing foot (0 left, 1 right).
+        landing_xy_m: The last planned landing of the swing ankle (plan coordinates, m).
+        nominal_xy_m: The nominal landing, from the stance foot (plan coordinates, m).
+        touchdown_tick: The tick its single support ends at.
+        adjusted: Whether the step was re-planned.
+    """
+
+    step: int
+    swing: int
+    landing_xy_m: np.ndarray
+    nominal_xy_m: np.ndarray
+    touchdown_tick: int
+    adjusted: bool = False
+
+
+class Stepper:
+    """Adapts the footsteps of a walking pattern from the measured CP, tick by tick.
+
+    Args:
+        params: Step adjustment's settings.
+        walking: Walking parameters.
+        pattern: The pattern it re-plans.
+        initial_feet_m: Measured initial ankle positions, (2, 3), left then right.
+        initial_com_xy_m: Measured initial CoM (x, y).
+
+    Attributes:
+        steps: Every step that had a single support so far, in order.
+        solution: The last solution, if the current step is being adjusted.
+    """
+
+    def __init__(
+        self,
+        params: StepAdjustmentParams,
+        walking: WalkingParams,
+        pattern: WalkingPattern,
+        initial_feet_m: np.ndarray,
+        initial_com_xy_m: np.ndarray,
+    ) -> None:
+        self.params = params
+        self.walking = walking
+        self.pattern = pattern
+        self.replanner = Replanner(walking, pattern, initial_feet_m, initial_com_xy_m)
+        self.adjuster = StepAdjuster(params)
+        self.dt_s = pattern.dt_s
+        self.steps: list[StepRecord] = []
+        self.solution: StepSolution | None = None
+        self._ssp_start = -1
+        self._active = False
+
+    def before_tick(self, tick: int) -> None:
+        """The references of ``tick`` (the preview's CoM, once re-planned)."""
+        self.replanner.advance(tick)
+
+    def update(self, tick: int, cp_in_plan_m: np.ndarray, cp_error_m: np.ndarray) -> None:
+        """This tick's step: trigger, solve and re-plan if needed.
+
+        Args:
+            tick: The tick (its references were read already and stay).
+            cp_in_plan_m: The measured capture point (plan coordinates, m).
+            cp_error_m: The CP feedback's error xi - xi_ref (m).
+        """
+        pat = self.pattern
+        if pat.support[tick] == DOUBLE_SUPPORT:
+            self._ssp_start, self._active, self.solution = -1, False, None
+            return
+        if self._ssp_start < 0:
+            self._begin_step(tick)
+        record = self.steps[-1]
+        left_s = (record.touchdown_tick - tick) * self.dt_s
+        if left_s < self.params.swing_left_min_s:
+            return
+        if not self._active:
+            error = math.hypot(float(cp_error_m[0]), float(cp_error_m[1]))
+            self._active = self.params.trigger == "always" or error > self.params.trigger_cp_error_m
+        if self._active:
+            self._adjust(tick, record, cp_in_plan_m)
+
+    def adjusted_swing(self, tick: int) -> int | None:
+        """The swing foot (0 left, 1 right) in a re-planned step's single support, else None."""
+        if self.pattern.support[tick] == DOUBLE_SUPPORT or not self.steps:
+            return None
+        record = self.steps[-1]
+        return record.swing if record.adjusted else None
+
+    def _begin_step(self, tick: int) -> None:
+        """A single support begins: its step's record and the planned swing."""
+        pat = self.pattern
+        step = int(pat.step_index[tick])
+        stance = int(pat.footstep_support[step])
+        swing = 1 - stance
+        after = pat.support[tick:] == DOUBLE_SUPPORT
+        touchdown = tick + int(np.argmax(after)) if after.any() else len(after) + tick
+        nominal = self.replanner.nominal_feet_xy_m[step + 1]
+        nominal_xy = pat.feet_xy_plan[step + 1, stance] + nominal[swing] - nominal[stance]
+        self.steps.append(
+            StepRecord(step, swing, pat.feet_xy_plan[step + 1, swing].copy(), nominal_xy, touchdown)
+        )
+        self.replanner.start_swing(step, tick)
+        self._ssp_start = tick
+
+    def _problem(self, tick: int, record: StepRecord, cp_in_plan_m: np.ndarray) -> StepProblem:
+        """The step QP of this tick (plan coordinates)."""
+        p, pat, w = self.params, self.pattern, self.pattern.omega_rad_s
+        stance = 1 - record.swing
+        stance_xy = pat.feet_xy_plan[record.step + 1, stance]
+        side = 1.0 if record.swing == 0 else -1.0  # the left foot lands at +y of the stance
+        lateral = sorted((stance_xy[1] + side * p.width_min_m, stance_xy[1] + side * p.width_max_m))
+        elapsed_s = (tick - self._ssp_start) * self.dt_s
+        nominal_ssp_s = self.walking.ssp_s
+        return StepProblem(
+            cp_m=cp_in_plan_m.copy(),
+            stance_zmp_m=pat.zmp_ref_m[tick].copy(),
+            nominal_step_m=record.nominal_xy_m,
+            nominal_offset_m=self._nominal_offset_m(record),
+            elapsed_s=elapsed_s,
+            nominal_ssp_s=nominal_ssp_s,
+            step_lo_m=np.array([stance_xy[0] - p.length_back_m, lateral[0]]),
+            step_hi_m=np.array([stance_xy[0] + p.length_fwd_m, lateral[1]]),
+            ssp_lo_s=min(max(p.ssp_min_s, elapsed_s + p.swing_left_min_s), p.ssp_max_s),
+            ssp_hi_s=p.ssp_max_s,
+            omega_rad_s=w,
+        )
+
+    def _nominal_offset_m(self, record: StepRecord) -> np.ndarray:
+        """b_nom: the first plan's CP at the step's nominal touchdown, less its landing (m)."""
+        r = self.replanner
+        tick = round(r.nominal_touchdown_s(record.step) / self.dt_s)
+        landing = r.nominal_feet_xy_m[record.step + 1, record.swing]
+        return r.nominal_cp_ref_m[min(tick, len(r.nominal_cp_ref_m) - 1)] - landing
+
+    def _adjust(self, tick: int, record: StepRecord, cp_in_plan_m: np.ndarray) -> None:
+        """Solve this tick's step; re-plan if it moved."""
+        solution = self.adjuster.solve(self._problem(tick, record, cp_in_plan_m))
+        if not solution.found:
+            return
+        self.solution = solution
+        touchdown = self._ssp_start + round(solution.ssp_s / self.dt_s)
+        moved = float(np.max(np.abs(solution.step_m - record.landing_xy_m)))
+        retimed = abs(touchdown - record.touchdown_tick)
+        p = self.params
+        if moved <= p.replan_tolerance_m and retimed <= p.replan_tolerance_ticks:
+            return
+        self.replanner.replan(tick, record.step, solution.step_m, touchdown)
+        record.landing_xy_m = solution.step_m.copy()
+        record.touchdown_tick = touchdown
+        record.adjusted = True
+
+    def metrics(self) -> dict[str, float]:
+        """Steps re-planned, re-plans, and the largest move of a landing from nominal (m)."""
+        moves = [
+            float(np.hypot(*(s.landing_xy_m - s.nominal_xy_m))) for s in self.steps if s.adjusted
+        ]
+        return {
+            "steps_adjusted": float(len(moves)),
+            "step_replans": float(len(self.replanner.replan_ticks)),
+            "step_move_max_m": max(moves, default=0.0),
+        }

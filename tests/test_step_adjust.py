@@ -1,0 +1,259 @@
+"""The step adjuster's QP and the walk's re-planning, without simulation."""
+
+import math
+
+import numpy as np
+import pytest
+
+from camctl.config import load_config
+from camctl.errors import ConfigError
+from camctl.walking.live_preview import LivePreview
+from camctl.walking.pattern import (
+    DOUBLE_SUPPORT,
+    build_pattern,
+    gait_references,
+    walking_preview_gains,
+)
+from camctl.walking.plan import WalkingParams
+from camctl.walking.preview import preview_trajectory
+from camctl.walking.replan import Replanner
+from camctl.walking.step_adjust import StepAdjuster, StepProblem
+from camctl.walking.step_params import StepAdjustmentParams
+from camctl.walking.swing import SwingPath
+
+OMEGA = 3.72
+DT = 0.0005
+FEET = np.array([[0.0, 0.1025, 0.1], [0.0, -0.1025, 0.1]])
+COM = np.array([0.03, 0.0, 0.71])
+
+
+def _problem(**change: object) -> StepProblem:
+    values: dict[str, object] = dict(
+        cp_m=np.array([-0.05, -0.08]),
+        stance_zmp_m=np.array([0.0, -0.1125]),
+        nominal_step_m=np.array([0.0, 0.1225]),
+        nominal_offset_m=np.array([0.01, -0.09]),
+        elapsed_s=0.2,
+        nominal_ssp_s=0.64,
+        step_lo_m=np.array([-1.0, -1.0]),
+        step_hi_m=np.array([1.0, 1.0]),
+        ssp_lo_s=0.05,
+        ssp_hi_s=2.0,
+        omega_rad_s=OMEGA,
+    )
+    values.update(change)
+    return StepProblem(**values)  # type: ignore[arg-type]
+
+
+def _khadiv_kkt(
+    problem: StepProblem, params: StepAdjustmentParams, fixed_ux: float | None = None
+) -> np.ndarray:
+    """Khadiv et al.'s QP in (u, tau, b) with its equality, solved from its KKT system.
+
+    With ``fixed_ux`` the landing's x is held at that value (a bound that binds).
+    """
+    w = np.array([params.w_step] * 2 + [params.w_timing] + [params.w_offset] * 2)
+    tau_nom = math.exp(problem.omega_rad_s * problem.nominal_ssp_s)
+    y_nom = np.array([*problem.nominal_step_m, tau_nom, *problem.nominal_offset_m])
+    c = (problem.cp_m - problem.stance_zmp_m) * math.exp(-problem.omega_rad_s * problem.elapsed_s)
+    E = np.array([[1.0, 0.0, -c[0], 1.0, 0.0], [0.0, 1.0, -c[1], 0.0, 1.0]])
+    r = problem.stance_zmp_m.copy()
+    if fixed_ux is not None:
+        E = np.vstack([E, [1.0, 0.0, 0.0, 0.0, 0.0]])
+        r = np.append(r, fixed_ux)
+    m = len(E)
+    K = np.block([[2 * np.diag(w), E.T], [E, np.zeros((m, m))]])
+    return np.linalg.solve(K, np.concatenate([2 * w * y_nom, r]))[:5]
+
+
+def _as_vector(solution, omega: float) -> np.ndarray:
+    return np.array([*solution.step_m, math.exp(omega * solution.ssp_s), *solution.offset_m])
+
+
+def test_the_qp_matches_the_closed_form_where_no_bound_binds():
+    params = StepAdjustmentParams()
+    problem = _problem()
+    solution = StepAdjuster(params).solve(problem)
+    assert solution.found
+    expected = _khadiv_kkt(problem, params)
+    np.testing.assert_allclose(_as_vector(solution, OMEGA), expected, rtol=1e-9, atol=1e-9)
+    # The DCM equality holds: the CP at touchdown is the landing plus the offset.
+    predicted = (problem.cp_m - problem.stance_zmp_m) * math.exp(
+        OMEGA * (solution.ssp_s - problem.elapsed_s)
+    ) + problem.stance_zmp_m
+    np.testing.assert_allclose(solution.step_m + solution.offset_m, predicted, atol=1e-12)
+
+
+def test_a_push_backwards_moves_the_step_back_and_shortens_it():
+    params = StepAdjustmentParams()
+    calm = StepAdjuster(params).solve(_problem(cp_m=np.array([0.0, -0.08])))
+    pushed = StepAdjuster(params).solve(_problem(cp_m=np.array([-0.08, -0.08])))
+    assert pushed.step_m[0] < calm.step_m[0] - 0.05
+    assert pushed.ssp_s < calm.ssp_s
+
+
+def test_a_binding_bound_holds_and_the_rest_solves_the_reduced_problem():
+    params = StepAdjustmentParams()
+    free = StepAdjuster(params).solve(_problem())
+    limit = free.step_m[0] + 0.05  # the free landing is behind it: the lower bound binds
+    problem = _problem(step_lo_m=np.array([limit, -1.0]))
+    bound = StepAdjuster(params).solve(problem)
+    assert bound.step_m[0] == pytest.approx(limit, abs=1e-12)
+    expected = _khadiv_kkt(problem, params, fixed_ux=limit)
+    np.testing.assert_allclose(_as_vector(bound, OMEGA), expected, rtol=1e-9, atol=1e-9)
+
+
+def test_the_timing_bounds_hold():
+    params = StepAdjustmentParams()
+    free = StepAdjuster(params).solve(_problem()).ssp_s
+    for bounds in ({"ssp_lo_s": free + 0.05}, {"ssp_hi_s": free - 0.05}):
+        (bound,) = bounds.values()
+        assert StepAdjuster(params).solve(_problem(**bounds)).ssp_s == pytest.approx(bound)
+
+
+def test_the_live_preview_is_the_preview_run_at_once():
+    params = WalkingParams(n_steps=3)
+    n = 16000
+    horizon = round(params.preview_horizon_s / DT)
+    pattern = build_pattern(params, n, DT, FEET, COM, OMEGA)
+    refs = gait_references(params, pattern.plan, np.arange(n + horizon) * DT, n, FEET, COM[:2])
+    gains = walking_preview_gains(params, DT, horizon)
+    live = LivePreview(gains, refs.zmp_ref_m, COM[:2])
+    for tick in (1, 5000, 11000, n - 1):
+        live.advance(tick)
+        np.testing.assert_allclose(live.x[0], pattern.com_ref_m[tick], atol=1e-12)
+        np.testing.assert_allclose(live.x[1], pattern.com_vel_ref_m_s[tick], atol=1e-12)
+    x_axis = preview_trajectory(gains, refs.zmp_ref_m[:, 0], np.array([COM[0], 0.0, 0.0]))
+    assert live.x[2, 0] == pytest.approx(x_axis[n - 1, 2], abs=1e-12)
+
+
+def test_the_nominal_swing_path_is_the_patterns_swing():
+    params = WalkingParams()
+    pattern = build_pattern(params, 12000, DT, FEET, COM, OMEGA)
+    start, end = round(4.23 / DT), round(4.87 / DT)  # step 0's single support
+    assert pattern.support[start] != DOUBLE_SUPPORT and pattern.support[end] == DOUBLE_SUPPORT
+    swing = 1 - pattern.footstep_support[0]
+    path = SwingPath.nominal(
+        pattern.feet_xy_plan[0, swing],
+        pattern.feet_xy_plan[1, swing],
+        start * DT,
+        end * DT,
+        params.swing_height_m,
+    )
+    pos, _ = path.at(np.arange(start, end) * DT)
+    target = pattern.feet_m[start:end, swing]
+    np.testing.assert_allclose(pos[:, :2], target[:, :2], atol=1e-12)
+    np.testing.assert_allclose(pos[:, 2] + FEET[swing, 2], target[:, 2], atol=1e-12)
+
+
+def _next_single_support(pattern, tick: int) -> int:
+    return tick + int(np.argmax(pattern.support[tick:] != DOUBLE_SUPPORT))
+
+
+def _next_double_support(pattern, tick: int) -> int:
+    return tick + int(np.argmax(pattern.support[tick:] == DOUBLE_SUPPORT))
+
+
+def _replanned(ticks_landings: list[tuple[int, np.ndarray, int]]):
+    """A 10 s, 5-step pattern re-planned in step 2 at each (tick, landing offset, touchdown)."""
+    params = WalkingParams(n_steps=5)
+    pattern = build_pattern(params, 20000, DT, FEET, COM, OMEGA)
+    original = {name: getattr(pattern, name).copy() for name in ("feet_m", "zmp_ref_m", "support")}
+    replanner = Replanner(params, pattern, FEET, COM[:2])
+    ssp_start = _next_single_support(pattern, round(6.3 / DT))
+    touchdown = _next_double_support(pattern, ssp_start)
+    assert abs(ssp_start - round(6.43 / DT)) <= 1 and abs(touchdown - round(7.07 / DT)) <= 1
+    replanner.start_swing(2, ssp_start)
+    swing = 1 - int(pattern.footstep_support[2])
+    nominal = pattern.feet_xy_plan.copy()
+    for tick, offset, new_touchdown in ticks_landings:
+        replanner.advance(tick)
+        replanner.replan(tick, 2, nominal[3, swing] + offset, new_touchdown)
+    replanner.advance(len(pattern.support) - 1)
+    return params, pattern, original, nominal, swing
+
+
+def test_a_replan_lands_the_foot_where_and_when_it_says():
+    landing = np.array([-0.15, 0.02])
+    _, pattern, original, nominal, swing = _replanned(
+        [
+            (round(6.6 / DT), np.array([-0.08, 0.0]), round(7.0 / DT)),
+            (round(6.7 / DT), landing, round(6.95 / DT)),
+        ]
+    )
+    touchdown = round(6.95 / DT)
+    k1 = round(6.6 / DT)
+    for name, before in original.items():  # nothing before the first re-plan moved
+        np.testing.assert_array_equal(getattr(pattern, name)[:k1], before[:k1])
+    assert pattern.support[touchdown - 1] != DOUBLE_SUPPORT
+    assert pattern.support[touchdown] == DOUBLE_SUPPORT
+    np.testing.assert_allclose(pattern.feet_m[touchdown, swing, :2], nominal[3, swing] + landing)
+    assert pattern.feet_m[touchdown, swing, 2] == pytest.approx(FEET[swing, 2], abs=1e-12)
+    # Later steps keep the nominal placement relative to their stance foot, one step sooner.
+    shift = touchdown - round(7.07 / DT)
+    feet = pattern.feet_xy_plan
+    for step in range(3, 5):
+        stance = pattern.footstep_support[step]
+        np.testing.assert_allclose(
+            feet[step + 1, 1 - stance] - feet[step + 1, stance],
+            nominal[step + 1, 1 - stance] - nominal[step + 1, stance],
+        )
+        ssp_tick = round((6.43 + 1.1 * (step - 2)) / DT) + shift
+        assert abs(_next_single_support(pattern, ssp_tick - 100) - ssp_tick) <= 1
+    # Step 3 stands on the landed foot: its ZMP reference is there (with the inward offset).
+    mid_ssp3 = round(7.85 / DT) + shift
+    np.testing.assert_allclose(
+        pattern.zmp_ref_m[mid_ssp3, 0], nominal[3, swing, 0] + landing[0], atol=1e-12
+    )
+    # After the walk the preview's CoM settles between the moved feet.
+    np.testing.assert_allclose(pattern.com_ref_m[-1], feet[-1].mean(axis=0), atol=0.01)
+
+
+def test_the_swing_foot_is_continuous_at_every_replan():
+    ticks = [round(6.55 / DT), round(6.7 / DT), round(6.8 / DT)]
+    _, pattern, _, _, swing = _replanned(
+        [
+            (ticks[0], np.array([-0.1, 0.0]), round(7.0 / DT)),
+            (ticks[1], np.array([-0.2, 0.03]), round(6.95 / DT)),
+            (ticks[2], np.array([-0.12, 0.01]), round(7.05 / DT)),
+        ]
+    )
+    foot = pattern.feet_m[:, swing]
+    velocity = np.diff(foot, axis=0) / DT
+    jumps = np.abs(np.diff(velocity, axis=0))  # |v[k] - v[k-1]| at tick k
+    smooth = jumps[ticks[0] - 200 : ticks[0] - 2].max(axis=0)
+    for tick in ticks:
+        assert np.all(jumps[tick - 3 : tick + 3] < 0.01), (tick, jumps[tick - 3 : tick + 3])
+    assert smooth.max() < 0.01
+
+
+def test_the_step_controllers_turn_stepping_on_and_the_plain_ones_do_not():
+    for name, steps in (("zmp_step", True), ("hqp_cam_step", True), ("hqp_cam", False)):
+        cfg = load_config([f"controller={name}"])
+        assert cfg.walking.step_adjustment.enabled is steps
+        assert cfg.controller.name == name
+    assert load_config(["controller=hqp_cam_step"]).controller.cam.w_cam == 2500.0
+
+
+def test_a_wrong_trigger_is_one_config_error():
+    with pytest.raises(ConfigError, match=r"walking\.step_adjustment\.trigger"):
+        load_config(["controller=zmp_step", "walking.step_adjustment.trigger=sometimes"])
+
+
+def test_the_stepping_reach_is_the_edge_of_capture_by_any_number_of_steps():
+    from camctl.verdict.reach import stepping_reach_m
+
+    params = StepAdjustmentParams()
+    reach = stepping_reach_m(params, OMEGA)
+    longest = max(params.length_fwd_m, params.length_back_m, params.width_max_m)
+    growth = math.exp(OMEGA * params.ssp_min_s)
+
+    def caught(distance_m: float) -> bool:
+        """Longest steps as fast as allowed, from a CP at distance_m just before a landing."""
+        for _ in range(200):
+            distance_m = (distance_m - longest) * growth  # land, then one single support
+            if distance_m <= longest:
+                return True
+        return False
+
+    assert caught(reach * 0.999) and not caught(reach * 1.001)

@@ -1,0 +1,126 @@
+"""Stepping in simulated trials (slow): the unpushed walk unchanged, a pushed one re-planned."""
+
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from camctl.config import load_config
+from camctl.trial import Trial
+from camctl.walking.pattern import DOUBLE_SUPPORT
+
+pytestmark = pytest.mark.slow
+
+
+def test_with_no_push_a_step_controller_walks_as_its_plain_one():
+    common = ["push=none", "sim.duration_s=8"]
+    plain = Trial(load_config(["controller=zmp_only", *common])).run().result().timeseries
+    stepping = Trial(load_config(["controller=zmp_step", *common])).run().result().timeseries
+    assert stepping["step"].max() >= 3  # three single supports, none adjusted
+    shared = [c for c in plain.columns if c in stepping.columns]
+    assert len(shared) == len(plain.columns)
+    np.testing.assert_allclose(stepping[shared], plain[shared], rtol=0, atol=1e-9)
+    assert np.isfinite(stepping["step_touchdown_s"].iloc[-1])
+
+
+@dataclass
+class _Pushed:
+    trial: Trial
+    soles_m: dict[int, np.ndarray]
+    offsets_m: dict[int, np.ndarray]
+
+
+BACK_LIMIT_M = 0.2
+
+
+@pytest.fixture(scope="module")
+def pushed() -> _Pushed:
+    """zmp_step under a 400 N push (above zmp_only's 343 N), the backward reach cut to 0.2 m."""
+    cfg = load_config(
+        [
+            "controller=zmp_step",
+            "push.force_n=400",
+            "sim.duration_s=11",
+            f"walking.step_adjustment.length_back_m={BACK_LIMIT_M}",
+        ]
+    )
+    soles: dict[int, np.ndarray] = {}  # measured sole positions (x, y; world) per tick
+    offsets: dict[int, np.ndarray] = {}
+
+    def watch(controller) -> None:
+        update = controller.update
+
+        def recorded(state):
+            tick = controller.tick
+            command = update(state)
+            soles[tick] = state.sole_pos_in_world_m[:, :2].copy()
+            offsets[tick] = controller.support_frame.offset_m.copy()
+            return command
+
+        controller.update = recorded
+
+    trial = Trial(cfg, inspect=watch).run()
+    return _Pushed(trial, soles, offsets)
+
+
+def _adjusted(pushed: _Pushed):
+    stepper = pushed.trial.controller.stepper
+    steps = [s for s in stepper.steps if s.adjusted]
+    assert len(steps) >= 2, stepper.steps
+    return stepper, steps
+
+
+def test_a_push_above_the_ankles_threshold_makes_the_controller_step(pushed):
+    metrics = pushed.trial.result().metrics.columns()
+    assert metrics["steps_adjusted"] >= 2
+    assert metrics["step_move_max_m"] > 0.1
+
+
+def test_the_swing_target_lands_where_and_when_the_last_solution_said(pushed):
+    stepper, steps = _adjusted(pushed)
+    pattern = stepper.pattern
+    for record in steps:
+        ssp = np.nonzero(pattern.step_index == record.step)[0]
+        in_ssp = ssp[pattern.support[ssp] != DOUBLE_SUPPORT]
+        touchdown = in_ssp[-1] + 1
+        assert abs(touchdown - record.touchdown_tick) <= 1, record
+        target = pattern.feet_m[record.touchdown_tick, record.swing, :2]
+        np.testing.assert_allclose(target, record.landing_xy_m, atol=1e-9)
+
+
+def test_the_swing_target_is_continuous_at_every_replan(pushed):
+    stepper, _ = _adjusted(pushed)
+    dt = stepper.dt_s
+    ticks = stepper.replanner.replan_ticks
+    assert len(ticks) > 20
+    velocity = np.diff(stepper.pattern.feet_m, axis=0) / dt  # (N - 1, 2 feet, 3)
+    jumps = np.abs(np.diff(velocity, axis=0)).max(axis=(1, 2))  # jumps[k - 1]: at tick k
+    at_replans = jumps[np.array(ticks) - 1]
+    assert at_replans.max() < 0.02, at_replans.max()
+
+
+def test_no_step_lands_beyond_the_legs_reach(pushed):
+    stepper, steps = _adjusted(pushed)
+    feet = stepper.pattern.feet_xy_plan
+    bound = False
+    for record in steps:
+        stance = feet[record.step + 1, 1 - record.swing]
+        back = stance[0] - record.landing_xy_m[0]
+        assert back <= BACK_LIMIT_M + 1e-9, record
+        bound |= back > BACK_LIMIT_M - 1e-6
+        landed = pushed.soles_m[min(record.touchdown_tick, max(pushed.soles_m))]
+        measured_back = landed[1 - record.swing, 0] - landed[record.swing, 0]
+        assert measured_back <= BACK_LIMIT_M + 0.01
+    assert bound, "the reach bound never bound: the test does not test it"
+
+
+def test_the_log_shows_the_planned_landing(pushed):
+    ts = pd.DataFrame(pushed.trial.result().timeseries)
+    _, steps = _adjusted(pushed)
+    first = steps[0]  # it landed: a second step was adjusted after it
+    rows = ts[(ts["step"] == first.step) & (ts["support"] != DOUBLE_SUPPORT)]
+    last = rows.iloc[-1]
+    assert last["step_touchdown_s"] == pytest.approx(first.touchdown_tick * 0.0005)
+    world = first.landing_xy_m + pushed.offsets_m[first.touchdown_tick]
+    np.testing.assert_allclose(last[["step_landing_x_m", "step_landing_y_m"]], world, atol=1e-9)
