@@ -111,7 +111,9 @@ def test_a_noisy_seed_gives_the_same_trials_on_the_local_and_the_dask_executor(t
         finally:
             executor.close()
         trials = pd.read_csv(tmp_path / name / "trials.csv")
-        tables[name] = trials.drop(columns=["wall_time_s"]).sort_values(["cell", "force_n"])
+        # How the search batched its probes into rounds depends on when workers came free.
+        scheduling = ["wall_time_s", "round", "probes"]
+        tables[name] = trials.drop(columns=scheduling).sort_values(["cell", "force_n"])
     pd.testing.assert_frame_equal(
         tables["local"].reset_index(drop=True), tables["dask"].reset_index(drop=True)
     )
