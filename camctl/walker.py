@@ -215,7 +215,8 @@ class WalkingController:
             cp = balance.cp
             run("walking", self.stepper.update, k, cp.cp_in_plan_m, cp.cp_error_m)
         com_ref = pat.com_ref_m[frame.k]
-        legs = run("walking", self.legs.update, state, frame, com_ref, balance.zmp, tick)
+        swing = None if self.stepper is None else self.stepper.adjusted_swing(k)
+        legs = run("walking", self.legs.update, state, frame, com_ref, balance.zmp, tick, swing)
         upper = run("upper_body", self.upper_body.update, state, balance.cmp.h_des_nms)
         gravity = None
         if self.gravity is not None:

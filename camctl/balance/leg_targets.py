@@ -17,7 +17,7 @@ import numpy as np
 from camctl.balance.leg_ik import leg_ik
 from camctl.balance.zmp_control import ZmpOutput
 from camctl.robot.model import Robot
-from camctl.robot.rotations import Vector3, pitch_of, rot_y, rot_y_x
+from camctl.robot.rotations import Matrix3, Vector3, pitch_of, rot_y, rot_y_x
 from camctl.sim.sensors import ModelState
 from camctl.walking.support_frame import PlanFrame
 from camctl.walking.swing import smoothstep
@@ -97,6 +97,7 @@ class LegTargets:
         com_ref_in_plan_m: np.ndarray,
         zmp: ZmpOutput,
         tick: int,
+        measured_leg: int | None = None,
     ) -> LegCommand:
         """The pelvis and ankle targets and the leg joint targets of this tick.
 
@@ -107,6 +108,9 @@ class LegTargets:
             com_ref_in_plan_m: The preview CoM reference, plan coordinates (x, y).
             zmp: The ZMP controller's output of this tick (CoM shift, ankle lifts, foot angles).
             tick: Ticks since the start.
+            measured_leg: A leg (0 left, 1 right) to reach its ankle target from the measured
+                pelvis pose instead of the pelvis target: a re-planned swing foot lands where
+                it is planned in the world whatever the trunk's tilt.
         """
         pelvis_m, pitch_rad = self._pelvis_target(state, frame, com_ref_in_plan_m, zmp)
         rot_pelvis = rot_y(pitch_rad)
@@ -114,18 +118,24 @@ class LegTargets:
         c_p, s_p = rot_pelvis[0][0], rot_pelvis[0][2]
         q_legs: list[float] = []
         ankles: list[Vector3] = []
-        for (o_x, o_y, o_z), (a_x, a_y, a_z), lift, f_pitch, f_roll in zip(
-            self.hip_offsets_m,
-            frame.feet.tolist(),
-            zmp.ankle_lift_m.tolist(),
-            zmp.foot_pitch_rad.tolist(),
-            zmp.foot_roll_rad.tolist(),
-            strict=True,
+        for leg, ((o_x, o_y, o_z), (a_x, a_y, a_z), lift, f_pitch, f_roll) in enumerate(
+            zip(
+                self.hip_offsets_m,
+                frame.feet.tolist(),
+                zmp.ankle_lift_m.tolist(),
+                zmp.foot_pitch_rad.tolist(),
+                zmp.foot_roll_rad.tolist(),
+                strict=True,
+            )
         ):
-            hip = (p_x + c_p * o_x + s_p * o_z, p_y + o_y, p_z - s_p * o_x + c_p * o_z)
             ankle = (a_x, a_y, a_z + lift)
             rot_foot = rot_y_x(f_pitch, f_roll)
-            q_legs += leg_ik(hip, rot_pelvis, ankle, rot_foot, self.thigh_m, self.shank_m)
+            if leg == measured_leg:
+                hip, rot = _measured_hip(state, frame, (o_x, o_y, o_z))
+            else:
+                hip = (p_x + c_p * o_x + s_p * o_z, p_y + o_y, p_z - s_p * o_x + c_p * o_z)
+                rot = rot_pelvis
+            q_legs += leg_ik(hip, rot, ankle, rot_foot, self.thigh_m, self.shank_m)
             ankles.append(ankle)
         blend = smoothstep(min(1.0, tick / self.blend_ticks))
         q_start = self.q_start_rad
@@ -154,3 +164,14 @@ class LegTargets:
         )
         p_x, p_y = pelvis_xy.tolist()
         return (p_x, p_y, self.ground_ankle_z_m + self.pelvis_height_m), pitch
+
+
+def _measured_hip(
+    state: ModelState, frame: PlanFrame, hip_offset_m: Vector3
+) -> tuple[Vector3, Matrix3]:
+    """A hip joint's centre (plan coordinates, m) and the pelvis rotation, as measured."""
+    rot = state.base_rot_in_world
+    hip = state.base_pos_in_world_m + rot @ np.asarray(hip_offset_m)
+    hip[:2] -= frame.offset_m
+    r = rot.tolist()
+    return (hip[0], hip[1], hip[2]), ((*r[0],), (*r[1],), (*r[2],))  # type: ignore[return-value]
