@@ -212,8 +212,8 @@ class WalkingController:
         self.frame = frame
         balance = run("balance", self.balance.update, state, frame, pat)
         if self.stepper is not None:
-            cp = balance.cp
-            run("walking", self.stepper.update, k, cp.cp_in_plan_m, cp.cp_error_m)
+            cp, com = balance.cp, (frame.com, state.com_vel_in_world_m_s[:2])
+            run("walking", self.stepper.update, k, cp.cp_in_plan_m, cp.cp_error_m, com)
         com_ref = pat.com_ref_m[frame.k]
         swing = None if self.stepper is None else self.stepper.adjusted_swing(k)
         legs = run("walking", self.legs.update, state, frame, com_ref, balance.zmp, tick, swing)

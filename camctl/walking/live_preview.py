@@ -40,6 +40,12 @@ class LivePreview:
         self._x_prev = self.x.copy()
         self._jerk = np.zeros(2)
 
+    def restart(self, com_xy_m: np.ndarray, com_vel_xy_m_s: np.ndarray) -> None:
+        """Go on from a CoM (x, y; m) and its velocity (m/s), with no acceleration or jerk."""
+        self.x[0], self.x[1], self.x[2] = com_xy_m, com_vel_xy_m_s, 0.0
+        self._x_prev = self.x.copy()
+        self._jerk[:] = 0.0
+
     def reference_changed(self, start_tick: int, end_tick: int) -> None:
         """The ZMP reference changed over ticks [start_tick, end_tick): take its increments."""
         a, b = max(start_tick - 1, 0), min(end_tick, len(self._dp))

@@ -86,6 +86,16 @@ class Replanner:
             self._rewrite_references(self._valid_until)
         self._preview.advance(tick, self.pattern)
 
+    def restart_preview(self, com_xy_m: np.ndarray, com_vel_xy_m_s: np.ndarray) -> None:
+        """The preview goes on from the measured CoM (plan coordinates, m) and velocity (m/s).
+
+        After a re-planned step has landed, the preview's own CoM is where the first plan's
+        walk had it, not where the robot is: left alone, the CP feedback keeps reading an error
+        that the next steps answer again, and the walk drifts.
+        """
+        assert self._preview is not None, "a re-planned walk has its live preview"
+        self._preview.restart(com_xy_m, com_vel_xy_m_s)
+
     def start_swing(self, step: int, tick: int) -> None:
         """The planned swing of ``step``, whose single support has begun by ``tick``.
 

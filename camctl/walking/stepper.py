@@ -80,16 +80,26 @@ class Stepper:
         """The references of ``tick`` (the preview's CoM, once re-planned)."""
         self.replanner.advance(tick)
 
-    def update(self, tick: int, cp_in_plan_m: np.ndarray, cp_error_m: np.ndarray) -> None:
+    def update(
+        self,
+        tick: int,
+        cp_in_plan_m: np.ndarray,
+        cp_error_m: np.ndarray,
+        com_m: tuple[np.ndarray, np.ndarray],
+    ) -> None:
         """This tick's step: trigger, solve and re-plan if needed.
 
         Args:
             tick: The tick (its references were read already and stay).
             cp_in_plan_m: The measured capture point (plan coordinates, m).
             cp_error_m: The CP feedback's error xi - xi_ref (m).
+            com_m: The measured CoM (x, y; plan coordinates, m) and its velocity (m/s): the
+                preview goes on from them when a re-planned step lands.
         """
         pat = self.pattern
         if pat.support[tick] == DOUBLE_SUPPORT:
+            if self._ssp_start >= 0 and self.steps[-1].adjusted:
+                self.replanner.restart_preview(*com_m)
             self._ssp_start, self._active, self.solution = -1, False, None
             return
         if self._ssp_start < 0:
