@@ -20,6 +20,8 @@ COLORS = {
     "qp_cam": "#1f77b4",
     "zmp_only": "#2ca02c",
     "busy_arms": "#9467bd",
+    "zmp_step": "#8c564b",
+    "hqp_cam_step": "#ff7f0e",
     "reference": "black",
 }
 STYLE: dict[Any, Any] = {
