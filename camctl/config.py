@@ -40,6 +40,7 @@ from camctl.schema import (
 )
 from camctl.sweep.scheduler import check_scheduler
 from camctl.validation import check_fields
+from camctl.walking.plan import WalkingParams
 
 __all__ = [
     "CamctlConfig",
@@ -199,6 +200,7 @@ def validate(cfg: CamctlConfig) -> CamctlConfig:
         "walking.step_s",
         f"must exceed dsp_start_s + dsp_end_s, got {w.step_s} <= {w.dsp_start_s + w.dsp_end_s}",
     )
+    _check_step_adjustment(w)
     cmp = cfg.balance.cmp
     _require(
         cmp.foot_toe_m + cmp.foot_heel_m > 0.0, "balance.cmp.foot_toe_m", "the sole has no length"
@@ -286,6 +288,29 @@ def with_value(cfg: CamctlConfig, key: str, value: float) -> CamctlConfig:
         return dataclasses.replace(obj, **{path[0]: replaced(getattr(obj, path[0]), path[1:])})
 
     return validate(replaced(cfg, key.split(".")))
+
+
+def _check_step_adjustment(w: WalkingParams) -> None:
+    """When stepping: its bounds hold the nominal step, and steps have double supports between."""
+    st, key = w.step_adjustment, "walking.step_adjustment"
+    if not st.enabled:
+        return
+    _require(
+        st.ssp_min_s <= w.ssp_s <= st.ssp_max_s,
+        f"{key}.ssp_min_s",
+        f"ssp_min_s and ssp_max_s must hold the walk's single support ({w.ssp_s:g} s), "
+        f"got [{st.ssp_min_s:g}, {st.ssp_max_s:g}]",
+    )
+    _require(
+        st.width_min_m < st.width_max_m,
+        f"{key}.width_min_m",
+        f"must be below width_max_m, got {st.width_min_m:g} >= {st.width_max_m:g}",
+    )
+    _require(
+        w.dsp_start_s + w.dsp_end_s > 0.0,
+        "walking.dsp_start_s",
+        "stepping needs a double support between steps; dsp_start_s + dsp_end_s is 0",
+    )
 
 
 def _check_sim(cfg: CamctlConfig) -> None:

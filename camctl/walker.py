@@ -179,6 +179,7 @@ class WalkingController:
         self._com_plan = np.zeros(2)
         self.support_frame = SupportFrame(round(balance.support_switch_blend_s / dt_s))
         self._q_legs_prev: np.ndarray | None = None
+        self._ff_swing: int | None = None
         self.stepper: Stepper | None = None
         """Step adjustment, when ``walking.step_adjustment.enabled`` (made by ``reset``)."""
         self.clock = StageClock("walking", "balance", "upper_body")
@@ -231,16 +232,19 @@ class WalkingController:
         """A re-planned swing leg's joint velocity targets: its IK targets' rate (rad/s).
 
         A re-targeted swing moves much faster than a planned one; with a zero velocity target
-        the joint PD's damping holds it back. Other ticks and legs keep zero.
+        the joint PD's damping holds it back. Other ticks and legs keep zero, and so does the
+        first tick of a re-planned swing: its IK switches from the target pelvis to the
+        measured one, and the difference is no rate.
         """
         assert self.stepper is not None
         joints = self.legs.joints
         qd = command.qd_des_rad_s
         qd[joints] = 0.0
         swing = self.stepper.adjusted_swing(k)
-        if swing is not None and self._q_legs_prev is not None:
+        if swing is not None and swing == self._ff_swing and self._q_legs_prev is not None:
             leg = slice(6 * swing, 6 * swing + 6)
             qd[joints[leg]] = (legs.q_legs_rad[leg] - self._q_legs_prev[leg]) / self.dt
+        self._ff_swing = swing  # the first tick of a measured-pelvis IK has no rate yet
         self._q_legs_prev = legs.q_legs_rad.copy()
 
     def _plan_frame(self, state: ModelState, k: int) -> PlanFrame:

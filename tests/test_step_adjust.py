@@ -1,6 +1,7 @@
 """The step adjuster's QP and the walk's re-planning, without simulation."""
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -257,3 +258,26 @@ def test_the_stepping_reach_is_the_edge_of_capture_by_any_number_of_steps():
         return False
 
     assert caught(reach * 0.999) and not caught(reach * 1.001)
+
+
+@pytest.mark.parametrize(
+    ("overrides", "key"),
+    [
+        (["walking.step_adjustment.ssp_max_s=0.5"], "walking.step_adjustment.ssp_min_s"),
+        (["walking.step_adjustment.width_min_m=0.5"], "walking.step_adjustment.width_min_m"),
+        (
+            ["walking.dsp_start_s=0", "walking.dsp_end_s=0", "walking.step_s=0.64"],
+            "walking.dsp_start_s",
+        ),
+    ],
+)
+def test_stepping_bounds_that_cannot_hold_the_walk_are_one_config_error(overrides, key):
+    with pytest.raises(ConfigError, match=re.escape(key)):
+        load_config(["controller=zmp_step", *overrides])
+    load_config(["controller=zmp_only", *overrides[:1]])  # no stepping, no relation to hold
+
+
+def test_a_failed_solve_keeps_the_plan():
+    adjuster = StepAdjuster(StepAdjustmentParams())
+    bad = _problem(step_lo_m=np.array([1.0, 1.0]), step_hi_m=np.array([-1.0, -1.0]))
+    assert not adjuster.solve(bad).found  # infeasible bounds: no solution, no traceback

@@ -74,7 +74,7 @@ class StepSolution:
         step_m: The landing of the swing ankle u (x, y; plan frame, m).
         ssp_s: The single support's duration T (s), from its start.
         offset_m: The DCM offset b at touchdown (x, y; m).
-        found: DAQP solved the problem (if not, the plan stays as it is).
+        found: DAQP solved the problem; if not, the rest is NaN and the plan stays as it is.
     """
 
     step_m: np.ndarray
@@ -118,8 +118,9 @@ class StepAdjuster:
         lb = np.array([*problem.step_lo_m, math.exp(w * problem.ssp_lo_s)])
         ub = np.array([*problem.step_hi_m, math.exp(w * problem.ssp_hi_s)])
         z, found = self._level.solve(H, f, None, None, lb, ub, self._last)
-        if found:
-            self._last = z
+        if not found:
+            return StepSolution(np.full(2, np.nan), math.nan, np.full(2, np.nan), False)
+        self._last = z
         u, tau = z[:2].copy(), float(z[2])
         offset = problem.growth * tau + problem.stance_zmp_m - u
         return StepSolution(u, math.log(tau) / w, offset, found)
