@@ -26,6 +26,7 @@ from camctl.stage_clock import StageClock
 from camctl.walking.pattern import DOUBLE_SUPPORT, WalkingParams, WalkingPattern, build_pattern
 from camctl.walking.stepper import Stepper
 from camctl.walking.support_frame import PlanFrame, SupportFrame
+from camctl.walking.swing_feedforward import SwingFeedforward
 
 if TYPE_CHECKING:
     from camctl.balance.params import BalanceConfig
@@ -178,8 +179,7 @@ class WalkingController:
         self._share = np.zeros(2)
         self._com_plan = np.zeros(2)
         self.support_frame = SupportFrame(round(balance.support_switch_blend_s / dt_s))
-        self._q_legs_prev: np.ndarray | None = None
-        self._ff_swing: int | None = None
+        self.swing_feedforward = SwingFeedforward(self.legs.joints, dt_s)
         self.stepper: Stepper | None = None
         """Step adjustment, when ``walking.step_adjustment.enabled`` (made by ``reset``)."""
         self.clock = StageClock("walking", "balance", "upper_body")
@@ -224,28 +224,10 @@ class WalkingController:
             gravity = run("balance", self._gravity_torques, state, frame)
         command = run("walking", self.joint_command.merge, legs, balance.zmp, upper, gravity)
         if self.stepper is not None:
-            run("walking", self._swing_feedforward, k, legs, command)
+            qd = command.qd_des_rad_s
+            run("walking", self.swing_feedforward.apply, swing, legs.q_legs_rad, qd)
         self.tick += 1
         return command
-
-    def _swing_feedforward(self, k: int, legs: LegCommand, command: JointCommand) -> None:
-        """A re-planned swing leg's joint velocity targets: its IK targets' rate (rad/s).
-
-        A re-targeted swing moves much faster than a planned one; with a zero velocity target
-        the joint PD's damping holds it back. Other ticks and legs keep zero, and so does the
-        first tick of a re-planned swing: its IK switches from the target pelvis to the
-        measured one, and the difference is no rate.
-        """
-        assert self.stepper is not None
-        joints = self.legs.joints
-        qd = command.qd_des_rad_s
-        qd[joints] = 0.0
-        swing = self.stepper.adjusted_swing(k)
-        if swing is not None and swing == self._ff_swing and self._q_legs_prev is not None:
-            leg = slice(6 * swing, 6 * swing + 6)
-            qd[joints[leg]] = (legs.q_legs_rad[leg] - self._q_legs_prev[leg]) / self.dt
-        self._ff_swing = swing  # the first tick of a measured-pelvis IK has no rate yet
-        self._q_legs_prev = legs.q_legs_rad.copy()
 
     def _plan_frame(self, state: ModelState, k: int) -> PlanFrame:
         """Step 3: this tick's plan references and the measured CoM in plan coordinates.

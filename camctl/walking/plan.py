@@ -68,6 +68,10 @@ class WalkingParams:
         """Start time of step k (0-based)."""
         return self.stand_s + k * self.step_s
 
+    def touchdown_s(self, k: int) -> float:
+        """End of step k's single support, the swing foot's planned touchdown (s)."""
+        return self.step_start_s(k) + self.dsp_start_s + self.ssp_s
+
 
 @dataclass(frozen=True, slots=True)
 class FootstepPlan:

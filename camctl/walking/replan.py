@@ -69,11 +69,6 @@ class Replanner:
         self._chunk = self.horizon + CHUNK_STEPS * round(params.step_s / self.dt_s)
         self._valid_until = len(self.plan_t_s)  # references are valid before this tick
 
-    def nominal_touchdown_s(self, step: int) -> float:
-        """The nominal end of step ``step``'s single support, in plan time (s)."""
-        p = self.params
-        return p.step_start_s(step) + p.dsp_start_s + p.ssp_s
-
     def advance(self, tick: int) -> None:
         """The references of ``tick``, once the walk has been re-planned.
 
@@ -110,7 +105,7 @@ class Replanner:
             pat.feet_xy_plan[step, swing],
             pat.feet_xy_plan[step + 1, swing],
             start_s + shift_s,
-            self.nominal_touchdown_s(step) + shift_s,
+            self.params.touchdown_s(step) + shift_s,
             p.swing_height_m,
         )
 
@@ -125,55 +120,13 @@ class Replanner:
         """
         assert self.swing is not None and touchdown_tick > tick
         if self._preview is None:
-            self._preview = self._replayed_preview(tick)
-        self._retime(tick, step, touchdown_tick)
-        self._move_footholds(step, landing_xy_m)
+            self._preview = replayed_preview(self, tick)
+        end_s = self.params.touchdown_s(step)
+        retime(self.plan_t_s, tick, end_s, touchdown_tick, self.dt_s)
+        move_footholds(self.pattern, self.nominal_feet_xy_m, step, landing_xy_m)
         self._rewrite_references(tick)
         self._retarget_swing(tick, step, touchdown_tick)
         self.replan_ticks.append(tick)
-
-    def _replayed_preview(self, tick: int) -> LivePreview:
-        """The preview on the pattern's first reference, replayed up to ``tick``."""
-        refs = gait_references(
-            self.params,
-            FootstepPlan(self.pattern.footstep_support, self.pattern.feet_xy_plan.copy()),
-            self.plan_t_s,
-            self.n_ticks,
-            self.initial_feet_m,
-            self.initial_com_xy_m,
-        )
-        gains = walking_preview_gains(self.params, self.dt_s, self.horizon)
-        preview = LivePreview(gains, refs.zmp_ref_m, self.initial_com_xy_m)
-        preview.advance(tick)
-        return preview
-
-    def _retime(self, tick: int, step: int, touchdown_tick: int) -> None:
-        """Plan times: the single support ends on ``touchdown_tick``, later ticks shift.
-
-        The rest of the single support is stretched to end at the nominal touchdown on
-        ``touchdown_tick``; every later tick is shifted by the same whole number of ticks.
-        """
-        t = self.plan_t_s
-        end_s = self.nominal_touchdown_s(step)
-        shift = touchdown_tick - round(end_s / self.dt_s)
-        ramp = np.arange(touchdown_tick - tick) / (touchdown_tick - tick)
-        t[tick:touchdown_tick] = t[tick] + ramp * (end_s - t[tick])
-        t[touchdown_tick:] = (np.arange(touchdown_tick, len(t)) - shift) * self.dt_s
-
-    def _move_footholds(self, step: int, landing_xy_m: np.ndarray) -> None:
-        """The step lands at ``landing_xy_m``; later steps keep their nominal placement.
-
-        Each later step's swing foot lands where the nominal plan puts it relative to that
-        step's stance foot.
-        """
-        feet, nominal = self.pattern.feet_xy_plan, self.nominal_feet_xy_m
-        supports = self.pattern.footstep_support
-        feet[step + 1, 1 - supports[step]] = landing_xy_m
-        for later in range(step + 1, len(supports)):
-            stance, swing = supports[later], 1 - supports[later]
-            feet[later + 1] = feet[later]
-            relative = nominal[later + 1, swing] - nominal[later + 1, stance]
-            feet[later + 1, swing] = feet[later + 1, stance] + relative
 
     def _rewrite_references(self, tick: int) -> None:
         """Every reference but the CoM's, at the ticks' plan times, for a chunk from ``tick``."""
@@ -217,3 +170,50 @@ class Replanner:
         pos, _ = self.swing.at(np.arange(tick, end) * self.dt_s)
         pat.feet_m[tick:end, swing, :2] = pos[:, :2]
         pat.feet_m[tick:end, swing, 2] = self.initial_feet_m[swing, 2] + pos[:, 2]
+
+
+def retime(plan_t_s: np.ndarray, tick: int, end_s: float, touchdown_tick: int, dt_s: float) -> None:
+    """Plan times (s, rewritten): the single support ends on ``touchdown_tick``, later ticks shift.
+
+    The rest of the single support from ``tick`` is stretched to end at its nominal touchdown
+    ``end_s`` (plan time) on ``touchdown_tick``; every later tick is shifted by the same whole
+    number of ticks.
+    """
+    shift = touchdown_tick - round(end_s / dt_s)
+    ramp = np.arange(touchdown_tick - tick) / (touchdown_tick - tick)
+    plan_t_s[tick:touchdown_tick] = plan_t_s[tick] + ramp * (end_s - plan_t_s[tick])
+    plan_t_s[touchdown_tick:] = (np.arange(touchdown_tick, len(plan_t_s)) - shift) * dt_s
+
+
+def move_footholds(
+    pattern: WalkingPattern, nominal_feet_xy_m: np.ndarray, step: int, landing_xy_m: np.ndarray
+) -> None:
+    """``step`` lands at ``landing_xy_m``; later steps keep their nominal placement (in place).
+
+    Each later step's swing foot lands where the nominal plan puts it relative to that step's
+    stance foot (``pattern.feet_xy_plan`` is rewritten; plan coordinates, m).
+    """
+    feet, supports = pattern.feet_xy_plan, pattern.footstep_support
+    feet[step + 1, 1 - supports[step]] = landing_xy_m
+    for later in range(step + 1, len(supports)):
+        stance, swing = supports[later], 1 - supports[later]
+        feet[later + 1] = feet[later]
+        relative = nominal_feet_xy_m[later + 1, swing] - nominal_feet_xy_m[later + 1, stance]
+        feet[later + 1, swing] = feet[later + 1, stance] + relative
+
+
+def replayed_preview(replanner: Replanner, tick: int) -> LivePreview:
+    """The preview on a not yet re-planned pattern's reference, replayed up to ``tick``."""
+    r, pattern = replanner, replanner.pattern
+    refs = gait_references(
+        r.params,
+        FootstepPlan(pattern.footstep_support, pattern.feet_xy_plan.copy()),
+        r.plan_t_s,
+        r.n_ticks,
+        r.initial_feet_m,
+        r.initial_com_xy_m,
+    )
+    gains = walking_preview_gains(r.params, r.dt_s, r.horizon)
+    preview = LivePreview(gains, refs.zmp_ref_m, r.initial_com_xy_m)
+    preview.advance(tick)
+    return preview

@@ -163,7 +163,7 @@ class Stepper:
     def _nominal_offset_m(self, record: StepRecord) -> np.ndarray:
         """b_nom: the first plan's CP at the step's nominal touchdown, less its landing (m)."""
         r = self.replanner
-        tick = round(r.nominal_touchdown_s(record.step) / self.dt_s)
+        tick = round(self.walking.touchdown_s(record.step) / self.dt_s)
         landing = r.nominal_feet_xy_m[record.step + 1, record.swing]
         return r.nominal_cp_ref_m[min(tick, len(r.nominal_cp_ref_m) - 1)] - landing
 
@@ -186,11 +186,14 @@ class Stepper:
 
     def metrics(self) -> dict[str, float]:
         """Steps re-planned, re-plans, and the largest move of a landing from nominal (m)."""
-        moves = [
-            float(np.hypot(*(s.landing_xy_m - s.nominal_xy_m))) for s in self.steps if s.adjusted
-        ]
-        return {
-            "steps_adjusted": float(len(moves)),
-            "step_replans": float(len(self.replanner.replan_ticks)),
-            "step_move_max_m": max(moves, default=0.0),
-        }
+        return step_metrics(self.steps, len(self.replanner.replan_ticks))
+
+
+def step_metrics(steps: list[StepRecord], replans: int) -> dict[str, float]:
+    """The ``StepStats`` columns of a trial's steps and its number of re-plans."""
+    moves = [float(np.hypot(*(s.landing_xy_m - s.nominal_xy_m))) for s in steps if s.adjusted]
+    return {
+        "steps_adjusted": float(len(moves)),
+        "step_replans": float(replans),
+        "step_move_max_m": max(moves, default=0.0),
+    }
