@@ -280,4 +280,6 @@ def test_stepping_bounds_that_cannot_hold_the_walk_are_one_config_error(override
 def test_a_failed_solve_keeps_the_plan():
     adjuster = StepAdjuster(StepAdjustmentParams())
     bad = _problem(step_lo_m=np.array([1.0, 1.0]), step_hi_m=np.array([-1.0, -1.0]))
-    assert not adjuster.solve(bad).found  # infeasible bounds: no solution, no traceback
+    solution = adjuster.solve(bad)  # infeasible bounds: no solution, no traceback
+    assert not solution.found
+    assert np.isnan(solution.step_m).all() and math.isnan(solution.ssp_s)
