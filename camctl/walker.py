@@ -26,7 +26,7 @@ from camctl.stage_clock import StageClock
 from camctl.walking.pattern import DOUBLE_SUPPORT, WalkingParams, WalkingPattern, build_pattern
 from camctl.walking.stepper import Stepper
 from camctl.walking.support_frame import PlanFrame, SupportFrame
-from camctl.walking.swing_feedforward import SwingFeedforward
+from camctl.walking.swing_feedforward import LegInertia, SwingFeedforward
 
 if TYPE_CHECKING:
     from camctl.balance.params import BalanceConfig
@@ -179,7 +179,9 @@ class WalkingController:
         self._share = np.zeros(2)
         self._com_plan = np.zeros(2)
         self.support_frame = SupportFrame(round(balance.support_switch_blend_s / dt_s))
-        self.swing_feedforward = SwingFeedforward(self.legs.joints, dt_s)
+        leg_joints = self.legs.joints
+        inertia = LegInertia(robot.pin_model, jm.pin_q[leg_joints], jm.pin_v[leg_joints])
+        self.swing_feedforward = SwingFeedforward(self.legs, inertia, dt_s)
         self.stepper: Stepper | None = None
         """Step adjustment, when ``walking.step_adjustment.enabled`` (made by ``reset``)."""
         self.clock = StageClock("walking", "balance", "upper_body")
@@ -224,8 +226,8 @@ class WalkingController:
             gravity = run("balance", self._gravity_torques, state, frame)
         command = run("walking", self.joint_command.merge, legs, balance.zmp, upper, gravity)
         if self.stepper is not None:
-            qd = command.qd_des_rad_s
-            run("walking", self.swing_feedforward.apply, swing, legs.q_legs_rad, qd)
+            feed, q_legs = self.swing_feedforward.apply, legs.q_legs_rad
+            run("walking", feed, swing, q_legs, state, frame, balance.zmp, pat.feet_m, command)
         self.tick += 1
         return command
 

@@ -90,13 +90,16 @@ def test_the_swing_target_lands_where_and_when_the_last_solution_said(pushed):
 
 
 def test_the_foot_lands_near_where_the_last_solution_said(pushed):
-    """The issue asks for 1 cm; re-planned steps land 1-5 cm off their plan (README, Stepping)."""
+    """The issue asks for 1 cm: here the feet land 0.4-1.9 cm off their plan (README, Stepping).
+
+    Without the swing leg's inertial feed-forward they landed up to 4.8 cm off.
+    """
     _, steps = _adjusted(pushed)
     for record in steps:
         tick = record.touchdown_tick
         world = record.landing_xy_m + pushed.offsets_m[tick]
         landed = pushed.soles_m[tick][record.swing]
-        assert np.linalg.norm(landed - world) < 0.05, (record, landed, world)
+        assert np.linalg.norm(landed - world) < 0.025, (record, landed, world)
 
 
 def test_the_swing_target_is_continuous_at_every_replan(pushed):
@@ -121,7 +124,7 @@ def test_no_step_lands_beyond_the_legs_reach(pushed):
         bound |= back > BACK_LIMIT_M - 1e-6
         landed = pushed.soles_m[min(record.touchdown_tick, max(pushed.soles_m))]
         measured_back = landed[1 - record.swing, 0] - landed[record.swing, 0]
-        assert measured_back <= BACK_LIMIT_M + 0.05  # the real foot lands within 5 cm of its plan
+        assert measured_back <= BACK_LIMIT_M + 0.025  # the foot lands within 2.5 cm of its plan
     assert bound, "the reach bound never bound: the test does not test it"
 
 

@@ -131,7 +131,7 @@ class LegTargets:
             ankle = (a_x, a_y, a_z + lift)
             rot_foot = rot_y_x(f_pitch, f_roll)
             if leg == measured_leg:
-                hip, rot = _measured_hip(state, frame, (o_x, o_y, o_z))
+                hip, rot = measured_hip(state, frame, (o_x, o_y, o_z))
             else:
                 hip = (p_x + c_p * o_x + s_p * o_z, p_y + o_y, p_z - s_p * o_x + c_p * o_z)
                 rot = rot_pelvis
@@ -166,7 +166,7 @@ class LegTargets:
         return (p_x, p_y, self.ground_ankle_z_m + self.pelvis_height_m), pitch
 
 
-def _measured_hip(
+def measured_hip(
     state: ModelState, frame: PlanFrame, hip_offset_m: Vector3
 ) -> tuple[Vector3, Matrix3]:
     """A hip joint's centre (plan coordinates, m) and the pelvis rotation, as measured."""
