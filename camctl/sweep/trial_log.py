@@ -41,6 +41,8 @@ KEPT_METRICS = check_metric_names(
         "j_eq_x_ns",
         "soft_limit_time_Waist2_s",
         "qp_failures",
+        "steps_adjusted",
+        "step_move_max_m",
         "push_start_s",
         "push_impulse_ns",
         "wall_time_s",
@@ -60,12 +62,18 @@ AT_MAX_SURVIVED = check_metric_names(
         "cam_cmd_y_integral_nms2",
         "j_eq_x_ns",
         "soft_limit_time_Waist2_s",
+        "steps_adjusted",
+        "step_move_max_m",
     ),
     KEPT_METRICS,
     "AT_MAX_SURVIVED",
 )
 """Metrics table.csv gives for each cell's largest survived value (numbers)."""
-AT_MIN_FALLEN = check_metric_names(("fall_reason", "fall_time_s"), KEPT_METRICS, "AT_MIN_FALLEN")
+AT_MIN_FALLEN = check_metric_names(
+    ("fall_reason", "fall_time_s", "steps_adjusted", "step_move_max_m"),
+    KEPT_METRICS,
+    "AT_MIN_FALLEN",
+)
 """Metrics table.csv gives, suffixed ``_at_min_fallen``, for each cell's smallest fallen value."""
 TEXT_METRICS = check_metric_names(
     ("outcome", "early_outcome", "fall_reason"), KEPT_METRICS, "TEXT_METRICS"
