@@ -38,7 +38,13 @@ CAM_TRIAL_COLUMNS = (
     "qp_solve_us_mean,qp_solve_us_p99,fall_reason"
 ).split(",")
 """metrics.csv's header of a CAM controller's run, as camctl has written it."""
-STEP_COLUMNS = ["steps_adjusted", "step_replans", "step_move_max_m"]
+STEP_COLUMNS = [
+    "steps_adjusted",
+    "step_replans",
+    "step_move_max_m",
+    "steps_at_reach_bound",
+    "steps_at_time_bound",
+]
 PENDULUM_COLUMNS = (
     "pendulum_release_s,pendulum_nominal_ns,pendulum_received_ratio,pendulum_impact_speed_m_s,"
     "pendulum_contact_start_s,pendulum_contact_s,pendulum_strikes"

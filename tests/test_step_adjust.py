@@ -20,6 +20,7 @@ from camctl.walking.preview import preview_trajectory
 from camctl.walking.replan import Replanner
 from camctl.walking.step_adjust import StepAdjuster, StepProblem
 from camctl.walking.step_params import StepAdjustmentParams
+from camctl.walking.stepper import at_bounds
 from camctl.walking.swing import SwingPath
 
 OMEGA = 3.72
@@ -102,6 +103,21 @@ def test_a_binding_bound_holds_and_the_rest_solves_the_reduced_problem():
     assert bound.step_m[0] == pytest.approx(limit, abs=1e-12)
     expected = _khadiv_kkt(problem, params, fixed_ux=limit)
     np.testing.assert_allclose(_as_vector(bound, OMEGA), expected, rtol=1e-9, atol=1e-9)
+
+
+def test_a_solution_says_which_bounds_it_is_at():
+    params = StepAdjustmentParams()
+    free_problem = _problem()
+    free = StepAdjuster(params).solve(free_problem)
+    assert at_bounds(free_problem, free) == (False, False)
+    reach = _problem(step_lo_m=np.array([free.step_m[0] + 0.05, -1.0]))
+    assert at_bounds(reach, StepAdjuster(params).solve(reach)) == (True, False)
+    wide = _problem(step_hi_m=np.array([1.0, free.step_m[1] - 0.01]))
+    assert at_bounds(wide, StepAdjuster(params).solve(wide)) == (True, False)
+    quick = _problem(ssp_hi_s=free.ssp_s - 0.05)
+    assert at_bounds(quick, StepAdjuster(params).solve(quick)) == (False, True)
+    slow = _problem(ssp_lo_s=free.ssp_s + 0.05)
+    assert at_bounds(slow, StepAdjuster(params).solve(slow)) == (False, True)
 
 
 def test_the_timing_bounds_hold():

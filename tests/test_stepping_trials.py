@@ -126,6 +126,10 @@ def test_no_step_lands_beyond_the_legs_reach(pushed):
         measured_back = landed[1 - record.swing, 0] - landed[record.swing, 0]
         assert measured_back <= BACK_LIMIT_M + 0.025  # the foot lands within 2.5 cm of its plan
     assert bound, "the reach bound never bound: the test does not test it"
+    at_bound = sum(s.at_reach_bound for s in steps)
+    assert at_bound >= 1
+    metrics = pushed.trial.result().metrics.columns()
+    assert metrics["steps_at_reach_bound"] == at_bound
 
 
 def test_the_log_shows_the_planned_landing(pushed):

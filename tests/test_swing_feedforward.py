@@ -17,9 +17,7 @@ from camctl.walking.swing_feedforward import LegInertia, path_acceleration_rad_s
 
 def _leg_indices(robot):
     jm = robot.joints
-    legs = np.concatenate(
-        [jm.index([f"{s}_{n}_Joint" for n in LEG_NAMES]) for s in ("L", "R")]
-    )
+    legs = np.concatenate([jm.index([f"{s}_{n}_Joint" for n in LEG_NAMES]) for s in ("L", "R")])
     return jm.pin_q[legs], jm.pin_v[legs]
 
 

@@ -32,6 +32,9 @@ class StepRecord:
         nominal_xy_m: The nominal landing, from the stance foot (plan coordinates, m).
         touchdown_tick: The tick its single support ends at.
         adjusted: Whether the step was re-planned.
+        at_reach_bound: The last solution's landing is at a bound of the reach (length or
+            width).
+        at_time_bound: The last solution's single support is at a bound of its duration.
     """
 
     step: int
@@ -40,6 +43,8 @@ class StepRecord:
     nominal_xy_m: np.ndarray
     touchdown_tick: int
     adjusted: bool = False
+    at_reach_bound: bool = False
+    at_time_bound: bool = False
 
 
 class Stepper:
@@ -169,10 +174,12 @@ class Stepper:
 
     def _adjust(self, tick: int, record: StepRecord, cp_in_plan_m: np.ndarray) -> None:
         """Solve this tick's step; re-plan if it moved."""
-        solution = self.adjuster.solve(self._problem(tick, record, cp_in_plan_m))
+        problem = self._problem(tick, record, cp_in_plan_m)
+        solution = self.adjuster.solve(problem)
         if not solution.found:
             return
         self.solution = solution
+        record.at_reach_bound, record.at_time_bound = at_bounds(problem, solution)
         touchdown = self._ssp_start + round(solution.ssp_s / self.dt_s)
         moved = float(np.max(np.abs(solution.step_m - record.landing_xy_m)))
         retimed = abs(touchdown - record.touchdown_tick)
@@ -189,11 +196,24 @@ class Stepper:
         return step_metrics(self.steps, len(self.replanner.replan_ticks))
 
 
+def at_bounds(problem: StepProblem, solution: StepSolution) -> tuple[bool, bool]:
+    """Whether a solution's landing is at a reach bound, and its duration at a time bound."""
+    tol_m, tol_s = 1e-6, 1e-6
+    u = solution.step_m
+    reach = bool(np.any(u <= problem.step_lo_m + tol_m) or np.any(u >= problem.step_hi_m - tol_m))
+    ssp = solution.ssp_s
+    time = ssp <= problem.ssp_lo_s + tol_s or ssp >= problem.ssp_hi_s - tol_s
+    return reach, bool(time)
+
+
 def step_metrics(steps: list[StepRecord], replans: int) -> dict[str, float]:
     """The ``StepStats`` columns of a trial's steps and its number of re-plans."""
-    moves = [float(np.hypot(*(s.landing_xy_m - s.nominal_xy_m))) for s in steps if s.adjusted]
+    adjusted = [s for s in steps if s.adjusted]
+    moves = [float(np.hypot(*(s.landing_xy_m - s.nominal_xy_m))) for s in adjusted]
     return {
-        "steps_adjusted": float(len(moves)),
+        "steps_adjusted": float(len(adjusted)),
         "step_replans": float(replans),
         "step_move_max_m": max(moves, default=0.0),
+        "steps_at_reach_bound": float(sum(s.at_reach_bound for s in adjusted)),
+        "steps_at_time_bound": float(sum(s.at_time_bound for s in adjusted)),
     }
