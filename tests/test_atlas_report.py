@@ -7,8 +7,15 @@ import pytest
 import yaml
 
 from camctl.config import load_config, to_yaml
-from camctl.report.atlas import atlas_frame, gain_figure, polar_figure, same_push_grid
+from camctl.report.atlas import (
+    STEPPING,
+    atlas_frame,
+    gain_figure,
+    polar_figure,
+    same_push_grid,
+)
 from camctl.report.build import build_report
+from camctl.report.strategies import comparison_grids, limits_table, strategy_figure
 from camctl.robot.model import load_robot
 from camctl.sweep.runner import grid
 from camctl.sweep.trial_log import KEPT_METRICS
@@ -19,7 +26,14 @@ AXES = {
     "push.phase": [0.1, 0.97273],
     "push.azimuth_deg": [0, 90, 180, 270],
 }
-GAIN = {"zmp_only": 1.0, "qp_cam": 1.05, "hqp_cam": 1.1, "busy_arms": 1.06}
+GAIN = {
+    "zmp_only": 1.0,
+    "qp_cam": 1.05,
+    "hqp_cam": 1.1,
+    "busy_arms": 1.06,
+    "zmp_step": 2.0,
+    "hqp_cam_step": 2.2,
+}
 
 
 def _zmp_force_n(phase: float, azimuth: float) -> float:
@@ -46,6 +60,7 @@ def write_atlas(folder, axes, overrides=()):
                 "monotone": True,
                 "trials": 12,
                 "push_impulse_ns": 0.1 * force,
+                **_stepping_limits(v),
             }
         )
         onset_s = 6.43 + 1.1 * v["push.phase"]
@@ -57,6 +72,17 @@ def write_atlas(folder, axes, overrides=()):
         folder / "trials.csv", index=False
     )
     return folder
+
+
+def _stepping_limits(cell: dict) -> dict:
+    """Made-up limits of a stepping controller's cell: the -x push's last steps at the reach."""
+    if not cell["controller"].endswith("_step"):
+        return {}
+    return {
+        "fall_reason_at_min_fallen": "past_recovery",
+        "steps_at_reach_bound_at_min_fallen": 2.0 if cell["push.azimuth_deg"] == 180 else 0.0,
+        "steps_at_time_bound_at_min_fallen": 1.0,
+    }
 
 
 @pytest.fixture(scope="module")
@@ -136,7 +162,46 @@ def test_atlases_of_the_same_pushes_are_drawn_as_one(atlas, tmp_path):
     text = (out / "report.md").read_text()
     assert f"## Push atlas `{atlas}` + `{busy}`" in text and "busy_arms N (N s/kg)" in text
     assert f"## Push atlas `{other}`" in text  # another grid: its own section
-    assert set(pd.read_csv(out / "atlas.csv")["controller"]) == set(GAIN)
+    assert set(pd.read_csv(out / "atlas.csv")["controller"]) == set(GAIN) - set(STEPPING)
+
+
+def test_a_stepping_atlas_is_compared_strategy_by_strategy(atlas, tmp_path):
+    (tmp_path / "step").mkdir()
+    step = write_atlas(tmp_path / "step", {**AXES, "controller": list(STEPPING)})
+    df = atlas_frame(atlas, step)
+    grids = comparison_grids(df)
+    assert list(grids) == [
+        "stepping alone: zmp_step over zmp_only",
+        "CAM alone: hqp_cam over zmp_only",
+        "CAM with stepping: hqp_cam_step over zmp_step",
+        "stepping over CAM: zmp_step over hqp_cam",
+    ]
+    forces = df.pivot_table(
+        index=["push.phase", "push.azimuth_deg"], columns="controller", values="max_force_n"
+    )
+    with_stepping = grids["CAM with stepping: hqp_cam_step over zmp_step"].stack()
+    expected = 100 * (forces["hqp_cam_step"] / forces["zmp_step"] - 1)
+    assert with_stepping.to_numpy() == pytest.approx(expected.loc[with_stepping.index].to_numpy())
+    assert with_stepping.between(9.0, 11.0).all()  # GAIN: 2.2 over 2.0, rounded to 2 N
+    assert grids["stepping over CAM: zmp_step over hqp_cam"].stack().between(80, 83).all()
+    titles = [ax.get_title() for ax in strategy_figure(df).axes if ax.get_title()]
+    assert titles == list(grids)
+    # The CAM gain map leaves the stepping controllers to the strategy maps' own scales.
+    assert [ax.get_title() for ax in gain_figure(df).axes if ax.get_title()] == [
+        "qp_cam over zmp_only (%)",
+        "hqp_cam over zmp_only (%)",
+    ]
+    limits = limits_table(df)
+    assert len(limits) == 2 * 2  # two stepping controllers x two onsets
+    assert (limits["fall reasons"] == "past_recovery 4").all()
+    assert (limits["at the reach bound"] == "1 of 4").all()  # the -x push only
+    assert (limits["at the time bound"] == "4 of 4").all()
+    out = tmp_path / "report"
+    written = build_report([atlas, step], out)
+    assert "atlas_strategies.png" in {p.name for p in written}
+    text = (out / "report.md").read_text()
+    assert "### Strategies" in text and "What stopped stepping" in text
+    assert "Mean gain (%), min to max, by push.phase" in text
 
 
 def test_an_atlas_without_zmp_only_is_reported_without_gains(tmp_path):

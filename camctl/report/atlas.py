@@ -30,6 +30,9 @@ ONSETS = ("push.phase", "push.start_s")
 """Axes an atlas's onset may be given on, in order of preference."""
 BASELINE = "zmp_only"
 """The controller each cell's gain is taken over."""
+STEPPING = ("zmp_step", "hqp_cam_step")
+"""The stepping controllers: their gains are drawn by ``report/strategies.py``, on their own
+colour scale (about 10x the CAM's), not in the CAM gain map."""
 PAPER_AZIMUTH_DEG = 180.0
 PAPER_ONSET_S = 7.5
 
@@ -67,7 +70,8 @@ def same_push_grid(a: Path, b: Path) -> bool:
     return disjoint and pushed(base_a, axes_a) == pushed(base_b, axes_b)
 
 
-def _onset_axis(table: pd.DataFrame) -> str:
+def onset_axis(table: pd.DataFrame) -> str:
+    """The axis an atlas gives its onsets on (``ONSETS``, in order of preference)."""
     return next(axis for axis in ONSETS if axis in table.columns)
 
 
@@ -111,7 +115,7 @@ def atlas_frame(*folders: Path) -> pd.DataFrame:
     same azimuth and onset, from whichever folder has it).
     """
     df = pd.concat([_folder_frame(folder) for folder in folders], ignore_index=True)
-    onset = _onset_axis(df)
+    onset = onset_axis(df)
     base = df[df["controller"] == BASELINE].set_index([onset, AZIMUTH])["max_force_n"]
     keys = list(zip(df[onset], df[AZIMUTH], strict=True))
     df["over_zmp_only_pct"] = [
@@ -139,14 +143,14 @@ def _folder_frame(folder: Path) -> pd.DataFrame:
 
 
 def _onset_label(df: pd.DataFrame, onset: object) -> str:
-    axis = _onset_axis(df)
+    axis = onset_axis(df)
     first = df[df[axis] == onset].iloc[0]
     return f"{axis.split('.')[1]} {onset} ({first['onset_s']:.2f} s, {first['onset_support']})"
 
 
 def polar_figure(df: pd.DataFrame) -> Figure:
     """Max force against azimuth, one panel per onset, one closed curve per controller."""
-    axis = _onset_axis(df)
+    axis = onset_axis(df)
     onsets = list(dict.fromkeys(df[axis]))
     cols = min(len(onsets), 2)
     rows = math.ceil(len(onsets) / cols)
@@ -197,8 +201,8 @@ def polar_figure(df: pd.DataFrame) -> Figure:
 
 def gain_figure(df: pd.DataFrame) -> Figure:
     """Heat maps of each CAM controller's gain over zmp_only (%) over azimuth x onset."""
-    axis = _onset_axis(df)
-    cam = [c for c in controllers_of(df) if c != BASELINE]
+    axis = onset_axis(df)
+    cam = [c for c in controllers_of(df) if c != BASELINE and c not in STEPPING]
     grids = [
         df[df["controller"] == c].pivot_table(
             index=axis, columns=AZIMUTH, values="over_zmp_only_pct"
@@ -239,13 +243,13 @@ def gain_figure(df: pd.DataFrame) -> Figure:
 
 
 def _is_paper_onset(df: pd.DataFrame, onset: object) -> bool:
-    seconds = float(df.loc[df[_onset_axis(df)] == onset, "onset_s"].iloc[0])
+    seconds = float(df.loc[df[onset_axis(df)] == onset, "onset_s"].iloc[0])
     return math.isclose(seconds, PAPER_ONSET_S, abs_tol=1e-3)
 
 
 def atlas_markdown(df: pd.DataFrame) -> str:
     """The atlas table in N and N s/kg, one row per (onset, azimuth), a column per controller."""
-    axis = _onset_axis(df)
+    axis = onset_axis(df)
     present = controllers_of(df)
     rows = []
     for (onset, azimuth), cell in df.groupby([axis, AZIMUTH], sort=False):

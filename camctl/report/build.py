@@ -11,8 +11,11 @@ import pandas as pd
 
 from camctl.gl import offscreen_problem
 from camctl.report.atlas import (
+    BASELINE,
+    STEPPING,
     atlas_frame,
     atlas_markdown,
+    controllers_of,
     gain_figure,
     is_atlas,
     polar_figure,
@@ -28,6 +31,7 @@ from camctl.report.robustness import (
     robustness_frame,
     robustness_markdown,
 )
+from camctl.report.strategies import has_strategies, strategy_figure, strategy_markdown
 from camctl.report.survival import survival_figure
 
 PAPER_FIG = {
@@ -103,19 +107,26 @@ def _atlas_section(folders: list[Path], out: Path, suffix: str, written: list[Pa
     written += save(polar_figure(df), out, f"atlas_polar{suffix}")
     md = ["## Push atlas " + " + ".join(f"`{folder}`" for folder in folders), ""]
     md += [f"![](atlas_polar{suffix}.png)", ""]
-    if df["over_zmp_only_pct"].notna().any():
+    cam = set(controllers_of(df)) - {BASELINE, *STEPPING}
+    if df["over_zmp_only_pct"].notna().any() and cam:
         written += save(gain_figure(df), out, f"atlas_gain{suffix}")
         md += [f"![](atlas_gain{suffix}.png)", ""]
+    elif not cam:
+        md += ["No CAM gain map: these folders hold no CAM controller without stepping.", ""]
     else:
         md += ["No gain maps: none of these folders holds zmp_only's atlas of the same pushes.", ""]
-    return [
-        *md,
+    md += [
         "Max withstood force (N), its impulse over the model's mass (N s/kg) and the gain over "
         "zmp_only at the same direction and onset:",
         "",
         atlas_markdown(df),
         "",
     ]
+    if has_strategies(df):
+        written += save(strategy_figure(df), out, f"atlas_strategies{suffix}")
+        md += ["### Strategies", "", f"![](atlas_strategies{suffix}.png)", ""]
+        md += [strategy_markdown(df), ""]
+    return md
 
 
 def _min_cp_margin_cm(run: Run) -> float:
