@@ -225,3 +225,22 @@ def test_the_table_figure_claims_the_paper_only_where_it_draws_a_paper_value():
     assert "paper" not in title and legend == ["busy_arms (camctl)"]
     title, legend = labels(ours.assign(controller="hqp_cam", paper_n=373.0))
     assert "the paper" in title and "paper, Table I" in legend
+
+
+def test_the_table_figure_hatches_a_non_monotone_cell():
+    from camctl.report.figures import table_figure
+
+    table = pd.DataFrame(
+        {
+            "controller": ["zmp_step", "zmp_step"],
+            "robot.foot_scale": [1.0, 0.85],
+            "max_force_n": [600.0, 558.0],
+            "monotone": [True, False],
+        }
+    )
+    ax = table_figure(table).axes[0]
+    hatches = [bar.get_hatch() for bar in ax.patches]
+    assert hatches == [None, "//"]
+    assert "non-monotone" in [t.get_text() for t in ax.get_legend().get_texts()]
+    ax = table_figure(table.assign(monotone=True)).axes[0]
+    assert "non-monotone" not in [t.get_text() for t in ax.get_legend().get_texts()]

@@ -12,6 +12,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import pandas as pd
 from matplotlib.figure import Figure
+from matplotlib.patches import Patch
 
 from camctl.report.folders import Run
 
@@ -136,7 +137,7 @@ def cam_and_cp_figure(
 
 
 def table_figure(table: pd.DataFrame) -> Figure:
-    """Max withstood force per controller and foot size.
+    """Max withstood force per controller and foot size; a non-monotone cell's bar hatched.
 
     Beside it the paper's Table I, when the sweep is at the paper's push and has a cell the
     paper ran (``paper_n``).
@@ -150,13 +151,17 @@ def table_figure(table: pd.DataFrame) -> Figure:
         for i, controller in enumerate(controllers):
             rows = table[table["controller"] == controller].set_index("robot.foot_scale")
             xs = [j + (i - (len(controllers) - 1) / 2) * width for j in range(len(scales))]
-            ax.bar(
+            bars = ax.bar(
                 xs,
                 [rows.loc[s, "max_force_n"] for s in scales],
                 width,
                 color=COLORS.get(controller),
                 label=f"{controller} (camctl)",
             )
+            for bar, s in zip(bars, scales, strict=True):
+                if "monotone" in rows and not bool(rows.loc[s, "monotone"]):
+                    bar.set_hatch("//")
+                    bar.set_edgecolor("black")
             if paper:
                 ax.scatter(
                     xs,
@@ -174,7 +179,13 @@ def table_figure(table: pd.DataFrame) -> Figure:
             if paper
             else "Max withstood push per controller and foot size"
         )
-        ax.legend(loc="upper right", ncol=2)
+        handles, labels = ax.get_legend_handles_labels()
+        if "monotone" in table and not table["monotone"].astype(bool).all():
+            handles.append(Patch(facecolor="white", edgecolor="black", hatch="//"))
+            labels.append("non-monotone")
+        ax.legend(
+            handles, labels, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=3, frameon=False
+        )
         fig.tight_layout()
     return fig
 
