@@ -235,12 +235,13 @@ def test_the_table_figure_hatches_a_non_monotone_cell():
             "controller": ["zmp_step", "zmp_step"],
             "robot.foot_scale": [1.0, 0.85],
             "max_force_n": [600.0, 558.0],
-            "monotone": [True, False],
+            "monotone": [False, True],
         }
     )
     ax = table_figure(table).axes[0]
     hatches = [bar.get_hatch() for bar in ax.patches]
-    assert hatches == [None, "//"]
+    assert hatches == ["//", None]
     assert "non-monotone" in [t.get_text() for t in ax.get_legend().get_texts()]
+    assert [p.get_hatch() for p in ax.get_legend().get_patches()] == [None, "//"]
     ax = table_figure(table.assign(monotone=True)).axes[0]
     assert "non-monotone" not in [t.get_text() for t in ax.get_legend().get_texts()]

@@ -180,6 +180,10 @@ def table_figure(table: pd.DataFrame) -> Figure:
             else "Max withstood push per controller and foot size"
         )
         handles, labels = ax.get_legend_handles_labels()
+        handles = [  # a bar's own colour, not its first bar's hatch
+            Patch(facecolor=h.patches[0].get_facecolor()) if hasattr(h, "patches") else h
+            for h in handles
+        ]
         if "monotone" in table and not table["monotone"].astype(bool).all():
             handles.append(Patch(facecolor="white", edgecolor="black", hatch="//"))
             labels.append("non-monotone")
