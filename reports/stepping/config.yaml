@@ -363,7 +363,7 @@ sweep:
     - 0.7
   key: push.force_n
   lo: 150.0
-  hi: 600.0
+  hi: 1200.0
   resolution: 1.0
   split: 0.7
   neighbourhood:
