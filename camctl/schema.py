@@ -131,6 +131,10 @@ class SweepConfig:
         executor: ``local`` or ``dask``.
         scheduler: Dask scheduler address; empty starts a LocalCluster.
         retries: Dask retries of a trial whose worker died.
+        seeds_until_width: Above 0: a group of cells that differ only in ``sim.seed`` stops
+            adding seeds once the 90 % interval of its F50 is at most this wide (the key's
+            unit); the axis's seeds are the budget (``camctl.sweep.seeds``). 0: every cell runs.
+        seeds_min: The seeds every group runs before it may stop.
     """
 
     axes: dict[str, list[Any]] = field(default=MISSING)  # from the preset
@@ -150,6 +154,8 @@ class SweepConfig:
     executor: str = field(default="local", metadata=allowed(choices=EXECUTORS))
     scheduler: str = ""
     retries: int = field(default=1, metadata=allowed(ge=0, le=10))
+    seeds_until_width: float = field(default=0.0, metadata=allowed(ge=0.0, le=1e5))
+    seeds_min: int = field(default=3, metadata=allowed(ge=2, le=1000))
 
 
 @dataclass(frozen=True, slots=True)

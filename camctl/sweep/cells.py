@@ -2,7 +2,9 @@
 
 With ``sweep.guess: neighbours`` the cells open in grid order, as many at a time as there are
 workers, each from the thresholds of the cells already done (``prior.expected_threshold``);
-with ``none`` every cell opens at once, bracketing from the bounds alone.
+with ``none`` every cell opens at once, bracketing from the bounds alone. With
+``sweep.seeds_until_width`` a seed cell may wait for its group's earlier seeds, or be skipped
+(``seeds.py``).
 """
 
 from __future__ import annotations
@@ -16,6 +18,8 @@ from camctl.config import CamctlConfig
 from camctl.schema import SweepConfig
 from camctl.sweep.prior import Values, expected_threshold
 from camctl.sweep.search import ThresholdSearch
+from camctl.sweep.seeds import Decision, SeedBudget
+from camctl.sweep.survival import SEED_AXIS
 from camctl.sweep.trial_log import TrialLog
 from camctl.sweep.walks import WalkGroup, push_ticks, walk_groups
 from camctl.verdict.unpushed import UnpushedWalk
@@ -54,6 +58,7 @@ class CellRun:
     Attributes:
         search: Its threshold search, once the cell is opened (``CellQueue``).
         guess: Where its search started from (None: from the bounds alone).
+        skipped: Not run: its survival group's F50 was narrow enough (``seeds.py``).
     """
 
     def __init__(
@@ -65,6 +70,7 @@ class CellRun:
         self.onset_tick = onset_tick
         self.search: ThresholdSearch | None = None
         self.guess: float | None = None
+        self.skipped = False
         self.round: list[float] = []
         self.rounds = 0  # rounds asked for so far
         self.waiting: set[float] = set()
@@ -120,9 +126,12 @@ class CellQueue:
 
     Args:
         runs: Every cell's run, in grid order.
-        sw: The sweep's settings (the search's, ``guess`` and ``guess_step``).
+        sw: The sweep's settings (the search's, ``guess``, ``guess_step`` and the seeds').
         log: The trial log: a cell with logged trials reopens from the guess it had.
         workers: How many cells are open at once when guessing.
+
+    Attributes:
+        skipped: Cells skipped so far (``CellRun.skipped``).
     """
 
     def __init__(self, runs: list[CellRun], sw: SweepConfig, log: TrialLog, workers: int) -> None:
@@ -131,19 +140,20 @@ class CellQueue:
         self.log = log
         self.limit = workers if sw.guess == "neighbours" else len(runs)
         self.open = 0
-        self.next = 0
+        self.pending = list(runs)  # not opened yet, in grid order
+        self.skipped = 0
         self.known: dict[Values, float] = {}
+        seeded = sw.seeds_until_width > 0.0 and any(k == SEED_AXIS for k, _ in runs[0].cell.values)
+        self.budget = SeedBudget(runs, sw.seeds_until_width, sw.seeds_min) if seeded else None
 
     @property
     def remaining(self) -> int:
         """Cells open or not opened yet."""
-        return self.open + len(self.runs) - self.next
+        return self.open + len(self.pending)
 
     def to_open(self) -> Iterator[CellRun]:
         """The cells to open now, each with its search (checked again after each is used)."""
-        while self.next < len(self.runs) and self.open < self.limit:
-            run = self.runs[self.next]
-            self.next += 1
+        while self.open < self.limit and (run := self._next_ready()) is not None:
             self.open += 1
             run.guess = self._guess(run)
             sw = self.sw
@@ -153,10 +163,26 @@ class CellQueue:
             )
             yield run
 
+    def _next_ready(self) -> CellRun | None:
+        """The first cell not opened yet that may open now; those not needed are skipped."""
+        for run in list(self.pending):
+            decision = Decision.OPEN if self.budget is None else self.budget.decide(run)
+            if decision is Decision.WAIT:
+                continue
+            self.pending.remove(run)
+            if decision is Decision.OPEN:
+                return run
+            run.skipped = True
+            self.skipped += 1
+        return None
+
     def closed(self, run: CellRun) -> None:
         """A cell's search is done: its threshold is known to the cells opened after it."""
         self.open -= 1
-        threshold = run.opened_search.result.max_survived
+        result = run.opened_search.result
+        if self.budget is not None:
+            self.budget.closed(run, result)
+        threshold = result.max_survived
         if math.isfinite(threshold) and threshold > 0.0:
             self.known[run.cell.values] = threshold
 

@@ -28,6 +28,7 @@ from camctl.schema import SweepConfig
 from camctl.sweep.cells import Cell, CellQueue, CellRun, cell_runs, next_round, probes_per_round
 from camctl.sweep.executors import Executor, make_executor, signals_held
 from camctl.sweep.search import SearchResult
+from camctl.sweep.seeds import check_seed_budget
 from camctl.sweep.trial_log import TrialLog
 from camctl.sweep.walks import WalkGroup
 from camctl.sweep.work import run_value, unpushed_walk
@@ -267,6 +268,7 @@ class _Sweep:
         self.runs = runs
         self.queue = CellQueue(runs, sw, log, pool.workers)
         self.cells_done = 0
+        self.cells_skipped = 0
         self.trials_done = len(log.rows)
         # id -> a walk group being simulated, or the cell and value of a trial
         self.in_flight: dict[int, WalkGroup | tuple[CellRun, float]] = {}
@@ -281,12 +283,20 @@ class _Sweep:
             self._open()
 
     def _open(self) -> None:
-        """Start the searches of the cells the queue opens now."""
+        """Start the searches of the cells the queue opens now; count those it skips as done."""
         for run in self.queue.to_open():
             self._advance(run)
+        skipped = self.queue.skipped - self.cells_skipped
+        if skipped:
+            self.cells_skipped += skipped
+            self.cells_done += skipped
+            self._notify("cell")
 
     def results(self) -> list[CellResult]:
-        """One result per cell, in grid order, with the metrics either side of its threshold."""
+        """One result per cell run (not skipped), in grid order.
+
+        Each with the metrics either side of its threshold.
+        """
         shares = Counter(id(run.group) for run in self.runs)
         return [
             CellResult(
@@ -301,6 +311,7 @@ class _Sweep:
                 + (run.group.simulated_s / shares[id(run.group)] if run.group else 0.0),
             )
             for run in self.runs
+            if not run.skipped
         ]
 
     def _notify(self, event: str) -> None:
@@ -404,16 +415,18 @@ def run_sweep(
         axes: Grid axes replacing ``sweep.axes``.
 
     Returns:
-        One result per cell, in grid order.
+        One result per cell, in grid order, but the cells ``sweep.seeds_until_width`` skipped.
 
     Raises:
-        ConfigError: A bad base configuration or a cell whose overrides do not compose.
+        ConfigError: A bad base configuration, a cell whose overrides do not compose, or
+            ``sweep.seeds_until_width`` without seeds to spare.
     """
     cfg: CamctlConfig = load_config(list(overrides))
     sw = cfg.sweep
     overrides = _sweep_overrides(overrides, sw)
     grid_axes = axes if axes is not None else sw.axes
     cells = _checked_grid(overrides, sw.key, grid_axes)
+    check_seed_budget(sw, grid_axes)
     pool, log = _workers_and_log(folder, cfg, grid_axes, executor)
     sweep = _Sweep(pool, log, sw, progress, cell_runs(overrides, sw, cells))
     try:

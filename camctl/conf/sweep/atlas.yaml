@@ -22,3 +22,5 @@ jobs: 0
 executor: local
 scheduler: ""
 retries: 1
+seeds_until_width: 0.0  # > 0: a sim.seed group stops once its F50 interval is this narrow
+seeds_min: 3            # seeds every such group runs first

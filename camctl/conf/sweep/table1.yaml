@@ -16,3 +16,5 @@ jobs: 0                # local worker processes; 0 = the number of cores
 executor: local        # local | dask
 scheduler: ""          # dask scheduler address; empty = a LocalCluster on this machine
 retries: 1             # dask: a trial whose worker died is retried this many times
+seeds_until_width: 0.0  # > 0: a sim.seed group stops once its F50 interval is this narrow
+seeds_min: 3            # seeds every such group runs first
