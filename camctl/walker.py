@@ -26,7 +26,7 @@ from camctl.stage_clock import StageClock
 from camctl.walking.pattern import DOUBLE_SUPPORT, WalkingParams, WalkingPattern, build_pattern
 from camctl.walking.stepper import Stepper
 from camctl.walking.support_frame import PlanFrame, SupportFrame
-from camctl.walking.swing_feedforward import LegInertia, SwingFeedforward
+from camctl.walking.swing_feedforward import SwingFeedforward
 
 if TYPE_CHECKING:
     from camctl.balance.params import BalanceConfig
@@ -179,9 +179,7 @@ class WalkingController:
         self._share = np.zeros(2)
         self._com_plan = np.zeros(2)
         self.support_frame = SupportFrame(round(balance.support_switch_blend_s / dt_s))
-        leg_joints = self.legs.joints
-        inertia = LegInertia(robot.pin_model, jm.pin_q[leg_joints], jm.pin_v[leg_joints])
-        self.swing_feedforward = SwingFeedforward(self.legs, inertia, dt_s)
+        self.swing_feedforward = SwingFeedforward(self.legs, robot, dt_s)
         self.stepper: Stepper | None = None
         """Step adjustment, when ``walking.step_adjustment.enabled`` (made by ``reset``)."""
         self.clock = StageClock("walking", "balance", "upper_body")

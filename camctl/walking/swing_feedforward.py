@@ -25,6 +25,7 @@ import pinocchio as pin
 
 from camctl.balance.leg_ik import leg_ik
 from camctl.balance.leg_targets import LegTargets, measured_hip
+from camctl.robot.model import Robot
 from camctl.robot.rotations import rot_y_x
 from camctl.sim.pd import JointCommand
 from camctl.sim.sensors import ModelState
@@ -98,13 +99,14 @@ class SwingFeedforward:
 
     Args:
         legs: The leg targets (their joints, in actuator order, and the IK's geometry).
-        inertia: The legs' joint-space inertia.
+        robot: The robot: its Pinocchio model gives the legs' inertia.
         dt_s: The tick (s).
     """
 
-    def __init__(self, legs: LegTargets, inertia: LegInertia, dt_s: float) -> None:
+    def __init__(self, legs: LegTargets, robot: Robot, dt_s: float) -> None:
         self.legs = legs
-        self.inertia = inertia
+        jm = robot.joints
+        self.inertia = LegInertia(robot.pin_model, jm.pin_q[legs.joints], jm.pin_v[legs.joints])
         self.dt_s = dt_s
         self._q_prev_rad: np.ndarray | None = None
         self._swing: int | None = None
