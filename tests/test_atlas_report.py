@@ -15,10 +15,16 @@ from camctl.report.atlas import (
     same_push_grid,
 )
 from camctl.report.build import build_report
-from camctl.report.strategies import comparison_grids, limits_table, strategy_figure
+from camctl.report.strategies import (
+    LIMITS,
+    comparison_grids,
+    has_strategies,
+    limits_table,
+    strategy_figure,
+)
 from camctl.robot.model import load_robot
 from camctl.sweep.runner import grid
-from camctl.sweep.trial_log import KEPT_METRICS
+from camctl.sweep.trial_log import AT_MIN_FALLEN, KEPT_METRICS
 
 AXES = {
     "controller": ["zmp_only", "qp_cam", "hqp_cam"],
@@ -80,8 +86,9 @@ def _stepping_limits(cell: dict) -> dict:
         return {}
     return {
         "fall_reason_at_min_fallen": "past_recovery",
-        "steps_at_reach_bound_at_min_fallen": 2.0 if cell["push.azimuth_deg"] == 180 else 0.0,
-        "steps_at_time_bound_at_min_fallen": 1.0,
+        "steps_at_length_bound_at_min_fallen": 2.0 if cell["push.azimuth_deg"] == 180 else 0.0,
+        "steps_at_width_bound_at_min_fallen": 0.0,
+        "steps_at_shortest_at_min_fallen": 1.0,
     }
 
 
@@ -194,8 +201,13 @@ def test_a_stepping_atlas_is_compared_strategy_by_strategy(atlas, tmp_path):
     limits = limits_table(df)
     assert len(limits) == 2 * 2  # two stepping controllers x two onsets
     assert (limits["fall reasons"] == "past_recovery 4").all()
-    assert (limits["at the reach bound"] == "1 of 4").all()  # the -x push only
-    assert (limits["at the time bound"] == "4 of 4").all()
+    assert (limits["at the length bound"] == "1 of 4").all()  # the -x push only
+    assert (limits["at a width bound"] == "0 of 4").all()
+    assert (limits["at the shortest single support"] == "4 of 4").all()
+    # The columns it reads are the ones a sweep's table.csv gives.
+    assert {metric for metric, _ in LIMITS} <= set(AT_MIN_FALLEN)
+    # An atlas of CAM controllers alone compares no strategy (the CAM gain map has it).
+    assert not has_strategies(atlas_frame(atlas))
     out = tmp_path / "report"
     written = build_report([atlas, step], out)
     assert "atlas_strategies.png" in {p.name for p in written}

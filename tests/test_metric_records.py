@@ -42,8 +42,9 @@ STEP_COLUMNS = [
     "steps_adjusted",
     "step_replans",
     "step_move_max_m",
-    "steps_at_reach_bound",
-    "steps_at_time_bound",
+    "steps_at_length_bound",
+    "steps_at_width_bound",
+    "steps_at_shortest",
 ]
 PENDULUM_COLUMNS = (
     "pendulum_release_s,pendulum_nominal_ns,pendulum_received_ratio,pendulum_impact_speed_m_s,"

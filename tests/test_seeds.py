@@ -90,9 +90,30 @@ def _narrow(thresholds: list[int]) -> bool:
     return len(values) >= 3 and fit.f50_hi - fit.f50_lo <= WIDTH_N
 
 
+class _Interrupting(_SeedExecutor):
+    """Stops the sweep (Ctrl-C) once ``trials`` trials have finished."""
+
+    def __init__(self, trials):
+        super().__init__(2)
+        self.left = trials
+
+    def wait(self):
+        if self.left == 0:
+            raise KeyboardInterrupt
+        self.left -= self.queue[0][1].__name__ == "run_value"
+        return super().wait()
+
+    def abort(self):
+        self.queue.clear()
+
+
 def test_a_group_stops_at_its_first_narrow_fit_the_same_on_any_workers(tmp_path):
     ran = _seeds_run(tmp_path / "one", 1)
     assert _seeds_run(tmp_path / "two", 2).keys() == ran.keys()
+    with pytest.raises(KeyboardInterrupt):  # stopped while a group is adding seeds
+        run_sweep(OVERRIDES, tmp_path / "resumed", executor=_Interrupting(60), axes=AXES)
+    assert 0 < pd.read_csv(tmp_path / "resumed" / "trials.csv")["cell"].nunique() < len(ran)
+    assert _seeds_run(tmp_path / "resumed", 2).keys() == ran.keys()
     for (scale, seed), r in ran.items():  # every seed run found its own threshold
         assert r.search.max_survived == THRESHOLDS[str(scale)][seed]
     seeds = {scale: sorted(d for s, d in ran if s == scale) for scale in (1.0, 0.7)}

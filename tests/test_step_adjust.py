@@ -109,15 +109,20 @@ def test_a_solution_says_which_bounds_it_is_at():
     params = StepAdjustmentParams()
     free_problem = _problem()
     free = StepAdjuster(params).solve(free_problem)
-    assert at_bounds(free_problem, free) == (False, False)
-    reach = _problem(step_lo_m=np.array([free.step_m[0] + 0.05, -1.0]))
-    assert at_bounds(reach, StepAdjuster(params).solve(reach)) == (True, False)
-    wide = _problem(step_hi_m=np.array([1.0, free.step_m[1] - 0.01]))
-    assert at_bounds(wide, StepAdjuster(params).solve(wide)) == (True, False)
-    quick = _problem(ssp_hi_s=free.ssp_s - 0.05)
-    assert at_bounds(quick, StepAdjuster(params).solve(quick)) == (False, True)
-    slow = _problem(ssp_lo_s=free.ssp_s + 0.05)
-    assert at_bounds(slow, StepAdjuster(params).solve(slow)) == (False, True)
+    shortest = params.ssp_min_s
+
+    def bounds(**change):
+        problem = _problem(**change)
+        return at_bounds(problem, StepAdjuster(params).solve(problem), shortest)
+
+    assert at_bounds(free_problem, free, shortest) == (False, False, False)
+    assert bounds(step_lo_m=np.array([free.step_m[0] + 0.05, -1.0])) == (True, False, False)
+    assert bounds(step_hi_m=np.array([free.step_m[0] - 0.05, 1.0])) == (True, False, False)
+    assert bounds(step_hi_m=np.array([1.0, free.step_m[1] - 0.01])) == (False, True, False)
+    assert bounds(step_lo_m=np.array([-1.0, free.step_m[1] + 0.01])) == (False, True, False)
+    # The shortest single support allowed binds; a moving lower bound (time left) does not count.
+    assert bounds(ssp_lo_s=shortest, ssp_hi_s=shortest) == (False, False, True)
+    assert bounds(ssp_lo_s=free.ssp_s + 0.05) == (False, False, False)
 
 
 def test_the_timing_bounds_hold():

@@ -126,10 +126,14 @@ def test_no_step_lands_beyond_the_legs_reach(pushed):
         measured_back = landed[1 - record.swing, 0] - landed[record.swing, 0]
         assert measured_back <= BACK_LIMIT_M + 0.025  # the foot lands within 2.5 cm of its plan
     assert bound, "the reach bound never bound: the test does not test it"
-    at_bound = sum(s.at_reach_bound for s in steps)
-    assert at_bound >= 1
+    # The steps whose landing binds the backward reach (to the 2 mm re-plan tolerance) count.
+    at_length = [s for s in steps if s.at_length_bound]
+    assert at_length and all(
+        feet[s.step + 1, 1 - s.swing][0] - s.landing_xy_m[0] > BACK_LIMIT_M - 0.0021
+        for s in at_length
+    )
     metrics = pushed.trial.result().metrics.columns()
-    assert metrics["steps_at_reach_bound"] == at_bound
+    assert metrics["steps_at_length_bound"] == len(at_length)
 
 
 def test_the_log_shows_the_planned_landing(pushed):

@@ -10,9 +10,10 @@ import pytest
 from camctl.balance.leg_targets import LEG_NAMES, LegTargets
 from camctl.config import load_config
 from camctl.robot.state import StateConverter
+from camctl.sim.pd import JointCommand
 from camctl.sim.sensors import ModelState
 from camctl.walking.support_frame import PlanFrame
-from camctl.walking.swing_feedforward import LegInertia, path_acceleration_rad_s2
+from camctl.walking.swing_feedforward import LegInertia, SwingFeedforward, path_acceleration_rad_s2
 
 
 def _leg_indices(robot):
@@ -73,3 +74,38 @@ def test_the_path_acceleration_is_the_joints_second_derivative(robot, rng, leg):
     )
     got = path_acceleration_rad_s2(legs, state, frame, zmp, leg, np.array(path), dt)
     np.testing.assert_allclose(got, qdd, atol=2e-3)
+
+
+def test_apply_adds_the_swing_legs_inertial_torques_to_the_command(robot, rng):
+    """tau_ff += M_leg(q) qdd on the swing leg alone, qdd from the path at k - 1, k, k + 1."""
+    pm, pdata = robot.pin_model, robot.pin_model.createData()
+    dt, leg, k = 0.0005, 1, 10
+    legs = LegTargets(robot, load_config([]).balance, dt)
+    feed = SwingFeedforward(legs, robot, dt)
+    idx = [pm.idx_qs[pm.getJointId(f"R_{n}_Joint")] for n in LEG_NAMES]
+    ankle = pm.getFrameId("R_AnkleRoll_Link")
+    q0 = np.array([0.0, -0.1, -0.4, 0.8, -0.4, 0.1])
+    qdd = np.array([0.0, -2.0, 3.0, -5.0, 2.0, 2.0])  # the foot stays parallel to the pelvis
+    feet = np.full((30, 2, 3), 0.05)  # every other tick's target far off the parabola
+    for i, t in enumerate((-dt, 0.0, dt)):
+        q = pin.neutral(pm)
+        q[idx] = q0 + 0.5 * qdd * t * t
+        pin.framesForwardKinematics(pm, pdata, q)
+        feet[k - 1 + i, leg] = pdata.oMf[ankle].translation
+    state = ModelState(
+        q_rad=np.zeros(robot.joints.n), base_pos_in_world_m=np.zeros(3), base_rot_in_world=np.eye(3)
+    )
+    state.q_rad[legs.joints[6:]] = q0
+    frame = PlanFrame(k, 0, 0, feet[k], np.zeros(2), np.zeros(2))
+    zmp = SimpleNamespace(
+        foot_pitch_rad=np.zeros(2), foot_roll_rad=np.zeros(2), ankle_lift_m=np.zeros(2)
+    )
+    command = JointCommand.zeros(robot.joints.n)
+    command.tau_ff_nm[:] = 1.0  # what the merge wrote: kept, and added to
+    feed.apply(leg, legs.joints * 0.0, state, frame, zmp, feet, command)
+    inertia = LegInertia(pm, *_leg_indices(robot)).matrix(leg, q0)
+    swing = legs.joints[6:]
+    np.testing.assert_allclose(command.tau_ff_nm[swing], 1.0 + inertia @ qdd, atol=1e-2)
+    others = np.setdiff1d(np.arange(robot.joints.n), swing)
+    assert np.all(command.tau_ff_nm[others] == 1.0)
+    assert np.all(command.qd_des_rad_s == 0.0)  # a swing's first tick has no rate yet

@@ -77,17 +77,20 @@ class StepStats(MetricRecord):
         steps_adjusted: Steps whose landing or touchdown was re-planned (a count, as a float).
         step_replans: Re-plans of the walk (a count, as a float).
         step_move_max_m: The farthest a re-planned landing moved from its nominal one (m).
-        steps_at_reach_bound: Re-planned steps whose last solution lands at a bound of the
-            reach, its length or width (a count, as a float).
-        steps_at_time_bound: Re-planned steps whose last solution's single support is at a
-            bound of its duration (a count, as a float).
+        steps_at_length_bound: Re-planned steps whose last solution lands at the reach's
+            length bound, ahead or behind (a count, as a float).
+        steps_at_width_bound: Re-planned steps whose last solution lands at a width bound
+            (a count, as a float).
+        steps_at_shortest: Re-planned steps whose last solution's single support is the
+            shortest allowed, ``ssp_min_s`` (a count, as a float).
     """
 
     steps_adjusted: float
     step_replans: float
     step_move_max_m: float
-    steps_at_reach_bound: float
-    steps_at_time_bound: float
+    steps_at_length_bound: float
+    steps_at_width_bound: float
+    steps_at_shortest: float
 
 
 @dataclass(frozen=True, slots=True)

@@ -25,23 +25,30 @@ COMPARISONS = (
     ("stepping over CAM", "zmp_step", "hqp_cam"),
 )
 """(what, controller, the controller it is compared with): its max force over the other's."""
+LIMITS = (
+    ("steps_at_length_bound", "at the length bound"),
+    ("steps_at_width_bound", "at a width bound"),
+    ("steps_at_shortest", "at the shortest single support"),
+)
+"""The step metrics of the limits table (table.csv's ``<metric>_at_min_fallen``) and their
+columns: how many of the cells had a re-planned step there."""
 
 
 def has_strategies(df: pd.DataFrame) -> bool:
-    """Whether an atlas frame holds two controllers of at least one comparison."""
-    present = set(df["controller"])
-    return any({a, b} <= present for _, a, b in COMPARISONS)
+    """Whether an atlas frame holds a stepping controller and a comparison with it."""
+    return bool(set(STEPPING) & set(df["controller"])) and bool(comparison_grids(df))
 
 
 def comparison_grids(df: pd.DataFrame) -> dict[str, pd.DataFrame]:
-    """Each comparison whose two controllers are present: onset x azimuth grid of the gain (%)."""
+    """The onset x azimuth grid of each comparison's gain (%), where its controllers share cells."""
     onset = onset_axis(df)
     forces = df.pivot_table(index=[onset, AZIMUTH], columns="controller", values="max_force_n")
     grids = {}
     for what, a, b in COMPARISONS:
         if a in forces.columns and b in forces.columns:
             gain = 100.0 * (forces[a] / forces[b] - 1.0)
-            grids[f"{what}: {a} over {b}"] = gain.unstack(AZIMUTH)
+            if gain.notna().any():
+                grids[f"{what}: {a} over {b}"] = gain.unstack(AZIMUTH)
     return grids
 
 
@@ -97,8 +104,9 @@ def strategy_markdown(df: pd.DataFrame) -> str:
     if not limits.empty:
         parts.append(
             "What stopped stepping: at each cell's smallest fallen force, the fall reason, and "
-            "the cells whose last re-planned steps were at a bound of the reach or of the "
-            "single support's duration:\n\n" + limits.to_markdown(index=False)
+            "the cells with a re-planned step whose last solution was at the reach's length "
+            "bound, at a width bound, or at the shortest single support allowed:\n\n"
+            + limits.to_markdown(index=False)
         )
     return "\n\n".join(parts)
 
@@ -116,10 +124,8 @@ def limits_table(df: pd.DataFrame) -> pd.DataFrame:
             onset: f"{at:g}",
             "fall reasons": ", ".join(f"{r} {n}" for r, n in reasons.items()),
         }
-        for column, what in (
-            ("steps_at_reach_bound_at_min_fallen", "at the reach bound"),
-            ("steps_at_time_bound_at_min_fallen", "at the time bound"),
-        ):
+        for metric, what in LIMITS:
+            column = f"{metric}_at_min_fallen"
             bound = cells[column] if column in cells else pd.Series(math.nan, index=cells.index)
             known = bound.notna().sum()
             row[what] = f"{int((bound > 0).sum())} of {known}" if known else "-"

@@ -142,6 +142,7 @@ class CellQueue:
         self.open = 0
         self.pending = list(runs)  # not opened yet, in grid order
         self.skipped = 0
+        self._skipped_told = 0
         self.known: dict[Values, float] = {}
         seeded = sw.seeds_until_width > 0.0 and any(k == SEED_AXIS for k, _ in runs[0].cell.values)
         self.budget = SeedBudget(runs, sw.seeds_until_width, sw.seeds_min) if seeded else None
@@ -175,6 +176,11 @@ class CellQueue:
             run.skipped = True
             self.skipped += 1
         return None
+
+    def take_skipped(self) -> int:
+        """Cells skipped since the last call."""
+        new, self._skipped_told = self.skipped - self._skipped_told, self.skipped
+        return new
 
     def closed(self, run: CellRun) -> None:
         """A cell's search is done: its threshold is known to the cells opened after it."""

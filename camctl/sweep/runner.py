@@ -268,7 +268,6 @@ class _Sweep:
         self.runs = runs
         self.queue = CellQueue(runs, sw, log, pool.workers)
         self.cells_done = 0
-        self.cells_skipped = 0
         self.trials_done = len(log.rows)
         # id -> a walk group being simulated, or the cell and value of a trial
         self.in_flight: dict[int, WalkGroup | tuple[CellRun, float]] = {}
@@ -286,9 +285,7 @@ class _Sweep:
         """Start the searches of the cells the queue opens now; count those it skips as done."""
         for run in self.queue.to_open():
             self._advance(run)
-        skipped = self.queue.skipped - self.cells_skipped
-        if skipped:
-            self.cells_skipped += skipped
+        if skipped := self.queue.take_skipped():
             self.cells_done += skipped
             self._notify("cell")
 

@@ -32,9 +32,10 @@ class StepRecord:
         nominal_xy_m: The nominal landing, from the stance foot (plan coordinates, m).
         touchdown_tick: The tick its single support ends at.
         adjusted: Whether the step was re-planned.
-        at_reach_bound: The last solution's landing is at a bound of the reach (length or
-            width).
-        at_time_bound: The last solution's single support is at a bound of its duration.
+        at_length_bound: The last solution's landing is at the reach's length (x) bound.
+        at_width_bound: The last solution's landing is at a width (y) bound.
+        at_shortest: The last solution's single support is the shortest allowed
+            (``ssp_min_s``).
     """
 
     step: int
@@ -43,8 +44,9 @@ class StepRecord:
     nominal_xy_m: np.ndarray
     touchdown_tick: int
     adjusted: bool = False
-    at_reach_bound: bool = False
-    at_time_bound: bool = False
+    at_length_bound: bool = False
+    at_width_bound: bool = False
+    at_shortest: bool = False
 
 
 class Stepper:
@@ -179,7 +181,8 @@ class Stepper:
         if not solution.found:
             return
         self.solution = solution
-        record.at_reach_bound, record.at_time_bound = at_bounds(problem, solution)
+        bounds = at_bounds(problem, solution, self.params.ssp_min_s)
+        record.at_length_bound, record.at_width_bound, record.at_shortest = bounds
         touchdown = self._ssp_start + round(solution.ssp_s / self.dt_s)
         moved = float(np.max(np.abs(solution.step_m - record.landing_xy_m)))
         retimed = abs(touchdown - record.touchdown_tick)
@@ -196,14 +199,19 @@ class Stepper:
         return step_metrics(self.steps, len(self.replanner.replan_ticks))
 
 
-def at_bounds(problem: StepProblem, solution: StepSolution) -> tuple[bool, bool]:
-    """Whether a solution's landing is at a reach bound, and its duration at a time bound."""
-    tol_m, tol_s = 1e-6, 1e-6
-    u = solution.step_m
-    reach = bool(np.any(u <= problem.step_lo_m + tol_m) or np.any(u >= problem.step_hi_m - tol_m))
-    ssp = solution.ssp_s
-    time = ssp <= problem.ssp_lo_s + tol_s or ssp >= problem.ssp_hi_s - tol_s
-    return reach, bool(time)
+def at_bounds(
+    problem: StepProblem, solution: StepSolution, ssp_min_s: float
+) -> tuple[bool, bool, bool]:
+    """Whether a solution is at its length (x), width (y) and shortest-time bounds.
+
+    The shortest time is ``ssp_min_s`` (s). The time bound that only says the step is nearly
+    over (``swing_left_min_s`` from now) is not counted: the last solution before the step
+    freezes sits on it by construction.
+    """
+    tol = 1e-6
+    u, lo, hi = solution.step_m, problem.step_lo_m, problem.step_hi_m
+    at = (u <= lo + tol) | (u >= hi - tol)
+    return bool(at[0]), bool(at[1]), bool(solution.ssp_s <= ssp_min_s + tol)
 
 
 def step_metrics(steps: list[StepRecord], replans: int) -> dict[str, float]:
@@ -214,6 +222,7 @@ def step_metrics(steps: list[StepRecord], replans: int) -> dict[str, float]:
         "steps_adjusted": float(len(adjusted)),
         "step_replans": float(replans),
         "step_move_max_m": max(moves, default=0.0),
-        "steps_at_reach_bound": float(sum(s.at_reach_bound for s in adjusted)),
-        "steps_at_time_bound": float(sum(s.at_time_bound for s in adjusted)),
+        "steps_at_length_bound": float(sum(s.at_length_bound for s in adjusted)),
+        "steps_at_width_bound": float(sum(s.at_width_bound for s in adjusted)),
+        "steps_at_shortest": float(sum(s.at_shortest for s in adjusted)),
     }

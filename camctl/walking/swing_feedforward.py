@@ -39,7 +39,8 @@ class LegInertia:
     """A leg's joint-space inertia: its block of the mass matrix, from Pinocchio's CRBA.
 
     The block of a leg's joints depends only on those joints (the leg is its own subtree), so
-    the rest of the configuration stays neutral.
+    the rest of the configuration stays neutral. The feed-forward it gives is M_leg qdd alone:
+    the leg's coupling with the moving base and its Coriolis terms are left to the PD.
 
     Args:
         model: The controller's Pinocchio model (free-flyer root).
@@ -50,16 +51,16 @@ class LegInertia:
     def __init__(self, model: pin.Model, pin_q: np.ndarray, pin_v: np.ndarray) -> None:
         self.model = model
         self.data = model.createData()
-        self.q = pin.neutral(model)
+        self.configuration = pin.neutral(model)
         self.pin_q, self.pin_v = pin_q, pin_v
 
     def matrix(self, leg: int, q_leg_rad: np.ndarray) -> np.ndarray:
         """The 6 x 6 inertia (kg m^2) of leg 0 (left) or 1 (right) at its joints (rad)."""
         rows = slice(6 * leg, 6 * leg + 6)
-        self.q[self.pin_q[rows]] = q_leg_rad
-        upper = pin.crba(self.model, self.data, self.q)  # its upper triangle is filled
-        v = self.pin_v[rows]
-        block = np.triu(upper[np.ix_(v, v)])
+        self.configuration[self.pin_q[rows]] = q_leg_rad
+        mass = pin.crba(self.model, self.data, self.configuration)
+        v = self.pin_v[rows]  # ascending: the block's upper triangle is the matrix's
+        block = np.triu(mass[np.ix_(v, v)])  # CRBA fills at least the upper triangle
         return block + np.triu(block, 1).T
 
 
