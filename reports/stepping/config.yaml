@@ -377,6 +377,8 @@ sweep:
   executor: local
   scheduler: ''
   retries: 1
+  seeds_until_width: 0.0
+  seeds_min: 3
 
 # axes
 axes:
