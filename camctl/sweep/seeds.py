@@ -8,7 +8,9 @@ group is done, and only if the fit of their thresholds still leaves F50's interv
 every later seed of the group are skipped. The axis's seeds are the budget.
 
 Each decision depends on the thresholds of the group's earlier seeds alone, so a sweep skips
-the same cells on any number of workers, on either executor, and when it is resumed.
+the same cells on any number of workers, on either executor, and when it is resumed, as long
+as each seed's search ends at the same threshold whatever its probes: a non-monotone seed's
+result may depend on its guess and its probes per round, which depend on the workers.
 """
 
 from __future__ import annotations
