@@ -144,3 +144,27 @@ def test_a_width_without_seeds_to_spare_is_one_config_error(tmp_path):
             OVERRIDES, tmp_path / "none", executor=_SeedExecutor(), axes={"sim.seed": [0, 1, 2]}
         )
     assert not (tmp_path / "none").exists()
+
+
+def test_seeds_waiting_for_their_group_leave_the_workers_to_the_open_cells():
+    from types import SimpleNamespace
+
+    from camctl.config import load_config
+    from camctl.sweep.cells import CellQueue, probes_per_round
+
+    sw = load_config(["sweep.seeds_until_width=20"]).sweep
+    runs = _runs()
+    queue = CellQueue(runs, sw, SimpleNamespace(has_cell=lambda name: False), workers=2)
+    opened = list(queue.to_open())
+    assert [r.cell.values[0][1] for r in opened] == [0, 1]  # two workers: two cells
+    assert queue.remaining == 3  # seed 2 may open next; seeds 3-7 wait for 0-2
+    for run, threshold in zip(opened, (500.0, 501.0), strict=True):
+        run.opened_search.result = SearchResult(threshold, threshold + 1.0)
+        queue.closed(run)
+    (third,) = queue.to_open()
+    assert queue.remaining == 1  # seed 2 alone is open: it gets both workers
+    assert probes_per_round(2, queue.remaining) == 2
+    third.opened_search.result = SearchResult(502.0, 503.0)
+    queue.closed(third)
+    assert queue.remaining == 0 and list(queue.to_open()) == []  # narrow: the rest skipped
+    assert queue.take_skipped() == 5 and queue.take_skipped() == 0

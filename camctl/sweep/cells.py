@@ -149,8 +149,14 @@ class CellQueue:
 
     @property
     def remaining(self) -> int:
-        """Cells open or not opened yet."""
-        return self.open + len(self.pending)
+        """Cells open, or not opened yet and free to open (``probes_per_round`` divides by it).
+
+        A seed waiting for its group's earlier seeds, or one to be skipped, does not count.
+        """
+        if self.budget is None:
+            return self.open + len(self.pending)
+        budget = self.budget
+        return self.open + sum(budget.decide(r) is Decision.OPEN for r in self.pending)
 
     def to_open(self) -> Iterator[CellRun]:
         """The cells to open now, each with its search (checked again after each is used)."""
