@@ -3,7 +3,7 @@
 import numpy as np
 import pandas as pd
 import pytest
-from test_sweep import QUICK, _ThresholdExecutor, kept_row, walked
+from test_sweep import QUICK, InterruptAfter, _ThresholdExecutor, kept_row, walked
 
 from camctl.errors import ConfigError
 from camctl.sweep.cells import Cell, CellRun
@@ -90,21 +90,12 @@ def _narrow(thresholds: list[int]) -> bool:
     return len(values) >= 3 and fit.f50_hi - fit.f50_lo <= WIDTH_N
 
 
-class _Interrupting(_SeedExecutor):
-    """Stops the sweep (Ctrl-C) once ``trials`` trials have finished."""
+class _Interrupting(InterruptAfter, _SeedExecutor):
+    """Stops the sweep once ``trials`` trials have finished."""
 
     def __init__(self, trials):
         super().__init__(2)
         self.left = trials
-
-    def wait(self):
-        if self.left == 0:
-            raise KeyboardInterrupt
-        self.left -= self.queue[0][1].__name__ == "run_value"
-        return super().wait()
-
-    def abort(self):
-        self.queue.clear()
 
 
 def test_a_group_stops_at_its_first_narrow_fit_the_same_on_any_workers(tmp_path):

@@ -587,12 +587,10 @@ def test_a_guessing_sweep_opens_no_more_cells_than_it_has_workers(tmp_path):
     assert pool.max_cells_in_flight == pool.workers
 
 
-class _InterruptingExecutor(_GridExecutor):
-    """Stops the sweep (Ctrl-C) after ``trials`` trials have finished."""
+class InterruptAfter:
+    """An executor mixin: stops the sweep (Ctrl-C) once ``left`` trials have finished."""
 
-    def __init__(self, thresholds, trials):
-        super().__init__(thresholds)
-        self.left = trials
+    left = 0
 
     def wait(self):
         if self.left == 0:
@@ -602,6 +600,14 @@ class _InterruptingExecutor(_GridExecutor):
 
     def abort(self):
         self.queue.clear()
+
+
+class _InterruptingExecutor(InterruptAfter, _GridExecutor):
+    """Stops the sweep after ``trials`` trials have finished."""
+
+    def __init__(self, thresholds, trials):
+        super().__init__(thresholds)
+        self.left = trials
 
 
 def test_a_resumed_guessing_sweep_keeps_its_cells_guesses_and_runs_no_trial_twice(tmp_path):

@@ -20,6 +20,14 @@ from camctl.errors import OutputError
 from camctl.metrics import Metric, TrialMetrics, UnknownMetricError, check_metric_names
 from camctl.verdict.outcome import Outcome
 
+STEP_METRICS = (
+    "steps_adjusted",
+    "step_move_max_m",
+    "steps_at_length_bound",
+    "steps_at_width_bound",
+    "steps_at_shortest",
+)
+"""A stepping controller's metrics that a sweep keeps, also either side of each threshold."""
 KEPT_METRICS = check_metric_names(
     (
         "survived",
@@ -41,11 +49,7 @@ KEPT_METRICS = check_metric_names(
         "j_eq_x_ns",
         "soft_limit_time_Waist2_s",
         "qp_failures",
-        "steps_adjusted",
-        "step_move_max_m",
-        "steps_at_length_bound",
-        "steps_at_width_bound",
-        "steps_at_shortest",
+        *STEP_METRICS,
         "push_start_s",
         "push_impulse_ns",
         "wall_time_s",
@@ -65,26 +69,14 @@ AT_MAX_SURVIVED = check_metric_names(
         "cam_cmd_y_integral_nms2",
         "j_eq_x_ns",
         "soft_limit_time_Waist2_s",
-        "steps_adjusted",
-        "step_move_max_m",
-        "steps_at_length_bound",
-        "steps_at_width_bound",
-        "steps_at_shortest",
+        *STEP_METRICS,
     ),
     KEPT_METRICS,
     "AT_MAX_SURVIVED",
 )
 """Metrics table.csv gives for each cell's largest survived value (numbers)."""
 AT_MIN_FALLEN = check_metric_names(
-    (
-        "fall_reason",
-        "fall_time_s",
-        "steps_adjusted",
-        "step_move_max_m",
-        "steps_at_length_bound",
-        "steps_at_width_bound",
-        "steps_at_shortest",
-    ),
+    ("fall_reason", "fall_time_s", *STEP_METRICS),
     KEPT_METRICS,
     "AT_MIN_FALLEN",
 )
