@@ -119,6 +119,14 @@ class SweepConfig:
         split: Where each probe sits in the bracket, in (0, 1): 0.5 is bisection; above it
             more probes fall, and a fall ends a trial early (same answer, less simulation).
         neighbourhood: Offsets re-checked below and above the threshold.
+        neighbourhood_reuse: An offset is not re-checked when a trial of the search already
+            ran in its ring (beyond the threshold by more than the previous offset, at most
+            this one); false: every offset is.
+        fall_rate_per_s: With one probe a round, a bracket probe goes where the fall times of
+            the two nearest falls put the threshold (exp(-rate t) linear in the value, about
+            the capture point's divergence rate; ``camctl.sweep.search``), a split probe after
+            an estimate the outcome contradicts; 0: always at ``split``. Moves probes, never
+            the answer (1/s).
         branch: Simulate each cell's walk up to the push once and branch every force from it;
             that walk, simulated on without the push, is what an early survival returns to.
         guess: ``neighbours``: open the cells in grid order, as many at a time as there are
@@ -149,6 +157,8 @@ class SweepConfig:
     neighbourhood: list[float] = field(
         default_factory=lambda: [5.0, 10.0], metadata=allowed(gt=0.0)
     )
+    neighbourhood_reuse: bool = True
+    fall_rate_per_s: float = field(default=3.0, metadata=allowed(ge=0.0, le=100.0))
     branch: bool = True
     guess: str = field(default="neighbours", metadata=allowed(choices=("neighbours", "none")))
     guess_step: float = field(default=0.04, metadata=allowed(gt=0.0, le=1.0))

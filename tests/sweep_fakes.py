@@ -1,6 +1,7 @@
 """Fake sweep executors: trials that run nothing, their outcome from a known threshold."""
 
 import itertools
+import math
 
 from camctl.sweep.trial_log import KEPT_METRICS
 
@@ -9,6 +10,16 @@ def kept_row(survived: bool) -> dict:
     """What ``run_value`` returns, all None but the outcome."""
     outcome = "survived" if survived else "fell"
     return {**dict.fromkeys(KEPT_METRICS), "survived": survived, "outcome": outcome}
+
+
+def threshold_row(force_n: float, threshold_n: float) -> dict:
+    """``kept_row`` of a trial that survives up to the threshold; a fall above it comes the
+    later the nearer the force is (a residual of 1 mm per N diverging at 3/s to 0.3 m)."""
+    row = kept_row(force_n <= threshold_n)
+    if not row["survived"]:
+        after_s = math.log(0.3 / (1e-3 * (force_n - threshold_n + 0.5))) / 3.0
+        row.update(push_start_s=7.5, fall_time_s=7.5 + after_s)
+    return row
 
 
 def walked(args) -> dict:
@@ -46,7 +57,7 @@ class ThresholdExecutor:
         assert searched == "push.force_n"
         assert start == b"state"  # every trial branches from its cell's checkpoint
         scale = next(o for o in overrides if o.startswith("robot.foot_scale="))
-        return [(key, kept_row(force <= self.thresholds[scale]))]
+        return [(key, threshold_row(force, self.thresholds[scale]))]
 
     def close(self):
         pass

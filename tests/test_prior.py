@@ -27,7 +27,9 @@ def test_without_a_known_ratio_a_neighbour_predicts_its_own_threshold():
     assert expected_threshold(_cell("a", 1.0), {}) is None
 
 
-def _trials(table: pd.DataFrame, axes, lo, hi, resolution, guessing: bool) -> list[int]:
+def _trials(
+    table: pd.DataFrame, axes, lo, hi, resolution, guessing: bool, reuse: bool = False
+) -> list[int]:
     """Each cell's trials in grid order against its committed threshold (monotone outcomes),
     each search guessing from the cells before it (all of them done)."""
     cells = [tuple((k, row[k]) for k in axes) for _, row in table.iterrows()]
@@ -37,7 +39,9 @@ def _trials(table: pd.DataFrame, axes, lo, hi, resolution, guessing: bool) -> li
     for cell in cells:
         guess = expected_threshold(cell, known) if guessing else None
         step = 0.04 * guess if guess is not None else 0.0
-        search = ThresholdSearch(lo, hi, resolution, 1, 0.7, True, (5.0, 10.0), guess, step)
+        search = ThresholdSearch(
+            lo, hi, resolution, 1, 0.7, True, (5.0, 10.0), guess, step, reuse_neighbourhood=reuse
+        )
         n = 0
         while values := search.next_round():
             search.tell(values, [v <= truth[cell] for v in values])
@@ -62,3 +66,5 @@ def test_guessing_finds_every_committed_threshold_in_fewer_trials(folder, axes, 
     assert blind == table["trials"].tolist()  # the committed search, trial for trial
     guessed = _trials(table, axes, lo, hi, resolution, guessing=True)
     assert sum(guessed) < 0.9 * sum(blind)
+    reused = _trials(table, axes, lo, hi, resolution, guessing=True, reuse=True)
+    assert sum(reused) < 0.9 * sum(guessed)  # the neighbourhood's rings already hold trials

@@ -226,6 +226,22 @@ def test_a_folder_written_before_a_key_existed_resumes_and_one_of_other_values_d
         _check_folder(tmp_path, signature)
 
 
+def test_a_folder_from_before_the_fall_time_search_resumes_only_with_it_off(tmp_path):
+    import yaml
+
+    from camctl.errors import OutputError
+    from camctl.sweep.runner import AXES_MARK, _check_folder, _signature
+
+    off = ["sweep.fall_rate_per_s=0", "sweep.neighbourhood_reuse=false"]
+    config, _, axes = _signature(load_config([*QUICK, *off]), AXES).partition(AXES_MARK)
+    older = yaml.safe_load(config)
+    del older["sweep"]["fall_rate_per_s"], older["sweep"]["neighbourhood_reuse"]
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(older) + AXES_MARK + axes)
+    _check_folder(tmp_path, _signature(load_config([*QUICK, *off]), AXES))  # what it ran
+    with pytest.raises(OutputError, match=r"sweep\.neighbourhood_reuse: False there, True here"):
+        _check_folder(tmp_path, _signature(load_config(QUICK), AXES))
+
+
 def test_every_cell_searches_at_once_and_finds_its_threshold(tmp_path):
     thresholds = {"1.0": 1234.0, "0.85": 880.0, "0.7": 517.0}
     pool = ThresholdExecutor({f"robot.foot_scale={k}": v for k, v in thresholds.items()})

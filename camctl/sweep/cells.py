@@ -173,7 +173,17 @@ class CellQueue:
             run.guess = self._guess(run)
             step = sw.guess_step * run.guess if run.guess is not None else 0.0
             run.search = ThresholdSearch(
-                sw.lo, sw.hi, sw.resolution, 1, sw.split, True, sw.neighbourhood, run.guess, step
+                sw.lo,
+                sw.hi,
+                sw.resolution,
+                1,
+                sw.split,
+                True,
+                sw.neighbourhood,
+                run.guess,
+                step,
+                fall_rate_per_s=sw.fall_rate_per_s,
+                reuse_neighbourhood=sw.neighbourhood_reuse,
             )
             yield run
 

@@ -86,12 +86,24 @@ AXES_MARK = "\n# axes\n"
 """Where config.yaml's grid starts, after its configuration."""
 
 
+ABSENT_MEANT: dict[str, dict[str, Any]] = {
+    "sweep": {"neighbourhood_reuse": False, "fall_rate_per_s": 0.0},
+}
+"""Keys added with a default other than what a camctl before them did: what a config.yaml
+without them ran (section -> key -> value)."""
+
+
 def typed_config(values: dict) -> CamctlConfig | None:
     """A config.yaml's configuration (nested dict) as the schema's dataclasses; None if invalid.
 
     A key it lacks (a folder an older camctl wrote, before the key existed) takes its default,
-    which reproduces what that camctl ran.
+    which reproduces what that camctl ran, or else the value ``ABSENT_MEANT`` gives it.
     """
+    values = dict(values)
+    for section, absent in ABSENT_MEANT.items():
+        held = values.get(section)
+        if isinstance(held, dict):
+            values[section] = {**absent, **held}
     try:
         return section_config(CamctlConfig, values)
     except (OmegaConfBaseException, TypeError, ValueError):
@@ -117,6 +129,35 @@ def _same_sweep(held: str, signature: str) -> bool:
     return held_axes == axes and typed is not None and typed == _typed(config)
 
 
+def first_difference(held: Any, new: Any, prefix: str = "") -> str:
+    """The first key at which two configurations differ, as ``key: A there, B here``; "" if none.
+
+    Dataclasses are compared field by field, in order; anything else as a whole.
+    """
+    if not (dataclasses.is_dataclass(held) and type(held) is type(new)):
+        return "" if held == new else f"{prefix.rstrip('.')}: {held!r} there, {new!r} here"
+    for f in dataclasses.fields(held):
+        if text := first_difference(
+            getattr(held, f.name), getattr(new, f.name), f"{prefix}{f.name}."
+        ):
+            return text
+    return ""
+
+
+def _why_not_same(held: str, signature: str) -> str:
+    """What differs between a held config.yaml and this sweep's, for the refusal's message."""
+    held_config, _, held_axes = held.partition(AXES_MARK)
+    config, _, axes = signature.partition(AXES_MARK)
+    if held_axes != axes:
+        return "the grid (axes)"
+    typed = _typed(held_config)
+    return (
+        "its config.yaml is not camctl's"
+        if typed is None
+        else first_difference(typed, _typed(config))
+    )
+
+
 def _check_folder(folder: Path, signature: str) -> None:
     """Refuse a sweep folder that cannot be this sweep's, before anything is started or written.
 
@@ -133,8 +174,9 @@ def _check_folder(folder: Path, signature: str) -> None:
         raise OutputError(f"--out {folder}: cannot read its config.yaml ({exc.strerror})") from exc
     if held is not None and not _same_sweep(held, signature):
         raise OutputError(
-            f"--out {folder}: holds a sweep of a different configuration or grid; "
-            "choose a new folder, or rerun with the same overrides to resume"
+            f"--out {folder}: holds a sweep of a different configuration or grid "
+            f"({_why_not_same(held, signature)}); choose a new folder, or rerun with the same "
+            "overrides to resume"
         )
     if held is None and trials.exists():
         raise OutputError(
@@ -373,9 +415,7 @@ class _Sweep:
                         run.start, run.walk = group.starts[run.onset_tick], group.walk
                     self._submit(run, todo)
                 return
-            run.opened_search.tell(
-                values, logged_outcomes(self.log, run.cell.name, self.key, values)
-            )
+            self._tell(run, values)
         self.cells_done += 1
         self.queue.closed(run)
         self._notify("cell")
@@ -397,8 +437,17 @@ class _Sweep:
         self._notify("trial")
         run.waiting.discard(value)
         if not run.waiting:
-            search.tell(run.round, logged_outcomes(self.log, run.cell.name, self.key, run.round))
+            self._tell(run, run.round)
             self._advance(run)
+
+    def _tell(self, run: CellRun, values: list[float]) -> None:
+        """Tell a cell's search the logged outcomes of a round, and its falls' times."""
+        name = run.cell.name
+        run.opened_search.tell(
+            values,
+            logged_outcomes(self.log, name, self.key, values),
+            [self.log.fall_after_push_s(name, v) for v in values],
+        )
 
 
 def run_sweep(

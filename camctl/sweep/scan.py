@@ -57,8 +57,13 @@ class ValueScan:
         self._asked = True
         return list(self.values)
 
-    def tell(self, values: Sequence[float], outcomes: Sequence[bool]) -> None:
-        """The outcomes of the round's values."""
+    def tell(
+        self,
+        values: Sequence[float],
+        outcomes: Sequence[bool],
+        fall_after_s: Sequence[float] | None = None,
+    ) -> None:
+        """The outcomes of the round's values (a scan places nothing by fall times)."""
         self.result.trials += list(zip(values, outcomes, strict=True))
         survived = [v for v, ok in self.result.trials if ok]
         fallen = [v for v, ok in self.result.trials if not ok]

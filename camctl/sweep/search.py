@@ -4,9 +4,13 @@ A ``ThresholdSearch`` is a sequence of rounds: each round asks for a few values,
 evaluated in parallel, and is told their outcomes; the bracket (lo survives, hi falls) shrinks
 to the resolution. One probe per round sits at ``split`` of the bracket: a survived trial runs
 to the end of the trial while a fall ends it early, so probing above the middle (more falls)
-costs less simulated time for the same answer. The configured bounds are evaluated only when
-the answer reaches one of them. After convergence, values at the neighbourhood offsets either
-side are evaluated so that an outcome that is not monotone near the threshold shows up; every
+costs less simulated time for the same answer. With a fall rate, a probe goes where the fall
+times of the two nearest falls put the threshold instead (``fall_time_estimate``); a probe whose
+outcome contradicts its estimate is followed by a split probe, so the bracket still shrinks.
+The configured bounds are evaluated only when the answer reaches one of them. After
+convergence, values at the neighbourhood offsets either side are evaluated so that an outcome
+that is not monotone near the threshold shows up (with ``reuse_neighbourhood``, an offset whose
+ring already holds a trial of the search is not run again); every
 trial is recorded, so such an outcome is reported, never hidden.
 
 Rounds of independent searches (one per sweep cell) interleave on the same workers;
@@ -57,6 +61,27 @@ class _Phase(enum.Enum):
     DONE = enum.auto()
 
 
+def fall_time_estimate(falls: Sequence[tuple[float, float]], rate_per_s: float) -> float:
+    """Where the fall times of two fallen values put the threshold (the key's unit); NaN if nowhere.
+
+    A push just above the threshold F* leaves a residual capture-point error e0 proportional
+    to F - F*, which diverges as e0 exp(omega t) until the early fall verdict fires at a fixed
+    margin: the time to the verdict is t = ln(margin / e0) / omega, so exp(-omega t) is linear
+    in F and vanishes at F*. The line through the two points (value, exp(-rate t)) meets zero
+    at the estimate.
+
+    Args:
+        falls: Two (value, time from the push onset to the fall verdict (s)), values distinct.
+        rate_per_s: The divergence rate omega (1/s).
+    """
+    (v1, t1), (v2, t2) = falls
+    z1, z2 = math.exp(-rate_per_s * t1), math.exp(-rate_per_s * t2)
+    slope = (z2 - z1) / (v2 - v1)
+    if not slope > 0.0:  # a later fall at the larger value: no line points at a threshold
+        return math.nan
+    return v1 - z1 / slope
+
+
 def on_grid(value: float, resolution: float) -> float:
     """The value rounded to the resolution grid."""
     return round(value / resolution) * resolution
@@ -98,6 +123,9 @@ class ThresholdSearch:
             one, a round probes that many gallop points at once (the first round around the
             guess, later ones the next points along the direction).
         guess_step: The first step away from the guess (the key's unit).
+        fall_rate_per_s: With one probe a round, bracket probes go where the two nearest
+            falls' times put the threshold (``fall_time_estimate``, at this rate, 1/s); 0:
+            always at ``split``. Where the probes go, never the answer.
     """
 
     def __init__(
@@ -111,6 +139,8 @@ class ThresholdSearch:
         neighbourhood: Sequence[float] = (5.0, 10.0),
         guess: float | None = None,
         guess_step: float = 0.0,
+        fall_rate_per_s: float = 0.0,
+        reuse_neighbourhood: bool = False,
     ) -> None:
         if not 0.0 < split < 1.0:
             raise ValueError(f"split must be in (0, 1), got {split}")
@@ -126,6 +156,11 @@ class ThresholdSearch:
         self._step = max(guess_step, resolution)  # the step after the next gallop point
         self._gallop = math.nan  # the next gallop point
         self._direction = 0  # +1 up, -1 down once the outcomes point one way
+        self.fall_rate_per_s = fall_rate_per_s
+        self.reuse_neighbourhood = reuse_neighbourhood
+        self._falls: dict[float, float] = {}  # fallen value -> its fall time after the push (s)
+        self._expected: tuple[float, bool] | None = None  # the estimated probe, its outcome
+        self._split_next = False  # the last estimate was contradicted: one split probe next
         if guess is not None:
             first = on_grid(guess, self.resolution)
             if lo_bound < first < hi_bound:
@@ -141,7 +176,9 @@ class ThresholdSearch:
         if self._phase is _Phase.GALLOP:
             return self._gallop_points()
         if self._phase is _Phase.BRACKET and self.hi - self.lo > self.resolution:
-            values = _probes(self.lo, self.hi, self.probes, self.resolution, self.split)
+            values = self._estimated() or _probes(
+                self.lo, self.hi, self.probes, self.resolution, self.split
+            )
             if values:
                 return values
         tried = {f for f, _ in self.result.trials}
@@ -153,7 +190,7 @@ class ThresholdSearch:
         if self._phase is _Phase.BOUNDS:
             self._phase = _Phase.NEIGHBOURHOOD
             lo, hi = self.lo, self.hi
-            checks = {f for d in self.neighbourhood for f in (lo - d, hi + d)}
+            checks = self._neighbourhood_checks(lo, hi, tried)
             inside = (f for f in checks if self.lo_bound <= f <= self.hi_bound)
             if todo := sorted(f for f in inside if f not in tried):
                 return todo
@@ -162,10 +199,30 @@ class ThresholdSearch:
             self.result.max_survived, self.result.min_fallen = self.lo, self.hi
         return []
 
-    def tell(self, values: Sequence[float], outcomes: Sequence[bool]) -> None:
-        """The outcomes of the values of the last round."""
+    def tell(
+        self,
+        values: Sequence[float],
+        outcomes: Sequence[bool],
+        fall_after_s: Sequence[float] | None = None,
+    ) -> None:
+        """The outcomes of the values of the last round.
+
+        Args:
+            values: The round's values.
+            outcomes: Whether each survived.
+            fall_after_s: Each fallen trial's time from the push onset to its fall (s), NaN
+                for a survived one; what ``fall_rate_per_s`` estimates from.
+        """
         pairs = list(zip(values, outcomes, strict=True))
         self.result.trials += pairs
+        if fall_after_s is not None:
+            for value, ok, after_s in zip(values, outcomes, fall_after_s, strict=True):
+                if not ok and math.isfinite(after_s):
+                    self._falls[value] = after_s
+        if self._expected is not None:
+            value, survives = self._expected
+            self._split_next = dict(pairs).get(value, survives) != survives
+            self._expected = None
         if self._phase in (_Phase.GALLOP, _Phase.BRACKET):
             for value, ok in pairs:
                 if ok:
@@ -179,6 +236,47 @@ class ThresholdSearch:
                     self._answer(math.nan, self.lo_bound)
                 elif value == self.hi_bound and ok:  # the upper bound survives: above the bracket
                     self._answer(self.hi_bound, math.nan)
+
+    def _neighbourhood_checks(self, lo: float, hi: float, tried: set[float]) -> set[float]:
+        """The values re-checked either side of the bracket (lo, hi).
+
+        At each offset d below lo and above hi; with ``reuse_neighbourhood`` an offset is
+        skipped when a trial already ran in its ring: beyond lo (hi) by more than the previous
+        offset and at most d.
+        """
+        checks: set[float] = set()
+        for edge, sign in ((lo, -1.0), (hi, 1.0)):
+            inner = 0.0
+            for d in sorted(self.neighbourhood):
+                ring = (f for f in tried if inner < sign * (f - edge) <= d)
+                if not (self.reuse_neighbourhood and any(ring)):
+                    checks.add(edge + sign * d)
+                inner = d
+        return checks
+
+    def _estimated(self) -> list[float]:
+        """The probe the two falls nearest above ``lo`` point at, or none (a split probe).
+
+        Of the two values either side of the estimate, the one above (expected to fall, the
+        cheaper trial) when inside the bracket, else the one below. None without a rate, with
+        several probes a round, after a contradicted estimate, or with an estimate outside.
+        """
+        split_next, self._split_next = self._split_next, False
+        if self.fall_rate_per_s <= 0.0 or self.probes != 1 or split_next:
+            return []
+        falls = sorted((v, t) for v, t in self._falls.items() if v > self.lo)[:2]
+        if len(falls) < 2:
+            return []
+        estimate = fall_time_estimate(falls, self.fall_rate_per_s)
+        if not math.isfinite(estimate):
+            return []
+        below = on_grid(math.floor(estimate / self.resolution) * self.resolution, self.resolution)
+        above = on_grid(below + self.resolution, self.resolution)
+        for value, survives in ((above, False), (below, True)):
+            if self.lo < value < self.hi:
+                self._expected = (value, survives)
+                return [value]
+        return []
 
     def _gallop_points(self) -> list[float]:
         """This round's gallop points inside the bracket, ``probes`` of them at most.

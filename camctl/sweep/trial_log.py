@@ -218,6 +218,11 @@ class TrialLog:
         row = self.rows.get((cell, float(value)))
         return None if row is None else Outcome(row["outcome"])
 
+    def fall_after_push_s(self, cell: str, value: float) -> float:
+        """A logged trial's fall time from its push onset (s); NaN if it did not fall."""
+        row = self.rows[(cell, float(value))]
+        return _number(row["fall_time_s"]) - _number(row["push_start_s"])
+
     def simulated_s(self, cell: str, from_push: bool) -> float:
         """The simulated time of a cell's logged trials (s), from their push onsets if asked.
 
