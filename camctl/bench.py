@@ -143,7 +143,8 @@ ALONE_REPEATS = 1000
 def stages_alone_us(cfg: CamctlConfig, repeats: int = ALONE_REPEATS) -> dict[str, float]:
     """Each stage's cost per call when run alone, back to back at one state (us).
 
-    The trial runs to the tick before its push (mid-trial without one); then the state stage
+    The trial runs to the end of its push, where the CAM acts (mid-trial without one: an
+    upper body at rest solves nothing, ``CamUpperBody.holds_at_rest``); then the state stage
     (sensors, fall check) and the controller's update (its stage clock splits walking,
     balance and upper body) are each called ``repeats`` times with nothing in between. Against
     the loop's cost per stage this shows what running mj_step between the blocks costs them
@@ -151,8 +152,8 @@ def stages_alone_us(cfg: CamctlConfig, repeats: int = ALONE_REPEATS) -> dict[str
     state, so its values drift, not its cost.
     """
     trial = Trial(cfg)
-    start = trial.push.start_tick
-    trial.run(until_tick=start if 0 < start < trial.n_ticks else trial.n_ticks // 2)
+    end = trial.push.end_tick
+    trial.run(until_tick=end if 0 < end < trial.n_ticks else trial.n_ticks // 2)
     sensors, data, controller = trial.sensors, trial.data, trial.controller
     clock = getattr(controller, "clock", StageClock())  # a walking controller's own
     before = dict(clock.seconds)

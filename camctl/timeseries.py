@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import copy
+
 import mujoco
 import numpy as np
 import pandas as pd
@@ -60,6 +62,26 @@ class TimeSeriesLog:
             self.snapshots.append(pose)
         if kind & POSE:
             self.poses.append(pose)
+
+    def with_columns(self, columns: tuple[str, ...], filled: dict[str, float]) -> TimeSeriesLog:
+        """A copy with these columns, those of ``filled`` at one value in every row so far.
+
+        Every other column is copied by name.
+
+        Raises:
+            KeyError: A column neither filled nor in this log.
+        """
+        other = copy.copy(self)
+        other.columns = columns
+        other.rows = np.full((len(self.rows), len(columns)), np.nan)
+        index = {name: i for i, name in enumerate(self.columns)}
+        for j, name in enumerate(columns):
+            if name in filled:
+                other.rows[: self.n_rows, j] = filled[name]
+            else:
+                other.rows[:, j] = self.rows[:, index[name]]
+        other.snapshots, other.poses = list(self.snapshots), list(self.poses)
+        return other
 
     def timeseries(self) -> pd.DataFrame:
         """The rows so far."""

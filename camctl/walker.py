@@ -60,6 +60,12 @@ class UpperBody(Protocol):
     def update(self, state: ModelState, h_des_nms: np.ndarray) -> UpperBodyCommand:
         """This tick's upper-body targets for the desired CAM (x, y; N m s, world axes)."""
 
+    def holds_at_rest(self, state: ModelState) -> bool:
+        """Whether h_des = 0 on every tick so far leaves it holding its initial pose exactly.
+
+        Its targets then are those of ``HoldPose``, and its state its initial one.
+        """
+
     def log_values(self, out: np.ndarray) -> None:
         """Write the values of ``log_columns``."""
 
@@ -79,6 +85,10 @@ class HoldPose:
     def update(self, state: ModelState, h_des_nms: np.ndarray) -> UpperBodyCommand:
         """No joints commanded: the initial targets stay."""
         return self.command
+
+    def holds_at_rest(self, state: ModelState) -> bool:
+        """Always: it is the hold."""
+        return True
 
     def log_values(self, out: np.ndarray) -> None:
         """No columns."""
@@ -166,14 +176,16 @@ class WalkingController:
         )
         self.legs = LegTargets(robot, balance, dt_s)
         self.legs.reset(q_init_rad[self.legs.joints], 0.0)
+        self.q_init_rad = q_init_rad.copy()
         self.upper_body = upper_body
-        stepping = walking.step_adjustment.enabled
-        self.log_columns = (
-            WALKER_LOG.headers + (STEPPER_LOG.headers if stepping else ()) + upper_body.log_columns
-        )
+        self.log_columns: tuple[str, ...] = ()
+        self.with_upper_body(upper_body)
         self.joint_command = JointCommandMerge(q_init_rad, self.legs.joints, self.legs.ankle_joints)
         self.pattern: WalkingPattern | None = None
         self.tick = 0
+        self.cam_demand_tick: int | None = None
+        """The first tick whose h_des was not zero (None: none so far). Until then an upper body
+        that holds at rest has held the initial pose: any such one gives the same walk."""
         self.frame: PlanFrame | None = None
         """The last update's plan frame."""
         self._share = np.zeros(2)
@@ -186,6 +198,14 @@ class WalkingController:
         """Wall time (s) in walking (plan frame, pelvis target, leg IK, the joint command), in
         balance (CP feedback, Algorithm 1, the ZMP controller, gravity compensation) and in the
         upper body."""
+
+    def with_upper_body(self, upper_body: UpperBody) -> None:
+        """Use this upper body from now on (``camctl.sweep.shared_walk``); the columns follow."""
+        self.upper_body = upper_body
+        stepping = self.walking.step_adjustment.enabled
+        self.log_columns = (
+            WALKER_LOG.headers + (STEPPER_LOG.headers if stepping else ()) + upper_body.log_columns
+        )
 
     def reset(self, state: ModelState) -> None:
         """Build the walking pattern from the first measured state."""
@@ -219,7 +239,10 @@ class WalkingController:
         com_ref = pat.com_ref_m[frame.k]
         swing = None if stepper is None else stepper.adjusted_swing(k)
         legs = run("walking", self.legs.update, state, frame, com_ref, balance.zmp, tick, swing)
-        upper = run("upper_body", self.upper_body.update, state, balance.cmp.h_des_nms)
+        h_des = balance.cmp.h_des_nms
+        if self.cam_demand_tick is None and h_des.any():
+            self.cam_demand_tick = tick
+        upper = run("upper_body", self.upper_body.update, state, h_des)
         gravity = None
         if self.gravity is not None:
             gravity = run("balance", self._gravity_torques, state, frame)

@@ -22,10 +22,10 @@ def threshold_row(force_n: float, threshold_n: float) -> dict:
     return row
 
 
-def walked(args) -> dict:
-    """What ``unpushed_walk`` returns: a checkpoint per onset tick (no walk)."""
-    _, onset_ticks, _ = args
-    return {tick: b"state" for tick in onset_ticks}, None
+def walked(args) -> tuple:
+    """What ``unpushed_walk`` returns: per member, a checkpoint per onset tick (and no walk)."""
+    members, onset_ticks, _ = args
+    return [{tick: b"state" for tick in onset_ticks} for _ in members], [None] * len(members)
 
 
 class ThresholdExecutor:

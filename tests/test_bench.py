@@ -11,12 +11,15 @@ from camctl.trial import Trial
 
 
 def test_bench_splits_the_loop_by_stage_and_replays_recorded_qps_on_every_backend():
+    # 800 N from 40 ms: the CAM is asked for from 97 ms on (at rest the upper body solves no QP).
     table, backends = bench(
-        ["push=none", "sim.duration_s=0.1"], ["zmp_only", "hqp_cam"], record_every=10
+        ["push.start_s=0.04", "push.force_n=800", "sim.duration_s=0.15"],
+        ["zmp_only", "hqp_cam"],
+        record_every=10,
     )
     assert list(table["controller"]) == ["zmp_only", "hqp_cam"]
     for _, row in table.iterrows():
-        assert row["ticks"] == 200
+        assert row["ticks"] == 300
         stages = (
             row["state_us"]
             + row["walking_us"]
@@ -40,7 +43,7 @@ def test_bench_splits_the_loop_by_stage_and_replays_recorded_qps_on_every_backen
         if b in INSTALLED
     ]
     assert list(backends["backend"]) == expected
-    assert (backends["problems"] == 20).all()
+    assert (backends["problems"] == 11).all()  # every 10th of the 107 QPs (ticks 193-299)
 
 
 def test_bench_cli_writes_both_csvs(tmp_path):

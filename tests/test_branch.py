@@ -61,11 +61,11 @@ def test_a_trial_from_a_shared_unpushed_walk_equals_the_cells_own_trial_from_zer
     from camctl.sweep.work import run_value, unpushed_walk
 
     cells = [(*SCENARIO, "push.azimuth_deg=90"), (*SCENARIO, "push.start_s=1.1")]
-    groups = walk_groups([(c, load_config(list(c))) for c in cells])
-    assert groups[0] is groups[1]  # they differ only in the push: one walk
-    starts, _ = unpushed_walk(cells[0], groups[0].onset_ticks, groups[0].end_tick)
-    for overrides, onset in zip(cells, groups[0].onset_ticks, strict=True):
-        branched = run_value(overrides, "push.force_n", 300.0, starts[onset])
+    (group, m0), (other, m1) = walk_groups([(c, load_config(list(c))) for c in cells])
+    assert group is other and m0 == m1 == 0  # they differ only in the push: one walk
+    starts, _ = unpushed_walk(group.members, group.onset_ticks, group.end_tick)
+    for overrides, onset in zip(cells, group.onset_ticks, strict=True):
+        branched = run_value(overrides, "push.force_n", 300.0, starts[0][onset])
         cfg = load_config([*overrides, "push.force_n=300"])
         scratch = run_trial(cfg).metrics.pick(KEPT_METRICS)
         kept = [k for k in KEPT_METRICS if k != "wall_time_s"]

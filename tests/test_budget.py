@@ -8,6 +8,7 @@ import pytest
 
 from camctl.budget import cam_budget, torque_capped_j_eq_ns
 from camctl.cam.controller import CamUpperBody
+from camctl.cam.tasks import CamTick
 from camctl.config import load_config
 from camctl.metrics import cam_integral_metrics, soft_limit_times
 from camctl.robot.joints import CAM_JOINTS
@@ -21,17 +22,13 @@ def budget():
 
 
 def test_the_budget_columns_are_the_a_cam_a_trial_computes_at_the_initial_pose(budget):
-    first_a: list[np.ndarray] = []
-
-    def hook(controller) -> None:
-        upper = controller.upper_body
-        assert isinstance(upper, CamUpperBody)
-        upper.recorder = lambda levels: first_a.append(levels[0][0].A.copy())
-
-    trial = Trial(load_config(["sim.duration_s=0.01", "push=none"]), inspect=hook)
-    trial.run(until_tick=1)
+    trial = Trial(load_config(["sim.duration_s=0.01", "push=none"]))
+    upper = trial.controller.upper_body
+    assert isinstance(upper, CamUpperBody)
+    tick = CamTick(trial.measured.state, np.zeros(2), upper.q_cmd)  # the initial pose
+    a_cam = upper.part("cam").compute(tick).A
     columns = budget.joints[["a_x_nms_per_rad_s", "a_y_nms_per_rad_s"]].to_numpy().T
-    np.testing.assert_allclose(columns, first_a[0], atol=1e-9)
+    np.testing.assert_allclose(columns, a_cam, atol=1e-9)
     assert list(budget.joints["joint"]) == list(CAM_JOINTS)
     # The audit's numbers: waist pitch carries 4.305 N m s per rad/s in y, every arm joint < 0.08.
     assert columns[1, 0] == pytest.approx(4.305, abs=1e-3)

@@ -242,6 +242,48 @@ def test_a_folder_from_before_the_fall_time_search_resumes_only_with_it_off(tmp_
         _check_folder(tmp_path, _signature(load_config(QUICK), AXES))
 
 
+def _controller(overrides) -> str:
+    """The cell's controller override (the last one: the grid's)."""
+    return [o for o in overrides if o.startswith("controller=")][-1]
+
+
+class _MemberExecutor(ThresholdExecutor):
+    """Each walk gives its members distinct checkpoints; a trial checks it has its own."""
+
+    def __init__(self, thresholds):
+        super().__init__(thresholds)
+        self.walks = []
+
+    def wait(self):
+        key, fn, args = self.queue[0]
+        if fn.__name__ == "unpushed_walk":
+            self.queue.pop(0)
+            members, onsets, _ = args
+            self.walks.append(members)
+            starts = [{t: _controller(m).encode() for t in onsets} for m in members]
+            return [(key, (starts, [None] * len(members)))]
+        overrides, _, _, start, _ = args
+        assert start.decode() == _controller(overrides)
+        self.queue[0] = (key, fn, (*args[:3], b"state", args[4]))
+        return super().wait()
+
+
+def test_cells_of_three_controllers_share_one_walk_per_foot_each_with_its_own_checkpoint(
+    tmp_path,
+):
+    pool = _MemberExecutor({"robot.foot_scale=1.0": 300.0, "robot.foot_scale=0.7": 210.0})
+    axes = {"controller": ["zmp_only", "qp_cam", "hqp_cam"], "robot.foot_scale": [1.0, 0.7]}
+    results = run_sweep([*QUICK, "sweep.resolution=1"], tmp_path, executor=pool, axes=axes)
+    assert [r.search.max_survived for r in results] == [300.0, 210.0] * 3
+    assert len(pool.walks) == 2  # one per foot, not one per cell
+    for members in pool.walks:
+        assert [_controller(m) for m in members] == [
+            "controller=zmp_only",
+            "controller=qp_cam",
+            "controller=hqp_cam",
+        ]
+
+
 def test_every_cell_searches_at_once_and_finds_its_threshold(tmp_path):
     thresholds = {"1.0": 1234.0, "0.85": 880.0, "0.7": 517.0}
     pool = ThresholdExecutor({f"robot.foot_scale={k}": v for k, v in thresholds.items()})

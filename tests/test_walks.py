@@ -8,25 +8,28 @@ def _cell(*overrides):
     return tuple(overrides), load_config(list(overrides))
 
 
-def test_cells_that_differ_only_in_their_push_share_one_walk_to_their_latest_push():
+def test_cells_that_differ_only_in_push_and_upper_body_share_one_walk_to_their_latest_push():
     cells = [
         _cell("push.step=3", "push.phase=0.1", "push.azimuth_deg=0"),
         _cell("push.step=3", "push.phase=0.1", "push.azimuth_deg=90"),
         _cell("push.step=3", "push.phase=0.5", "push.azimuth_deg=0"),
         _cell("controller=zmp_only", "push.step=3", "push.phase=0.5"),
+        _cell("controller=zmp_only", "push.step=3", "push.phase=0.1", "robot.foot_scale=0.7"),
     ]
-    groups = walk_groups(cells)
-    assert groups[0] is groups[1] is groups[2] and groups[3] is not groups[0]
-    first, _, late, _ = (push_ticks(cfg) for _, cfg in cells)
-    assert groups[0].onset_ticks == (first[0], late[0])  # each onset once, in order
+    (a, m0), (b, m1), (c, m2), (d, m3), (e, m4) = walk_groups(cells)
+    assert a is b is c is d and e is not a  # another foot walks otherwise
+    assert (m0, m1, m2, m3, m4) == (0, 0, 0, 1, 0)  # hqp_cam's cells, then zmp_only's
+    assert a.members == (cells[0][0], cells[3][0])
+    first, _, late, _, _ = (push_ticks(cfg) for _, cfg in cells)
+    assert a.onset_ticks == (first[0], late[0])  # each onset once, in order
     horizon = round(5.0 / 0.0005)  # sim.verdict.unpushed_horizon_s
-    assert groups[0].end_tick == late[1] + horizon
-    assert groups[0].simulated_s == groups[0].end_tick * 0.0005
-    assert groups[3].onset_ticks == (late[0],)
+    assert a.end_tick == late[1] + horizon
+    assert a.simulated_s == a.end_tick * 0.0005
+    assert e.onset_ticks == (first[0],)
 
 
 def test_a_walk_never_runs_past_the_trial():
-    (group,) = walk_groups([_cell("sim.duration_s=9", "sim.verdict.unpushed_horizon_s=30")])
+    ((group, _),) = walk_groups([_cell("sim.duration_s=9", "sim.verdict.unpushed_horizon_s=30")])
     assert group.end_tick == round(9 / 0.0005)
 
 
@@ -60,6 +63,6 @@ def test_pendulums_of_different_rigs_walk_apart_and_of_different_drops_together(
         _cell(*base, "push.pendulum.mass_kg=20"),
         _cell("walking=paper_timing"),
     ]
-    groups = walk_groups(cells)
+    groups = [group for group, _ in walk_groups(cells)]
     assert groups[0] is groups[1]
     assert len({id(g) for g in groups}) == 3

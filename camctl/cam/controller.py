@@ -4,7 +4,10 @@ Every tick the variant's level builder (``camctl.controllers.qp_cam``: eq. 12; `
 eqs. 13-14) lists parts (``camctl.cam.tasks``: the CAM task, the pose return, the posture
 regulariser, the velocity limit, the hand task) in levels, each part built when first listed and
 computing its task or limit from the ``CamTick`` when asked; the stack is solved with the
-configured backend; q_cmd += q_dot* dt; q_cmd and q_dot* go to the upper-body PD.
+configured backend; q_cmd += q_dot* dt; q_cmd and q_dot* go to the upper-body PD. At rest
+(h_des = 0, the joints never moved from their initial pose) the solution is q_dot* = 0 without
+solving (``CamUpperBody.holds_at_rest``), so until the first CAM demand the upper body is the
+initial pose's hold exactly, as zmp_only's.
 """
 
 from __future__ import annotations
@@ -130,6 +133,7 @@ class CamUpperBody:
         self._on_failure = FAILURE_POLICIES[params.on_failure]
         self.solve_times_s: list[float] = []
         self.log_columns = CAM_LOG.headers
+        self._rest: tuple[bool, float] | None = None  # (holds_at_rest, its tolerance), once known
         self.recorder: Callable[[list[list[Item]]], None] | None = None
         """Called with the levels before each solve when set (benchmarks record the QPs). Their
         arrays are rewritten in place every tick: a recorder that keeps them copies them."""
@@ -149,9 +153,40 @@ class CamUpperBody:
             part = self.parts[name] = PARTS[name](self._setup)
         return part
 
+    def holds_at_rest(self, state: ModelState) -> bool:
+        """Whether h_des = 0 at the initial pose, at rest, is answered by q_dot* = 0 exactly.
+
+        True when every part the stack lists vanishes there (``CamPart.vanishes_at_rest``):
+        q_dot = 0 then meets every level at zero cost, and with the regulariser it is the one
+        solution. Found once, from the stack laid out at a rest tick of ``state``.
+        """
+        if self._rest is None:
+            parts = CamParts(self.part, CamTick(state, np.zeros(2), self._setup.q_init_rad))
+            levels = self.levels(parts, self.params)
+            vanish = all(part.vanishes_at_rest for part in self.parts.values())
+            self._rest = (vanish, _tolerance_of(parts.task("cam"), levels))
+        return self._rest[0]
+
+    def _resting(self, state: ModelState) -> bool:
+        """h_des = 0 with the joints never moved (q_cmd = q_init, q_dot* = 0), and it holds."""
+        return (
+            not self.h_des.any()
+            and not self.qd_cmd.any()
+            and np.array_equal(self.q_cmd, self._setup.q_init_rad)
+            and self.holds_at_rest(state)
+        )
+
     def update(self, state: ModelState, h_des_nms: np.ndarray) -> UpperBodyCommand:
-        """Solve this tick's QP or HQP; q_cmd and q_dot* of the CAM joints (rad, rad/s)."""
+        """Solve this tick's QP or HQP; q_cmd and q_dot* of the CAM joints (rad, rad/s).
+
+        At rest (``_resting``) the solution is q_dot* = 0, as the stack's: nothing is solved.
+        """
         self.h_des[:] = h_des_nms
+        if self._resting(state):
+            assert self._rest is not None
+            self.tolerance = self._rest[1]
+            self.cam_cmd[:] = 0.0
+            return self.command
         tick = CamTick(state, self.h_des, self.q_cmd)
         parts = CamParts(self.part, tick)
         levels = self.levels(parts, self.params)

@@ -55,6 +55,7 @@ class CellRun:
         overrides: Its overrides (the base's, then the cell's).
         group: Its walk group when the sweep branches (None: every trial from t = 0).
         onset_tick: Its push onset (tick).
+        member: Its controller's member of the walk group (``WalkGroup.members``).
 
     Attributes:
         search: Its threshold search (or its scan, ``sweep.scan``), once the cell is opened
@@ -64,12 +65,18 @@ class CellRun:
     """
 
     def __init__(
-        self, cell: Cell, overrides: tuple[str, ...], group: WalkGroup | None, onset_tick: int
+        self,
+        cell: Cell,
+        overrides: tuple[str, ...],
+        group: WalkGroup | None,
+        onset_tick: int,
+        member: int = 0,
     ) -> None:
         self.cell = cell
         self.overrides = overrides
         self.group = group
         self.onset_tick = onset_tick
+        self.member = member
         self.search: ThresholdSearch | ValueScan | None = None
         self.guess: float | None = None
         self.skipped = False
@@ -79,6 +86,13 @@ class CellRun:
         self.start: bytes | None = None
         self.walk: UnpushedWalk | None = None
         self.queued: list[float] = []  # trials waiting for the walk group's checkpoints
+
+    def take_walk(self) -> None:
+        """Take its checkpoint and unpushed walk from its simulated walk group."""
+        group = self.group
+        assert group is not None and group.starts is not None and group.walks is not None
+        self.start = group.starts[self.member][self.onset_tick]
+        self.walk = group.walks[self.member]
 
     @property
     def opened_search(self) -> ThresholdSearch | ValueScan:
@@ -93,12 +107,14 @@ def cell_runs(
 ) -> list[CellRun]:
     """One run per cell, in grid order, in walk groups when the sweep branches."""
     full = [((*overrides, *cell.overrides), cfg) for cell, cfg in cells]
-    groups: list[WalkGroup | None] = (
-        list(walk_groups(full, sw)) if sw.branch else [None] * len(full)
+    groups: list[tuple[WalkGroup | None, int]] = (
+        list(walk_groups(full, sw)) if sw.branch else [(None, 0)] * len(full)
     )
     return [
-        CellRun(cell, cell_overrides, group, push_ticks(cfg, sw)[0])
-        for (cell, _), (cell_overrides, cfg), group in zip(cells, full, groups, strict=True)
+        CellRun(cell, cell_overrides, group, push_ticks(cfg, sw)[0], member)
+        for (cell, _), (cell_overrides, cfg), (group, member) in zip(
+            cells, full, groups, strict=True
+        )
     ]
 
 

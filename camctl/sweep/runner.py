@@ -381,16 +381,14 @@ class _Sweep:
         group.waiting_runs.append(run)
         if not group.submitted:
             group.submitted = True
-            job = self.pool.submit(
-                unpushed_walk, group.overrides, group.onset_ticks, group.end_tick
-            )
+            job = self.pool.submit(unpushed_walk, group.members, group.onset_ticks, group.end_tick)
             self.in_flight[job] = group
 
     def _walked(self, group: WalkGroup, returned: Any) -> None:
         """Take in a walk group's walk: start the trials its cells queued."""
-        group.starts, group.walk = returned
+        group.starts, group.walks = returned
         for run in group.waiting_runs:
-            run.start, run.walk = group.starts[run.onset_tick], group.walk
+            run.take_walk()
             self._submit(run, run.queued)
             run.queued = []
         group.waiting_runs = []
@@ -412,7 +410,7 @@ class _Sweep:
                     self._await_walk(run, todo)
                 else:
                     if group is not None and group.starts is not None:
-                        run.start, run.walk = group.starts[run.onset_tick], group.walk
+                        run.take_walk()
                     self._submit(run, todo)
                 return
             self._tell(run, values)

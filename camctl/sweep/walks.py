@@ -1,8 +1,10 @@
-"""The unpushed walks of a sweep: one per set of cells that differ only in their push.
+"""The unpushed walks of a sweep: one per set of cells that differ only in push and upper body.
 
 A branched sweep simulates each such walk once, from t = 0, without any push: it yields every
 cell's checkpoint at its push onset (the walk up to there does not depend on the push) and the
-walk past the pushes that the early survival compares with (``camctl.verdict``).
+walk past the pushes that the early survival compares with (``camctl.verdict``). Cells whose
+controllers differ only in the upper body share it where it is exactly theirs
+(``shared_walk``): each distinct controller is a member of the group.
 """
 
 from __future__ import annotations
@@ -11,6 +13,7 @@ import dataclasses
 from dataclasses import dataclass, field
 from typing import Any
 
+from camctl.cam.params import CamParams
 from camctl.config import CamctlConfig, with_value
 from camctl.push import resolve
 from camctl.push.params import PushConfig
@@ -23,23 +26,24 @@ class WalkGroup:
     """Cells whose configurations differ only in ``push``, and their shared unpushed walk.
 
     Attributes:
-        overrides: Overrides of the first cell (its push is replaced by none in the walk).
+        members: Overrides of the first cell of each distinct controller, in cell order (their
+            push is replaced by none in the walk).
         onset_ticks: Every cell's push onset (tick), sorted, each once.
         end_tick: The walk's last tick: the latest push end plus ``sim.verdict
             .unpushed_horizon_s``, at most the trial's end.
         dt_s: The tick (s).
-        starts: Once simulated: onset tick -> the pickled trial at that tick.
-        walk: Once simulated: the recorded walk.
+        starts: Once simulated, per member: onset tick -> the pickled trial at that tick.
+        walks: Once simulated, per member: the recorded walk.
         submitted: Whether its simulation was handed to the workers.
         waiting_runs: The cells' runs waiting for it.
     """
 
-    overrides: tuple[str, ...]
+    members: tuple[tuple[str, ...], ...]
     onset_ticks: tuple[int, ...]
     end_tick: int
     dt_s: float
-    starts: dict[int, bytes] | None = None
-    walk: UnpushedWalk | None = None
+    starts: list[dict[int, bytes]] | None = None
+    walks: list[UnpushedWalk] | None = None
     submitted: bool = False
     waiting_runs: list[Any] = field(default_factory=list)
 
@@ -62,17 +66,20 @@ def push_ticks(cfg: CamctlConfig, search: SweepConfig | None = None) -> tuple[in
 
 
 def _walk_key(cfg: CamctlConfig) -> str:
-    """What a cell's unpushed walk depends on: everything but the push, and the push's scene.
+    """What a cell's unpushed walk depends on, an upper body at rest aside.
 
-    The configuration's repr (its dataclasses print every field, in order), without the push.
+    Everything but the push, the controller's name and its CAM parameters; and the push's
+    scene. The configuration's repr (its dataclasses print every field, in order), without those.
     """
-    return repr(dataclasses.replace(cfg, push=PushConfig())) + repr(cfg.push.scene)
+    controller = dataclasses.replace(cfg.controller, name="", cam=CamParams())
+    bare = dataclasses.replace(cfg, push=PushConfig(), controller=controller)
+    return repr(bare) + repr(cfg.push.scene)
 
 
 def walk_groups(
     cells: list[tuple[tuple[str, ...], CamctlConfig]], search: SweepConfig | None = None
-) -> list[WalkGroup]:
-    """The walk group of each cell, in cell order (cells of one group share the object).
+) -> list[tuple[WalkGroup, int]]:
+    """Each cell's walk group and its member in it, in cell order (one group, one object).
 
     Args:
         cells: Each cell's overrides and configuration.
@@ -81,19 +88,30 @@ def walk_groups(
     by_walk: dict[str, list[int]] = {}
     for index, (_, cfg) in enumerate(cells):
         by_walk.setdefault(_walk_key(cfg), []).append(index)
-    groups: list[WalkGroup | None] = [None] * len(cells)
-    for members in by_walk.values():
-        cfgs = [cells[i][1] for i in members]
+    out: list[tuple[WalkGroup, int] | None] = [None] * len(cells)
+    for indices in by_walk.values():
+        cfgs = [cells[i][1] for i in indices]
+        member_of: dict[str, int] = {}  # a controller's repr -> its member
+        firsts = [i for i, cfg in zip(indices, cfgs, strict=True) if _new(member_of, cfg)]
         ticks = [push_ticks(cfg, search) for cfg in cfgs]
         first = cfgs[0]
         horizon = round(first.sim.verdict.unpushed_horizon_s / first.sim.dt_s)
         last = round(first.sim.duration_s / first.sim.dt_s)
         group = WalkGroup(
-            overrides=cells[members[0]][0],
+            members=tuple(cells[i][0] for i in firsts),
             onset_ticks=tuple(sorted({start for start, _ in ticks})),
             end_tick=min(last, max(end for _, end in ticks) + horizon),
             dt_s=first.sim.dt_s,
         )
-        for i in members:
-            groups[i] = group
-    return [g for g in groups if g is not None]
+        for i, cfg in zip(indices, cfgs, strict=True):
+            out[i] = (group, member_of[repr(cfg.controller)])
+    return [g for g in out if g is not None]
+
+
+def _new(member_of: dict[str, int], cfg: CamctlConfig) -> bool:
+    """Whether the cell's controller is new to the group (then numbered in ``member_of``)."""
+    key = repr(cfg.controller)
+    if key in member_of:
+        return False
+    member_of[key] = len(member_of)
+    return True

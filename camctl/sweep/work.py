@@ -9,6 +9,7 @@ from collections import OrderedDict
 
 from camctl.config import CamctlConfig, load_config, with_value
 from camctl.metrics import Metric
+from camctl.sweep.shared_walk import as_controller, rest_upper_body
 from camctl.sweep.trial_log import KEPT_METRICS
 from camctl.trial import Trial
 from camctl.verdict.unpushed import UnpushedWalk
@@ -49,23 +50,49 @@ def unpushed(cfg: CamctlConfig) -> CamctlConfig:
     return dataclasses.replace(cfg, push=cfg.push.without_magnitude())
 
 
+Walks = tuple[list[dict[int, bytes]], list[UnpushedWalk]]
+"""Each member's pickled trial by onset tick (its checkpoints), and each member's walk."""
+
+
 def unpushed_walk(
-    overrides: tuple[str, ...], onset_ticks: tuple[int, ...], end_tick: int
-) -> tuple[dict[int, bytes], UnpushedWalk]:
-    """A walk group's walk without its push (``unpushed``), from t = 0 to ``end_tick``.
+    members: tuple[tuple[str, ...], ...], onset_ticks: tuple[int, ...], end_tick: int
+) -> Walks:
+    """A walk group's walks without their push (``unpushed``), from t = 0 to ``end_tick``.
+
+    The first member's walk is simulated; every other member (another controller) shares it
+    where it is that member's walk exactly (``shared_walk.as_controller``, at every onset and
+    at the end), and is simulated on its own where it is not.
+
+    Args:
+        members: The overrides of one cell per controller of the group.
+        onset_ticks: The ticks to keep a checkpoint at.
+        end_tick: The walk's last tick.
 
     Returns:
-        The pickled trial at each onset tick (checkpoints: the push has not acted yet), and
-        the walk recorded at every verdict check.
+        Per member: the pickled trial at each onset tick (checkpoints: the push has not acted
+        yet), and the walk recorded at every verdict check.
     """
-    trial = Trial(unpushed(load_config(list(overrides))))
+    cfgs = [unpushed(load_config(list(o))) for o in members]
+    trial = Trial(cfgs[0])
     walk = trial.judge.recording = UnpushedWalk(trial.judge.every_ticks)
-    starts: dict[int, bytes] = {}
+    starts: list[dict[int, bytes] | None] = [{} for _ in cfgs]
     for tick in onset_ticks:
         trial.run(until_tick=tick)
-        starts[tick] = _pickled(trial)
+        for i, cfg in enumerate(cfgs):
+            other = trial if i == 0 else as_controller(trial, cfg)
+            held = starts[i]
+            starts[i] = None if held is None or other is None else {**held, tick: _pickled(other)}
     trial.run(until_tick=end_tick)
-    return starts, walk
+    kept, walks = [starts[0] or {}], [walk]
+    for held, cfg, overrides in zip(starts[1:], cfgs[1:], members[1:], strict=True):
+        if held is not None and rest_upper_body(trial, cfg) is not None:
+            kept.append(held)
+            walks.append(walk)
+        else:  # the CAM was asked for: that controller's walk is its own
+            own_starts, own_walks = unpushed_walk((overrides,), onset_ticks, end_tick)
+            kept.append(own_starts[0])
+            walks.append(own_walks[0])
+    return kept, walks
 
 
 def run_value(

@@ -53,7 +53,14 @@ class CamTick:
 
 
 class CamPart(Protocol):
-    """A task or a limit on q_dot, recomputed from each tick (its arrays rewritten in place)."""
+    """A task or a limit on q_dot, recomputed from each tick (its arrays rewritten in place).
+
+    Attributes:
+        vanishes_at_rest: Its target is exactly zero (a limit: admits zero) whenever h_des = 0
+            and q_cmd = q_init, so q_dot = 0 meets it at zero cost there.
+    """
+
+    vanishes_at_rest: bool
 
     def compute(self, tick: CamTick) -> Item:
         """This tick's task or limit."""

@@ -17,6 +17,8 @@ from camctl.hqp import Task
 class CamTracking:
     """The CAM task; its tolerance is 0 (a level builder relaxes it, ``Task.relaxed``)."""
 
+    vanishes_at_rest = True  # b = h_des
+
     def __init__(self, setup: CamSetup) -> None:
         robot, self.pin_v = setup.robot, setup.pin_v
         self._form: ACamForm = (

@@ -29,6 +29,8 @@ class HandHold:
         ModelError: The model has no frame of ``WRIST_FRAMES``.
     """
 
+    vanishes_at_rest = True  # b = K_init (p_init - p(q_cmd)), p(q_init) = p_init
+
     def __init__(self, setup: CamSetup) -> None:
         robot = setup.robot
         self.model = model = robot.pin_model

@@ -11,6 +11,8 @@ from camctl.hqp import Task
 class PoseReturn:
     """A velocity that brings the CAM joints back to their initial pose at rate K_init (1/s)."""
 
+    vanishes_at_rest = True  # b = K_init (q_init - q_cmd)
+
     def __init__(self, setup: CamSetup) -> None:
         self.q_init_rad = setup.q_init_rad
         self.k_init_per_s = setup.params.k_init_per_s

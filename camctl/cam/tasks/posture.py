@@ -11,6 +11,8 @@ from camctl.hqp import Task
 class Posture:
     """A constant task: the same small velocity penalty every tick."""
 
+    vanishes_at_rest = True  # b = 0
+
     def __init__(self, setup: CamSetup) -> None:
         self.task = Task(None, np.zeros(len(setup.q_init_rad)), setup.params.w_q, None)
 

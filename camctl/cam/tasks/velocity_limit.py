@@ -23,6 +23,9 @@ class VelocityLimit:
         self.v_max_rad_s = p.velocity_limit_rad_s
         n = len(setup.q_init_rad)
         self.bounds = Bounds(np.zeros(n), np.zeros(n))
+        q = setup.q_init_rad
+        self.vanishes_at_rest = bool(np.all(self.q_min_rad <= q) and np.all(q <= self.q_max_rad))
+        """The bounds at q_cmd = q_init admit zero: the initial pose is inside the soft ranges."""
 
     def compute(self, tick: CamTick) -> Bounds:
         """lb, ub = clamp(K_q (q_min - q_cmd), -v, v), clamp(K_q (q_max - q_cmd), -v, v)."""
