@@ -181,8 +181,28 @@ def _git_sha() -> str:
     return out.stdout.strip() or "unknown"
 
 
+def git_dirty(folder: Path) -> bool | None:
+    """Whether the files under ``folder`` differ from the commit (edited or new); None: no git.
+
+    With ``git_sha``, whether that commit is the code that ran: a study run from an edited tree
+    says so in its meta.json.
+    """
+    try:
+        out = subprocess.run(
+            ["git", "status", "--porcelain", "--", "."],
+            capture_output=True,
+            text=True,
+            timeout=5,
+            cwd=folder,
+            check=False,
+        )
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return bool(out.stdout.strip()) if out.returncode == 0 else None
+
+
 def run_meta(timings: dict[str, float]) -> dict[str, object]:
-    """Versions, git SHA, host and timings of a run, for ``meta.json``."""
+    """Versions, git SHA and ``git_dirty`` of the package, host and timings: ``meta.json``."""
     versions = {}
     for name in PACKAGES:
         try:
@@ -192,6 +212,7 @@ def run_meta(timings: dict[str, float]) -> dict[str, object]:
     return {
         "created": datetime.now().astimezone().isoformat(timespec="seconds"),
         "git_sha": _git_sha(),
+        "git_dirty": git_dirty(Path(__file__).resolve().parent),
         "versions": versions,
         "host": {
             "hostname": socket.gethostname(),

@@ -119,9 +119,9 @@ class SweepConfig:
         split: Where each probe sits in the bracket, in (0, 1): 0.5 is bisection; above it
             more probes fall, and a fall ends a trial early (same answer, less simulation).
         neighbourhood: Offsets re-checked below and above the threshold.
-        neighbourhood_reuse: An offset is not re-checked when a trial of the search already
-            ran in its ring (beyond the threshold by more than the previous offset, at most
-            this one); false: every offset is.
+        neighbourhood_reuse: An offset but the outermost is not re-checked when a trial of
+            the search already ran at least that far and less than the next offset beyond the
+            threshold; false: every offset is.
         fall_rate_per_s: With one probe a round, a bracket probe goes where the fall times of
             the two nearest falls put the threshold (exp(-rate t) linear in the value, about
             the capture point's divergence rate; ``camctl.sweep.search``), a split probe after

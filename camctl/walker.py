@@ -230,7 +230,7 @@ class WalkingController:
         k = min(tick, len(pat.support) - 1)
         if stepper is not None:
             run("walking", stepper.before_tick, k)
-        frame = run("walking", self._plan_frame, state, k)
+        frame = run("walking", self.support_frame.plan_frame, pat, k, state, self._com_plan)
         self.frame = frame
         balance = run("balance", self.balance.update, state, frame, pat, excess_to_cam(stepper))
         if stepper is not None:
@@ -252,23 +252,6 @@ class WalkingController:
             run("walking", feed, swing, q_legs, state, frame, balance.zmp, pat.feet_m, command)
         self.tick += 1
         return command
-
-    def _plan_frame(self, state: ModelState, k: int) -> PlanFrame:
-        """Step 3: this tick's plan references and the measured CoM in plan coordinates.
-
-        Plan coordinates are the world translated by the support frame's offset (the measured
-        stance ankle against the planned one, ``walking/support_frame.py``).
-        """
-        pat = self.pattern
-        assert pat is not None
-        stance = int(pat.step_support[k])
-        feet = pat.feet_m[k]
-        offset = self.support_frame.update(
-            stance, state.sole_pos_in_world_m[stance, :2], feet[stance, :2]
-        )
-        com = self._com_plan
-        np.subtract(state.com_in_world_m[:2], offset, out=com)
-        return PlanFrame(k, int(pat.support[k]), stance, feet, offset, com)
 
     def _gravity_torques(self, state: ModelState, frame: PlanFrame) -> GravityTorques:
         """Step 9: contact-consistent gravity torques, the weight shared as the plan says."""

@@ -207,3 +207,22 @@ def test_config_keys_lists_every_key_with_its_type_value_and_rule():
     assert foot[:3] == ["robot.foot_scale", "float", "0.7"] and foot[3].startswith("in (0.25, 2]")
     assert "list[float]" in rows["sim.snapshot_times_s"]  # not eaten as markup
     assert "one of stand, zmp_only, qp_cam, hqp_cam" in rows["controller.name"]
+
+
+def test_meta_says_whether_the_code_that_ran_is_its_commit(tmp_path):
+    import subprocess
+
+    from camctl.run_folder import git_dirty
+
+    assert git_dirty(tmp_path) is None  # not a repository
+    git = ["git", "-c", "user.name=t", "-c", "user.email=t@t"]
+    subprocess.run([*git, "init", "-q"], cwd=tmp_path, check=True)
+    (tmp_path / "a.py").write_text("x = 1\n")
+    subprocess.run([*git, "add", "a.py"], cwd=tmp_path, check=True)
+    subprocess.run([*git, "commit", "-qm", "a"], cwd=tmp_path, check=True)
+    assert git_dirty(tmp_path) is False
+    (tmp_path / "a.py").write_text("x = 2\n")
+    assert git_dirty(tmp_path) is True  # an edited file
+    subprocess.run([*git, "checkout", "-q", "a.py"], cwd=tmp_path, check=True)
+    (tmp_path / "b.py").write_text("")
+    assert git_dirty(tmp_path) is True  # a new one

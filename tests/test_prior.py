@@ -67,4 +67,4 @@ def test_guessing_finds_every_committed_threshold_in_fewer_trials(folder, axes, 
     guessed = _trials(table, axes, lo, hi, resolution, guessing=True)
     assert sum(guessed) < 0.9 * sum(blind)
     reused = _trials(table, axes, lo, hi, resolution, guessing=True, reuse=True)
-    assert sum(reused) < 0.9 * sum(guessed)  # the neighbourhood's rings already hold trials
+    assert sum(reused) <= 0.95 * sum(guessed)  # trials 5-10 N out stand for the 5 N checks

@@ -10,7 +10,8 @@ import math
 
 import pytest
 
-from camctl.sweep.search import ThresholdSearch, fall_time_estimate
+from camctl.sweep.fall_times import fall_time_estimate
+from camctl.sweep.search import ThresholdSearch
 
 RATE_PER_S = 3.0
 
@@ -95,26 +96,25 @@ def test_misleading_fall_times_still_converge_every_other_probe():
     assert len(ran) <= 2 * len(plain)
 
 
-def test_a_ring_that_holds_a_trial_is_not_checked_again():
-    # Table I's zmp_only search (343 N, 1 N): 345 and 350 fell within 1-5 and 5-10 N above
-    # 344, and 336 survived 5-10 N below 343; only the ring 1-5 N below is empty: 338.
+def test_an_inner_check_whose_ring_holds_a_trial_is_not_run_again_the_outermost_always_is():
+    # Table I's zmp_only search (343 N, 1 N): 336 survived 7 N below 343 and 350 fell 6 N
+    # above 344, each 5 to 10 N out: the 5 N checks (338, 349) are skipped, the 10 N ones run.
     ran = {}
     for reuse in (False, True):
         s = ThresholdSearch(150.0, 600.0, 1.0, 1, 0.7, True, (5.0, 10.0), reuse_neighbourhood=reuse)
         ran[reuse] = run(s, lambda f: f <= 343.0, lambda f: 1.0)
         assert (s.result.max_survived, s.result.min_fallen) == (343.0, 344.0)
     assert ran[False][-4:] == [333.0, 338.0, 349.0, 354.0]
-    assert ran[True] == [*ran[False][:-4], 338.0]
+    assert ran[True] == [*ran[False][:-4], 333.0, 354.0]
 
 
 @pytest.mark.parametrize("threshold", [161.0 + 7.3 * i for i in range(57)])
-def test_with_reuse_every_ring_still_holds_a_trial(threshold):
+def test_with_reuse_the_checks_still_reach_10_n_and_5_to_10_n_holds_a_trial(threshold):
     s = search(rate=0.0, reuse=True)
     ran = run(s, lambda f: f <= threshold, lambda f: 1.0)
     lo, hi = s.result.max_survived, s.result.min_fallen
-    for inner, outer in ((0.0, 5.0), (5.0, 10.0)):
-        assert any(inner < lo - f <= outer for f in ran), (lo, inner, outer)
-        assert any(inner < f - hi <= outer for f in ran), (hi, inner, outer)
+    assert lo - 10.0 in ran and hi + 10.0 in ran
+    assert any(5.0 <= lo - f < 10.0 for f in ran) and any(5.0 <= f - hi < 10.0 for f in ran)
 
 
 @pytest.mark.parametrize("reuse", [False, True])

@@ -9,8 +9,8 @@ times of the two nearest falls put the threshold instead (``fall_time_estimate``
 outcome contradicts its estimate is followed by a split probe, so the bracket still shrinks.
 The configured bounds are evaluated only when the answer reaches one of them. After
 convergence, values at the neighbourhood offsets either side are evaluated so that an outcome
-that is not monotone near the threshold shows up (with ``reuse_neighbourhood``, an offset whose
-ring already holds a trial of the search is not run again); every
+that is not monotone near the threshold shows up (with ``reuse_neighbourhood``, an inner offset
+whose ring already holds a trial of the search is not run again, the outermost always is); every
 trial is recorded, so such an outcome is reported, never hidden.
 
 Rounds of independent searches (one per sweep cell) interleave on the same workers;
@@ -23,6 +23,9 @@ import enum
 import math
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
+
+from camctl.sweep.fall_times import FallTimeProbes, on_grid
+from camctl.sweep.gallop import Gallop
 
 SurvivesFn = Callable[[float], bool]
 """value -> whether the trial of that value survived."""
@@ -61,32 +64,6 @@ class _Phase(enum.Enum):
     DONE = enum.auto()
 
 
-def fall_time_estimate(falls: Sequence[tuple[float, float]], rate_per_s: float) -> float:
-    """Where the fall times of two fallen values put the threshold (the key's unit); NaN if nowhere.
-
-    A push just above the threshold F* leaves a residual capture-point error e0 proportional
-    to F - F*, which diverges as e0 exp(omega t) until the early fall verdict fires at a fixed
-    margin: the time to the verdict is t = ln(margin / e0) / omega, so exp(-omega t) is linear
-    in F and vanishes at F*. The line through the two points (value, exp(-rate t)) meets zero
-    at the estimate.
-
-    Args:
-        falls: Two (value, time from the push onset to the fall verdict (s)), values distinct.
-        rate_per_s: The divergence rate omega (1/s).
-    """
-    (v1, t1), (v2, t2) = falls
-    z1, z2 = math.exp(-rate_per_s * t1), math.exp(-rate_per_s * t2)
-    slope = (z2 - z1) / (v2 - v1)
-    if not slope > 0.0:  # a later fall at the larger value: no line points at a threshold
-        return math.nan
-    return v1 - z1 / slope
-
-
-def on_grid(value: float, resolution: float) -> float:
-    """The value rounded to the resolution grid."""
-    return round(value / resolution) * resolution
-
-
 def _probes(lo: float, hi: float, n: int, resolution: float, split: float) -> list[float]:
     """Up to n distinct values on the resolution grid strictly inside (lo, hi).
 
@@ -101,6 +78,24 @@ def _probes(lo: float, hi: float, n: int, resolution: float, split: float) -> li
         nearest = on_grid(lo + (hi - lo) * split, resolution)
         inside = [min(max(nearest, lo + resolution), hi - resolution)]
     return inside
+
+
+def neighbourhood_checks(
+    lo: float, hi: float, offsets: Sequence[float], tried: set[float], reuse: bool
+) -> set[float]:
+    """The values re-checked either side of a converged bracket (lo, hi).
+
+    At each offset d below lo and above hi. With ``reuse`` an offset but the outermost is
+    skipped when a trial already ran at least d and less than the next offset beyond lo (hi):
+    the checks still reach the whole neighbourhood, their inner ones from the search's trials.
+    """
+    checks: set[float] = set()
+    ordered = sorted(offsets)
+    for edge, sign in ((lo, -1.0), (hi, 1.0)):
+        for d, outer in zip(ordered, [*ordered[1:], *ordered[-1:]], strict=True):
+            if not (reuse and any(d <= sign * (f - edge) < outer for f in tried)):
+                checks.add(edge + sign * d)
+    return checks
 
 
 class ThresholdSearch:
@@ -153,18 +148,16 @@ class ThresholdSearch:
         self._check_bounds = check_bounds
         self._phase = _Phase.BRACKET
         self.result = SearchResult(max_survived=lo_bound, min_fallen=hi_bound)
-        self._step = max(guess_step, resolution)  # the step after the next gallop point
-        self._gallop = math.nan  # the next gallop point
-        self._direction = 0  # +1 up, -1 down once the outcomes point one way
-        self.fall_rate_per_s = fall_rate_per_s
+        self._gallop: Gallop | None = None
         self.reuse_neighbourhood = reuse_neighbourhood
-        self._falls: dict[float, float] = {}  # fallen value -> its fall time after the push (s)
-        self._expected: tuple[float, bool] | None = None  # the estimated probe, its outcome
-        self._split_next = False  # the last estimate was contradicted: one split probe next
+        self._fall_times = (
+            FallTimeProbes(fall_rate_per_s, resolution) if fall_rate_per_s > 0.0 else None
+        )
         if guess is not None:
             first = on_grid(guess, self.resolution)
             if lo_bound < first < hi_bound:
-                self._phase, self._gallop = _Phase.GALLOP, first
+                self._phase = _Phase.GALLOP
+                self._gallop = Gallop(first, max(guess_step, resolution), resolution)
 
     @property
     def done(self) -> bool:
@@ -174,7 +167,8 @@ class ThresholdSearch:
     def next_round(self) -> list[float]:
         """Forces to evaluate next, all at once; empty once the search is done."""
         if self._phase is _Phase.GALLOP:
-            return self._gallop_points()
+            assert self._gallop is not None
+            return self._gallop.points(self.probes, self.lo, self.hi)
         if self._phase is _Phase.BRACKET and self.hi - self.lo > self.resolution:
             values = self._estimated() or _probes(
                 self.lo, self.hi, self.probes, self.resolution, self.split
@@ -190,7 +184,9 @@ class ThresholdSearch:
         if self._phase is _Phase.BOUNDS:
             self._phase = _Phase.NEIGHBOURHOOD
             lo, hi = self.lo, self.hi
-            checks = self._neighbourhood_checks(lo, hi, tried)
+            checks = neighbourhood_checks(
+                lo, hi, self.neighbourhood, tried, self.reuse_neighbourhood
+            )
             inside = (f for f in checks if self.lo_bound <= f <= self.hi_bound)
             if todo := sorted(f for f in inside if f not in tried):
                 return todo
@@ -205,24 +201,14 @@ class ThresholdSearch:
         outcomes: Sequence[bool],
         fall_after_s: Sequence[float] | None = None,
     ) -> None:
-        """The outcomes of the values of the last round.
+        """The last round's outcomes, and each fall's time from the push onset (s; NaN if not).
 
-        Args:
-            values: The round's values.
-            outcomes: Whether each survived.
-            fall_after_s: Each fallen trial's time from the push onset to its fall (s), NaN
-                for a survived one; what ``fall_rate_per_s`` estimates from.
+        The times are what ``fall_rate_per_s`` estimates from.
         """
         pairs = list(zip(values, outcomes, strict=True))
         self.result.trials += pairs
-        if fall_after_s is not None:
-            for value, ok, after_s in zip(values, outcomes, fall_after_s, strict=True):
-                if not ok and math.isfinite(after_s):
-                    self._falls[value] = after_s
-        if self._expected is not None:
-            value, survives = self._expected
-            self._split_next = dict(pairs).get(value, survives) != survives
-            self._expected = None
+        if fall_after_s is not None and self._fall_times is not None:
+            self._fall_times.told(values, outcomes, fall_after_s)
         if self._phase in (_Phase.GALLOP, _Phase.BRACKET):
             for value, ok in pairs:
                 if ok:
@@ -237,89 +223,20 @@ class ThresholdSearch:
                 elif value == self.hi_bound and ok:  # the upper bound survives: above the bracket
                     self._answer(self.hi_bound, math.nan)
 
-    def _neighbourhood_checks(self, lo: float, hi: float, tried: set[float]) -> set[float]:
-        """The values re-checked either side of the bracket (lo, hi).
-
-        At each offset d below lo and above hi; with ``reuse_neighbourhood`` an offset is
-        skipped when a trial already ran in its ring: beyond lo (hi) by more than the previous
-        offset and at most d.
-        """
-        checks: set[float] = set()
-        for edge, sign in ((lo, -1.0), (hi, 1.0)):
-            inner = 0.0
-            for d in sorted(self.neighbourhood):
-                ring = (f for f in tried if inner < sign * (f - edge) <= d)
-                if not (self.reuse_neighbourhood and any(ring)):
-                    checks.add(edge + sign * d)
-                inner = d
-        return checks
+    def _gallop_on(self, values: Sequence[float]) -> None:
+        """Bracketing starts once a survived and a fallen value are known, or the gallop ends."""
+        tried, gallop = self.result.trials, self._gallop
+        assert gallop is not None
+        both = {ok for _, ok in tried} == {True, False}
+        if both or not gallop.advance(values, tried[-1][1], self.lo, self.hi):
+            self._phase, self._gallop = _Phase.BRACKET, None
 
     def _estimated(self) -> list[float]:
-        """The probe the two falls nearest above ``lo`` point at, or none (a split probe).
-
-        Of the two values either side of the estimate, the one above (expected to fall, the
-        cheaper trial) when inside the bracket, else the one below. None without a rate, with
-        several probes a round, after a contradicted estimate, or with an estimate outside.
-        """
-        split_next, self._split_next = self._split_next, False
-        if self.fall_rate_per_s <= 0.0 or self.probes != 1 or split_next:
+        """The probe the falls' times place (``FallTimeProbes``), or none: a split probe."""
+        if self._fall_times is None or self.probes != 1:
             return []
-        falls = sorted((v, t) for v, t in self._falls.items() if v > self.lo)[:2]
-        if len(falls) < 2:
-            return []
-        estimate = fall_time_estimate(falls, self.fall_rate_per_s)
-        if not math.isfinite(estimate):
-            return []
-        below = on_grid(math.floor(estimate / self.resolution) * self.resolution, self.resolution)
-        above = on_grid(below + self.resolution, self.resolution)
-        for value, survives in ((above, False), (below, True)):
-            if self.lo < value < self.hi:
-                self._expected = (value, survives)
-                return [value]
-        return []
-
-    def _gallop_points(self) -> list[float]:
-        """This round's gallop points inside the bracket, ``probes`` of them at most.
-
-        The first round: the guess g, then g + s, g - s, g + 2 s, ... (s the first step).
-        Later rounds: the next point and on along the direction, the step doubling:
-        g, g + s, g + 3 s, g + 7 s, ... (g the next point, s its step).
-        """
-        g, s = self._gallop, self._step
-        if self._direction == 0:
-            offsets = [
-                0,
-                *((i // 2 + 1) * (1 if i % 2 == 0 else -1) for i in range(self.probes - 1)),
-            ]
-        else:
-            offsets = [self._direction * (2**j - 1) for j in range(self.probes)]
-        points = {on_grid(g + o * s, self.resolution) for o in offsets}
-        return sorted(p for p in points if self.lo < p < self.hi) or [g]
-
-    def _gallop_on(self, values: Sequence[float]) -> None:
-        """The next gallop point after a round whose outcomes all point one way.
-
-        Galloping ends (bracketing starts) once a survived and a fallen value are both known,
-        or the next point would reach the bracket's end.
-        """
-        tried = self.result.trials
-        if {ok for _, ok in tried} == {True, False}:
-            self._phase, self._gallop = _Phase.BRACKET, math.nan
-            return
-        d = 1 if tried[-1][1] else -1
-        g, s = self._gallop, self._step
-        if self._direction == 0:  # the round around the guess: on from its farthest point
-            ahead = [v for v in values if (v - g) * d > 0]
-            farthest = max(ahead, key=lambda v: abs(v - g)) if ahead else g
-            nxt, step = farthest + d * s * 2 ** len(ahead), s * 2 ** (len(ahead) + 1)
-        else:
-            n = len(values)
-            nxt, step = g + d * s * (2**n - 1), s * 2**n
-        self._direction, nxt = d, on_grid(nxt, self.resolution)
-        if self.lo < nxt < self.hi:
-            self._gallop, self._step = nxt, step
-        else:
-            self._phase, self._gallop = _Phase.BRACKET, math.nan
+        value = self._fall_times.probe(self.lo, self.hi)
+        return [] if value is None else [value]
 
     def _answer(self, max_survived: float, min_fallen: float) -> None:
         self.result.max_survived, self.result.min_fallen = max_survived, min_fallen

@@ -11,10 +11,15 @@ resulting CoM jump over 0.05 s).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from camctl.walking.swing import smoothstep
+
+if TYPE_CHECKING:
+    from camctl.sim.sensors import ModelState
+    from camctl.walking.pattern import WalkingPattern
 
 
 class SupportFrame:
@@ -59,6 +64,26 @@ class SupportFrame:
         blend = smoothstep(self._since / self.blend_ticks)
         np.add(self._from, blend * (self._to - self._from), out=self.offset_m)
         return self.offset_m
+
+    def plan_frame(
+        self, pattern: WalkingPattern, k: int, state: ModelState, com_out: np.ndarray
+    ) -> PlanFrame:
+        """Step 3: this tick's plan references and the measured CoM in plan coordinates.
+
+        Plan coordinates are the world translated by this frame's offset (the measured stance
+        ankle against the planned one), updated here.
+
+        Args:
+            pattern: The walking plan.
+            k: The tick's index into it.
+            state: This tick's model state.
+            com_out: Where the CoM in plan coordinates is written (x, y; m).
+        """
+        stance = int(pattern.step_support[k])
+        feet = pattern.feet_m[k]
+        offset = self.update(stance, state.sole_pos_in_world_m[stance, :2], feet[stance, :2])
+        np.subtract(state.com_in_world_m[:2], offset, out=com_out)
+        return PlanFrame(k, int(pattern.support[k]), stance, feet, offset, com_out)
 
 
 @dataclass(frozen=True, slots=True)

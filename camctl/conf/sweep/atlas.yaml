@@ -14,7 +14,7 @@ hi: 800.0            # evaluated if the answer reaches it
 resolution: 2.0
 split: 0.7
 neighbourhood: [5.0, 10.0]
-neighbourhood_reuse: true   # an offset with a trial of the search already in its ring is not re-run
+neighbourhood_reuse: true   # an inner offset whose ring already holds a trial is not re-run
 fall_rate_per_s: 3.0        # bracket probes where the nearest falls' times point; 0: at split
 branch: true
 guess: neighbours      # cells open in grid order, each from its done neighbours' thresholds; none: all at once

@@ -9,7 +9,7 @@ hi: 1.9              # evaluated if the answer reaches it
 resolution: 0.01
 split: 0.7
 neighbourhood: [0.05, 0.1]
-neighbourhood_reuse: true   # an offset with a trial of the search already in its ring is not re-run
+neighbourhood_reuse: true   # an inner offset whose ring already holds a trial is not re-run
 fall_rate_per_s: 3.0        # bracket probes where the nearest falls' times point; 0: at split
 branch: true
 guess: neighbours

@@ -8,7 +8,7 @@ hi: 600.0            # a force every cell should fall under (evaluated if the an
 resolution: 1.0
 split: 0.7             # probe at 70 % of the bracket: more falls, which end early; same answer
 neighbourhood: [5.0, 10.0]   # re-checked around the threshold to expose non-monotone outcomes
-neighbourhood_reuse: true   # an offset with a trial of the search already in its ring is not re-run
+neighbourhood_reuse: true   # an inner offset whose ring already holds a trial is not re-run
 fall_rate_per_s: 3.0        # bracket probes where the nearest falls' times point; 0: at split
 branch: true           # simulate each cell's walk up to the push once and branch every force
 guess: neighbours      # cells open in grid order, each from its done neighbours' thresholds; none: all at once
