@@ -19,7 +19,7 @@ from camctl.cam.tasks.registry import PARTS
 from camctl.config import load_config
 from camctl.hqp import Task, solve_stack
 from camctl.sweep.shared_walk import as_controller
-from camctl.sweep.walks import walk_groups
+from camctl.sweep.walks import push_ticks, walk_groups
 from camctl.sweep.work import unpushed, unpushed_walk
 from camctl.trial import Trial, run_trial
 
@@ -64,12 +64,19 @@ def test_a_walk_with_a_cam_demand_is_shared_with_no_cam_controller():
     walk = _walk("zmp_only", 200, "balance.cmp.margin_ratio=0.1")  # the ZMP saturates at once
     assert walk.controller.cam_demand_tick == 1
     assert as_controller(walk, load_config(["controller=hqp_cam", *SCENARIO])) is None
-    unpushed_cfg = unpushed(load_config(["controller=zmp_only", *SCENARIO, "push.force_n=9"]))
-    assert as_controller(_walk("zmp_only", 200), unpushed_cfg) is not None  # only push differs
+    other_push = ["controller=hqp_cam", *SCENARIO, "push.azimuth_deg=90", "push.start_s=1.2"]
+    assert as_controller(_walk("zmp_only", 200), unpushed(load_config(other_push))) is not None
+    other_foot = ["controller=hqp_cam", *SCENARIO, "robot.foot_scale=0.7"]
+    assert as_controller(_walk("zmp_only", 200), unpushed(load_config(other_foot))) is None
 
 
 def _cells(*extra: str) -> list[tuple[str, ...]]:
-    return [(f"controller={c}", *SCENARIO, *extra) for c in ("zmp_only", "qp_cam", "hqp_cam")]
+    """The three controllers, each with its own push: direction, and for hqp_cam the onset."""
+    pushes = (("push.azimuth_deg=0",), ("push.azimuth_deg=90",), ("push.start_s=1.05",))
+    return [
+        (f"controller={c}", *SCENARIO, *push, *extra)
+        for c, push in zip(("zmp_only", "qp_cam", "hqp_cam"), pushes, strict=True)
+    ]
 
 
 @pytest.mark.slow
@@ -83,9 +90,11 @@ def test_a_cell_from_a_walk_shared_by_three_controllers_equals_its_trial_from_ze
     assert [g is group for g, _ in groups] == [True] * 3 and [m for _, m in groups] == [0, 1, 2]
     starts, walks = unpushed_walk(group.members, group.onset_ticks, group.end_tick)
     assert (walks[0] is walks[1] is walks[2]) == (not extra)
+    assert group.onset_ticks == (2000, 2100)
     for overrides, held in zip(cells, starts, strict=True):
         cfg = load_config([*overrides, "push.force_n=300"])
-        branched = pickle.loads(held[group.onset_ticks[0]]).branch(cfg).run().result()
+        onset = push_ticks(cfg)[0]
+        branched = pickle.loads(held[onset]).branch(cfg).run().result()
         scratch = run_trial(cfg)
         ts, ts0 = branched.timeseries, scratch.timeseries
         assert list(ts.columns) == list(ts0.columns)

@@ -22,9 +22,14 @@ from camctl.walker import UpperBody, WalkingController
 
 
 def differs_in_upper_body_only(a: CamctlConfig, b: CamctlConfig) -> bool:
-    """Whether two configurations differ in nothing but ``controller.name`` and its ``cam``."""
+    """Whether two unpushed configurations differ in nothing but the upper body.
+
+    That is ``controller.name`` and its ``cam``; and the push, which before its onset changes
+    nothing (``Trial.branch`` replaces it), but for its scene.
+    """
     controller = dataclasses.replace(b.controller, name=a.controller.name, cam=a.controller.cam)
-    return dataclasses.replace(b, controller=controller) == a
+    same_scene = a.push.scene == b.push.scene
+    return same_scene and dataclasses.replace(b, controller=controller, push=a.push) == a
 
 
 def rest_upper_body(trial: Trial, cfg: CamctlConfig) -> UpperBody | None:

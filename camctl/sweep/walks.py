@@ -23,7 +23,7 @@ from camctl.verdict.unpushed import UnpushedWalk
 
 @dataclass(slots=True)
 class WalkGroup:
-    """Cells whose configurations differ only in ``push``, and their shared unpushed walk.
+    """Cells whose configurations differ only in ``push`` and the upper body, and their walk.
 
     Attributes:
         members: Overrides of the first cell of each distinct controller, in cell order (their
