@@ -125,8 +125,8 @@ class SweepConfig:
         fall_rate_per_s: With one probe a round, a bracket probe goes where the fall times of
             the two nearest falls put the threshold (exp(-rate t) linear in the value, about
             the capture point's divergence rate; ``camctl.sweep.search``), a split probe after
-            an estimate the outcome contradicts; 0: always at ``split``. Moves probes, never
-            the answer (1/s).
+            an estimate the outcome contradicts; 0: always at ``split``. Moves probes: in a
+            monotone cell never the answer (1/s).
         branch: Simulate each cell's walk up to the push once and branch every force from it;
             that walk, simulated on without the push, is what an early survival returns to.
         guess: ``neighbours``: open the cells in grid order, as many at a time as there are

@@ -47,7 +47,7 @@ def test_at_rest_each_part_vanishes_as_it_claims_and_the_stack_solves_to_zero(co
             assert np.all(item.lb <= 0.0) and np.all(item.ub >= 0.0), name
     levels = upper.levels(CamParts(upper.part, tick), upper.params)
     solution = solve_stack(levels, solver="daqp", initvals=np.zeros(len(q_init)), workspace=[])
-    np.testing.assert_allclose(solution.x, 0.0, atol=1e-12)
+    assert not solution.x.any()  # exactly zero: what the rest tick returns
     assert upper.holds_at_rest(state)
 
 
@@ -63,7 +63,8 @@ def test_an_unpushed_cam_walk_is_zmp_onlys_bit_for_bit_and_solves_nothing(contro
 def test_a_walk_with_a_cam_demand_is_shared_with_no_cam_controller():
     walk = _walk("zmp_only", 200, "balance.cmp.margin_ratio=0.1")  # the ZMP saturates at once
     assert walk.controller.cam_demand_tick == 1
-    assert as_controller(walk, load_config(["controller=hqp_cam", *SCENARIO])) is None
+    demand = ["controller=hqp_cam", *SCENARIO, "balance.cmp.margin_ratio=0.1"]
+    assert as_controller(walk, unpushed(load_config(demand))) is None  # only the demand differs
     other_push = ["controller=hqp_cam", *SCENARIO, "push.azimuth_deg=90", "push.start_s=1.2"]
     assert as_controller(_walk("zmp_only", 200), unpushed(load_config(other_push))) is not None
     other_foot = ["controller=hqp_cam", *SCENARIO, "robot.foot_scale=0.7"]
@@ -90,6 +91,8 @@ def test_a_cell_from_a_walk_shared_by_three_controllers_equals_its_trial_from_ze
     assert [g is group for g, _ in groups] == [True] * 3 and [m for _, m in groups] == [0, 1, 2]
     starts, walks = unpushed_walk(group.members, group.onset_ticks, group.end_tick)
     assert (walks[0] is walks[1] is walks[2]) == (not extra)
+    group.walks = walks
+    assert group.simulated_s == (3 if extra else 1) * group.end_tick * group.dt_s  # the cost
     assert group.onset_ticks == (2000, 2100)
     for overrides, held in zip(cells, starts, strict=True):
         cfg = load_config([*overrides, "push.force_n=300"])

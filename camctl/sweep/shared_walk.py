@@ -71,15 +71,15 @@ def as_controller(trial: Trial, cfg: CamctlConfig) -> Trial | None:
         trial: A trial, not pushed so far.
         cfg: The other controller's configuration.
     """
-    upper = rest_upper_body(trial, cfg)
+    child = copy.deepcopy(trial)
+    own = child.controller
+    assert isinstance(own, WalkingController)
+    n_own = len(own.upper_body.log_columns)
+    upper = rest_upper_body(child, cfg)  # on the copy's robot: one robot in the checkpoint
     if upper is None:
         return None
     rest = np.zeros(len(upper.log_columns))
     upper.log_values(rest)
-    own = trial.controller
-    assert isinstance(own, WalkingController)
-    n_own = len(own.upper_body.log_columns)
-    child = copy.deepcopy(trial)
     child.cfg = cfg
     walker = child.controller
     assert isinstance(walker, WalkingController)

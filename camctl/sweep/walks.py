@@ -49,8 +49,13 @@ class WalkGroup:
 
     @property
     def simulated_s(self) -> float:
-        """The walk's simulated time (s)."""
-        return self.end_tick * self.dt_s
+        """The simulated time of its walks (s).
+
+        One, and one more per member that walked on its own (its CAM was asked for; ``walks``
+        then holds another object for it).
+        """
+        walks = len({id(w) for w in self.walks}) if self.walks else 1
+        return walks * self.end_tick * self.dt_s
 
 
 def push_ticks(cfg: CamctlConfig, search: SweepConfig | None = None) -> tuple[int, int]:
