@@ -20,9 +20,9 @@ SURVIVED_N, FELL_N = 340.0, 380.0
 def walk(request):
     """The cell's unpushed walk and checkpoint, for trials that stop early or run to the end."""
     overrides = (*BASE, f"sim.verdict.stop={request.param}")
-    (group,) = walk_groups([(overrides, load_config(list(overrides)))])
-    starts, walked = unpushed_walk(overrides, group.onset_ticks, group.end_tick)
-    return request.param, overrides, starts[group.onset_ticks[0]], walked
+    ((group, _),) = walk_groups([(overrides, load_config(list(overrides)))])
+    starts, walks = unpushed_walk(group.members, group.onset_ticks, group.end_tick)
+    return request.param, overrides, starts[0][group.onset_ticks[0]], walks[0]
 
 
 @pytest.fixture(scope="module")
