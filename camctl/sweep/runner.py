@@ -29,7 +29,7 @@ from camctl.sweep.cells import Cell, CellQueue, CellRun, cell_runs, next_round, 
 from camctl.sweep.executors import Executor, make_executor, signals_held
 from camctl.sweep.search import SearchResult
 from camctl.sweep.seeds import check_seed_budget
-from camctl.sweep.trial_log import TrialLog
+from camctl.sweep.trial_log import TrialLog, fall_after_push_s
 from camctl.sweep.walks import WalkGroup
 from camctl.sweep.work import run_value, unpushed_walk
 from camctl.verdict.outcome import Outcome
@@ -293,6 +293,20 @@ def logged_outcomes(log: TrialLog, cell: str, key: str, values: list[float]) -> 
     return [outcome is Outcome.SURVIVED for outcome in outcomes]
 
 
+def tell_logged(log: TrialLog, key: str, run: CellRun, values: list[float]) -> None:
+    """Tell a cell's search the logged outcomes of a round, and its falls' times.
+
+    Raises:
+        StudyError: A trial is ``undecided`` (``logged_outcomes``).
+    """
+    name = run.cell.name
+    run.opened_search.tell(
+        values,
+        logged_outcomes(log, name, key, values),
+        [fall_after_push_s(log, name, v) for v in values],
+    )
+
+
 class _Sweep:
     """Every cell's search at once on shared workers: the trials in flight and what each returns.
 
@@ -413,7 +427,7 @@ class _Sweep:
                         run.take_walk()
                     self._submit(run, todo)
                 return
-            self._tell(run, values)
+            tell_logged(self.log, self.key, run, values)
         self.cells_done += 1
         self.queue.closed(run)
         self._notify("cell")
@@ -435,17 +449,8 @@ class _Sweep:
         self._notify("trial")
         run.waiting.discard(value)
         if not run.waiting:
-            self._tell(run, run.round)
+            tell_logged(self.log, self.key, run, run.round)
             self._advance(run)
-
-    def _tell(self, run: CellRun, values: list[float]) -> None:
-        """Tell a cell's search the logged outcomes of a round, and its falls' times."""
-        name = run.cell.name
-        run.opened_search.tell(
-            values,
-            logged_outcomes(self.log, name, self.key, values),
-            [self.log.fall_after_push_s(name, v) for v in values],
-        )
 
 
 def run_sweep(

@@ -218,11 +218,6 @@ class TrialLog:
         row = self.rows.get((cell, float(value)))
         return None if row is None else Outcome(row["outcome"])
 
-    def fall_after_push_s(self, cell: str, value: float) -> float:
-        """A logged trial's fall time from its push onset (s); NaN if it did not fall."""
-        row = self.rows[(cell, float(value))]
-        return _number(row["fall_time_s"]) - _number(row["push_start_s"])
-
     def simulated_s(self, cell: str, from_push: bool) -> float:
         """The simulated time of a cell's logged trials (s), from their push onsets if asked.
 
@@ -282,6 +277,12 @@ class TrialLog:
         self._keep(
             {c: "" if v is None else str(v) for c, v in zip(self.columns, values, strict=True)}
         )
+
+
+def fall_after_push_s(log: TrialLog, cell: str, value: float) -> float:
+    """A logged trial's fall time from its push onset (s); NaN if it did not fall."""
+    row = log.rows[(cell, float(value))]
+    return _number(row["fall_time_s"]) - _number(row["push_start_s"])
 
 
 def _decoded(line: bytes) -> str:
