@@ -14,10 +14,11 @@ def kept_row(survived: bool) -> dict:
 
 def threshold_row(force_n: float, threshold_n: float) -> dict:
     """``kept_row`` of a trial that survives up to the threshold; a fall above it comes the
-    later the nearer the force is (a residual of 1 mm per N diverging at 3/s to 0.3 m)."""
+    later the nearer the force is: a residual of 1 mm per N above the threshold diverging at
+    3/s to 0.3 m (the law ``fall_times`` assumes, its zero at the threshold)."""
     row = kept_row(force_n <= threshold_n)
     if not row["survived"]:
-        after_s = math.log(0.3 / (1e-3 * (force_n - threshold_n + 0.5))) / 3.0
+        after_s = math.log(0.3 / (1e-3 * (force_n - threshold_n))) / 3.0
         row.update(push_start_s=7.5, fall_time_s=7.5 + after_s)
     return row
 

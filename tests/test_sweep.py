@@ -284,6 +284,19 @@ def test_cells_of_three_controllers_share_one_walk_per_foot_each_with_its_own_ch
         ]
 
 
+def test_the_sweep_tells_its_searches_the_falls_times_and_they_probe_fewer_values(tmp_path):
+    # The fake's falls come the later the nearer the threshold (sweep_fakes.threshold_row).
+    thresholds = {"robot.foot_scale=1.0": 1234.0, "robot.foot_scale=0.7": 517.0}
+    counts = {}
+    for rate in ("0", "3"):
+        overrides = [*QUICK, "sweep.resolution=1", f"sweep.fall_rate_per_s={rate}"]
+        pool = ThresholdExecutor(thresholds)
+        results = run_sweep(overrides, tmp_path / rate, executor=pool, axes=AXES)
+        assert [r.search.max_survived for r in results] == [1234.0, 517.0]
+        counts[rate] = len(pd.read_csv(tmp_path / rate / "trials.csv"))
+    assert counts["3"] < counts["0"]
+
+
 def test_every_cell_searches_at_once_and_finds_its_threshold(tmp_path):
     thresholds = {"1.0": 1234.0, "0.85": 880.0, "0.7": 517.0}
     pool = ThresholdExecutor({f"robot.foot_scale={k}": v for k, v in thresholds.items()})
